@@ -1,0 +1,109 @@
+#include "cli_args.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int takes_value(const char *opt)
+{
+    static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
+                                             "--width", "--height"};
+    for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
+        if (strcmp(opt, with_value[i]) == 0)
+            return 1;
+    return 0;
+}
+
+static HfrStatus add_set(HfrRenderArgs *a, const char *assignment, HfrError *err)
+{
+    if (a->set_count >= HFR_CLI_MAX_SETS + 3)
+        return hfr_error_set(err, HFR_ERR_INPUT, "--set: more than %d overrides", HFR_CLI_MAX_SETS);
+    a->sets[a->set_count++] = assignment;
+    return HFR_OK;
+}
+
+/* --technique/--width/--height are shorthands for scene overrides. */
+static HfrStatus add_derived(HfrRenderArgs *a, int slot, const char *key, const char *value,
+                             int quote, HfrError *err)
+{
+    snprintf(a->derived[slot], sizeof a->derived[slot], quote ? "%s=\"%s\"" : "%s=%s", key, value);
+    return add_set(a, a->derived[slot], err);
+}
+
+static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char *value,
+                                   HfrError *err)
+{
+    if (strcmp(opt, "-o") == 0)
+        a->png = value;
+    else if (strcmp(opt, "--exr") == 0)
+        a->exr = value;
+    else if (strcmp(opt, "--device") == 0)
+        a->device = value;
+    else if (strcmp(opt, "--set") == 0)
+        return add_set(a, value, err);
+    else if (strcmp(opt, "--technique") == 0)
+        return add_derived(a, 0, "technique", value, 1, err);
+    else if (strcmp(opt, "--width") == 0)
+        return add_derived(a, 1, "camera.width", value, 0, err);
+    else if (strcmp(opt, "--height") == 0)
+        return add_derived(a, 2, "camera.height", value, 0, err);
+    return HFR_OK;
+}
+
+static HfrStatus flag(HfrRenderArgs *a, const char *opt, HfrError *err)
+{
+    if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0)
+        a->quiet = 1;
+    else if (strcmp(opt, "--verbose") == 0 || strcmp(opt, "-v") == 0)
+        a->verbose = 1;
+    else if (strcmp(opt, "--no-cache") == 0)
+        a->no_cache = 1;
+    else if (strcmp(opt, "--progress") == 0)
+        a->progress = 1;
+    else if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0)
+        a->help = 1;
+    else
+        return hfr_error_set(err, HFR_ERR_INPUT, "render: unknown option %s (see hfr render --help)", opt);
+    return HFR_OK;
+}
+
+HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *a, HfrError *err)
+{
+    memset(a, 0, sizeof *a);
+    for (int i = 0; i < argc && err->status == HFR_OK; i++) {
+        const char *arg = argv[i];
+        if (takes_value(arg)) {
+            if (i + 1 >= argc)
+                return hfr_error_set(err, HFR_ERR_INPUT, "render: %s needs a value", arg);
+            option_with_value(a, arg, argv[++i], err);
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            flag(a, arg, err);
+        } else if (!a->scene) {
+            a->scene = arg;
+        } else {
+            return hfr_error_set(err, HFR_ERR_INPUT, "render: unexpected argument %s", arg);
+        }
+    }
+    if (err->status == HFR_OK && !a->scene && !a->help)
+        hfr_error_set(err, HFR_ERR_INPUT, "render: no scene file given (usage: hfr render SCENE [options])");
+    if (a->quiet && a->verbose)
+        a->verbose = 0;
+    return err->status;
+}
+
+char *hfr_cli_args_join(int argc, char **argv)
+{
+    size_t len = 1;
+    for (int i = 0; i < argc; i++)
+        len += strlen(argv[i]) + 1;
+    char *out = malloc(len);
+    if (!out)
+        return NULL;
+    out[0] = '\0';
+    for (int i = 0; i < argc; i++) {
+        if (i)
+            strcat(out, " ");
+        strcat(out, argv[i]);
+    }
+    return out;
+}

@@ -1,0 +1,24 @@
+/* Command-line parsing for `hfr render` (and the options other commands share). */
+#ifndef HFR_CLI_ARGS_H
+#define HFR_CLI_ARGS_H
+
+#include "error.h"
+
+#define HFR_CLI_MAX_SETS 64
+
+typedef struct HfrRenderArgs {
+    const char *scene;
+    const char *png;    /* -o */
+    const char *exr;    /* --exr */
+    const char *device; /* --device */
+    const char *sets[HFR_CLI_MAX_SETS + 3]; /* --set, plus --technique/--width/--height */
+    int set_count;
+    char derived[3][96]; /* storage for the overrides made from --technique/--width/--height */
+    int quiet, verbose, no_cache, progress, help;
+} HfrRenderArgs;
+
+HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *args, HfrError *err);
+/* Joins argv into one line for the EXR header (malloc'd). */
+char *hfr_cli_args_join(int argc, char **argv);
+
+#endif

@@ -1,0 +1,89 @@
+#include <stdio.h>
+#include <string.h>
+
+#include "cl_runtime.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "file_util.h"
+#include "render.h"
+#include "render_output.h"
+#include "scene.h"
+
+static const char *usage =
+    "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
+    "                  [--width W --height H] [--device D] [--set key.path=value]...\n"
+    "                  [--no-cache] [--progress] [--quiet|--verbose]\n";
+
+/* Output paths: the command line wins over the scene; with neither, the scene's name with
+ * .png and .exr in the current folder. */
+static void choose_outputs(const HfrRenderArgs *a, const HfrScene *scene, const char **png,
+                           const char **exr, char *png_buf, char *exr_buf, size_t size)
+{
+    *png = a->png ? a->png : (scene->output.png[0] ? scene->output.png : NULL);
+    *exr = a->exr ? a->exr : (scene->output.exr[0] ? scene->output.exr : NULL);
+    if (*png || *exr)
+        return;
+    const char *base = strrchr(scene->path, '/');
+    base = base ? base + 1 : scene->path;
+    const char *dot = strrchr(base, '.');
+    int stem = dot ? (int)(dot - base) : (int)strlen(base);
+    snprintf(png_buf, size, "%.*s.png", stem, base);
+    snprintf(exr_buf, size, "%.*s.exr", stem, base);
+    *png = png_buf;
+    *exr = exr_buf;
+}
+
+static void print_verbose(const HfrScene *s, const HfrClContext *ctx, const HfrFrame *f)
+{
+    fprintf(stderr, "device: %s (%s, driver %s)\n", ctx->device.name, ctx->device.platform_name,
+            ctx->device.driver_version);
+    fprintf(stderr, "scene: %s, technique %s, %dx%d\n", s->path, s->technique.name,
+            s->camera.width, s->camera.height);
+    fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
+            f->build_from_cache ? "from cache" : "compiled");
+    fprintf(stderr, "kernels: primary %.3f ms, shade %.3f ms; frame %.3f s\n", f->primary_ms,
+            f->shade_ms, f->seconds);
+}
+
+static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame *frame,
+                               const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
+{
+    if (png && hfr_render_output_png(png, frame, err) == HFR_OK)
+        printf("%s\n", png);
+    if (exr && err->status == HFR_OK && hfr_render_output_exr(exr, frame, scene, meta, err) == HFR_OK)
+        printf("%s\n", exr);
+    return err->status;
+}
+
+HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrError *err)
+{
+    HfrRenderArgs args;
+    if (hfr_cli_args_render(argc, argv, &args, err) != HFR_OK)
+        return err->status;
+    if (args.help) {
+        fputs(usage, stdout);
+        return HFR_OK;
+    }
+    static HfrScene scene; /* large (paths): keep it off the stack */
+    if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
+        return err->status;
+    const char *png, *exr;
+    char png_buf[1024], exr_buf[1024];
+    choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
+    if ((png && hfr_file_check_writable_dir(png, err)) || (exr && hfr_file_check_writable_dir(exr, err)))
+        return err->status;
+    HfrClContext ctx;
+    if (hfr_cl_runtime_open(args.device, &ctx, err) != HFR_OK)
+        return err->status;
+    HfrRenderOptions opt = {args.no_cache, args.quiet, args.progress, 0};
+    HfrFrame frame;
+    if (hfr_render_frame(&ctx, &scene, &opt, &frame, err) == HFR_OK) {
+        if (args.verbose)
+            print_verbose(&scene, &ctx, &frame);
+        HfrOutputMeta meta = {command_line, &ctx.device};
+        write_outputs(png, exr, &frame, &scene, &meta, err);
+        hfr_render_frame_free(&frame);
+    }
+    hfr_cl_runtime_close(&ctx);
+    return err->status;
+}

@@ -1,0 +1,11 @@
+/* The hfr commands; each returns a status and fills err, only main.c prints errors. */
+#ifndef HFR_COMMANDS_H
+#define HFR_COMMANDS_H
+
+#include "error.h"
+
+/* argv[0] is the first argument after the command name. */
+HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrError *err);
+HfrStatus hfr_cmd_devices(int argc, char **argv, HfrError *err);
+
+#endif

@@ -1,0 +1,73 @@
+/* Image input and output: textures and PNG previews through OpenImageIO (image_io_oiio.cpp,
+ * the only C++ file), multi-channel EXR with AOVs through OpenEXRCore (exr_io.c). */
+#ifndef HFR_IMAGE_IO_H
+#define HFR_IMAGE_IO_H
+
+#include "error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Interleaved float pixels, rows top to bottom, `channels` values per pixel. */
+typedef struct HfrImage {
+    int width, height, channels;
+    float *pixels;
+} HfrImage;
+
+typedef enum HfrImageKind {
+    HFR_IMAGE_COLOR, /* colour texture: 8/16-bit files are sRGB-encoded and linearised */
+    HFR_IMAGE_DATA   /* height or normal map: values kept as stored (8/16-bit scaled to [0,1]) */
+} HfrImageKind;
+
+/* Loads any format OpenImageIO reads into floats. Fails cleanly (file named) on a missing,
+ * truncated or non-image file. */
+HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err);
+void hfr_image_free(HfrImage *img);
+
+/* Writes a PNG (8 or 16 bits) through a temp file and rename. With srgb the linear values are
+ * encoded with the sRGB transfer first (OIIO does not apply it when quantising). */
+HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb,
+                              HfrError *err);
+
+/* EXR: single part, planar float channels, lossless (ZIP) compression. */
+typedef struct HfrExrChannel {
+    const char *name;  /* e.g. "R", "Z", "uv.U", "fetches.Y" */
+    const float *data; /* width*height values, rows top to bottom */
+} HfrExrChannel;
+
+typedef enum HfrExrAttrType { HFR_EXR_ATTR_STRING, HFR_EXR_ATTR_FLOAT } HfrExrAttrType;
+
+typedef struct HfrExrAttr {
+    const char *name;
+    HfrExrAttrType type;
+    const char *string_value;
+    float float_value;
+} HfrExrAttr;
+
+HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrChannel *channels,
+                        int channel_count, const HfrExrAttr *attrs, int attr_count,
+                        HfrError *err);
+
+/* An EXR read back: channels looked up by name (OpenEXR stores them sorted by name). */
+typedef struct HfrExrImage {
+    int width, height;
+    int channel_count;
+    char **channel_names;
+    float **channel_data; /* one planar float array per channel (half/uint converted) */
+    int attr_count;
+    char **attr_names;
+    char **attr_values; /* string attributes verbatim; float/int ones printed with %.9g */
+} HfrExrImage;
+
+HfrStatus hfr_exr_read(const char *path, HfrExrImage *out, HfrError *err);
+/* NULL when absent. */
+const float *hfr_exr_channel(const HfrExrImage *img, const char *name);
+const char *hfr_exr_attr(const HfrExrImage *img, const char *name);
+void hfr_exr_free(HfrExrImage *img);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

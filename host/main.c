@@ -1,0 +1,55 @@
+/* hfr: dispatches commands; the only place that prints errors and chooses the exit status. */
+#define _POSIX_C_SOURCE 200809L
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "file_util.h"
+#include "version.h"
+
+static const char *usage =
+    "usage: hfr COMMAND [options]\n"
+    "commands:\n"
+    "  render SCENE   render a scene to PNG and EXR (hfr render --help)\n"
+    "  devices        list OpenCL platforms and devices\n"
+    "  --version      print the version\n";
+
+/* An interrupted run removes its temp file, so no partial output survives. */
+static void on_signal(int sig)
+{
+    hfr_file_remove_tracked_temps();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+int main(int argc, char **argv)
+{
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return HFR_ERR_INPUT;
+    }
+    HfrError err;
+    hfr_error_clear(&err);
+    const char *cmd = argv[1];
+    char *command_line = hfr_cli_args_join(argc, argv);
+    if (strcmp(cmd, "render") == 0)
+        hfr_cmd_render(argc - 2, argv + 2, command_line ? command_line : "", &err);
+    else if (strcmp(cmd, "devices") == 0)
+        hfr_cmd_devices(argc - 2, argv + 2, &err);
+    else if (strcmp(cmd, "--version") == 0)
+        printf("hfr %s\n", HFR_VERSION);
+    else if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
+        fputs(usage, stdout);
+    else
+        hfr_error_set(&err, HFR_ERR_INPUT, "unknown command %s\n%s", cmd, usage);
+    free(command_line);
+    if (err.status != HFR_OK)
+        fprintf(stderr, "hfr: %s\n", err.message);
+    return (int)err.status;
+}

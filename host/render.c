@@ -1,0 +1,166 @@
+#define _POSIX_C_SOURCE 200809L
+#include "render.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cl_build.h"
+#include "cl_errors.h"
+#include "cl_launch.h"
+#include "progress.h"
+#include "render_params.h"
+#include "stages.h"
+#include "textures.h"
+
+typedef struct FrameDevice {
+    cl_program program;
+    cl_kernel primary, shade;
+    HfrFrameBuffers buffers;
+} FrameDevice;
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static HfrStatus upload(cl_context context, const HfrImage *img, const char *what, cl_mem *buf,
+                        HfrError *err)
+{
+    size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
+    return hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
+                                img->pixels, what, buf, err);
+}
+
+static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t pixels,
+                              const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
+                              HfrError *err)
+{
+    static const char *const files[] = {"primary.cl", "shade.cl"};
+    HfrBuildInfo info;
+    if (hfr_cl_build_program(ctx, files, 2, NULL, !opt->no_cache, &d->program, &info, err))
+        return err->status;
+    frame->build_seconds = info.seconds;
+    frame->build_from_cache = info.from_cache;
+    if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
+        hfr_cl_build_kernel(d->program, "hfr_shade", &d->shade, err) ||
+        upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
+        upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
+        upload(ctx->context, &tex->normal, "normal map", &d->buffers.normal, err) ||
+        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE, pixels * sizeof(HfrHit), NULL,
+                             "hit buffer", &d->buffers.hits, err) ||
+        hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY, pixels * 4 * sizeof(float), NULL,
+                             "colour buffer", &d->buffers.rgba, err))
+        return err->status;
+    return HFR_OK;
+}
+
+static void device_release(FrameDevice *d)
+{
+    cl_mem *mems[] = {&d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
+                      &d->buffers.albedo, &d->buffers.normal};
+    for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
+        if (*mems[i])
+            clReleaseMemObject(*mems[i]);
+    if (d->shade)
+        clReleaseKernel(d->shade);
+    if (d->primary)
+        clReleaseKernel(d->primary);
+    if (d->program)
+        clReleaseProgram(d->program);
+}
+
+/* Runs both stages on one tile and waits, so progress reflects finished work. */
+static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                             const size_t origin[2], const size_t size[2], HfrFrame *frame,
+                             HfrError *err)
+{
+    cl_event ev[2] = {NULL, NULL};
+    if (hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK &&
+        hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) {
+        cl_int rc = clFinish(ctx->queue);
+        if (rc != CL_SUCCESS)
+            hfr_cl_errors_fail(err, "clFinish(render tile)", rc);
+        frame->primary_ms += hfr_cl_launch_event_ms(ev[0]);
+        frame->shade_ms += hfr_cl_launch_event_ms(ev[1]);
+    }
+    for (int i = 0; i < 2; i++)
+        if (ev[i])
+            clReleaseEvent(ev[i]);
+    return err->status;
+}
+
+static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                              const HfrRenderOptions *opt, HfrFrame *frame, HfrError *err)
+{
+    size_t tile = (size_t)(opt->tile_size > 0 ? opt->tile_size : HFR_RENDER_DEFAULT_TILE);
+    size_t w = (size_t)frame->width, h = (size_t)frame->height;
+    int tiles_x = (int)((w + tile - 1) / tile), tiles_y = (int)((h + tile - 1) / tile);
+    HfrProgress progress;
+    hfr_progress_begin(&progress, "render", tiles_x * tiles_y, opt->quiet, opt->force_progress);
+    for (int ty = 0; ty < tiles_y && err->status == HFR_OK; ty++)
+        for (int tx = 0; tx < tiles_x && err->status == HFR_OK; tx++) {
+            size_t origin[2] = {(size_t)tx * tile, (size_t)ty * tile};
+            size_t size[2] = {w - origin[0] < tile ? w - origin[0] : tile,
+                              h - origin[1] < tile ? h - origin[1] : tile};
+            if (render_tile(ctx, d, p, origin, size, frame, err) == HFR_OK)
+                hfr_progress_update(&progress, ty * tiles_x + tx + 1);
+        }
+    hfr_progress_end(&progress);
+    return err->status;
+}
+
+static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrFrame *frame,
+                           HfrError *err)
+{
+    cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.hits, CL_TRUE, 0,
+                                    pixels * sizeof(HfrHit), frame->hits, 0, NULL, NULL);
+    if (rc != CL_SUCCESS)
+        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(hit buffer)", rc);
+    rc = clEnqueueReadBuffer(ctx->queue, d->buffers.rgba, CL_TRUE, 0, pixels * 4 * sizeof(float),
+                             frame->rgba, 0, NULL, NULL);
+    if (rc != CL_SUCCESS)
+        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(colour buffer)", rc);
+    return HFR_OK;
+}
+
+HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                           HfrFrame *frame, HfrError *err)
+{
+    double start = now_seconds();
+    memset(frame, 0, sizeof *frame);
+    frame->width = scene->camera.width;
+    frame->height = scene->camera.height;
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    HfrTextures tex;
+    FrameDevice d;
+    memset(&d, 0, sizeof d);
+    if (hfr_textures_load(scene, &tex, err) != HFR_OK)
+        return err->status;
+    HfrRenderParams params;
+    hfr_render_params_make(scene, &tex, &params);
+    frame->rgba = malloc(pixels * 4 * sizeof(float));
+    frame->hits = malloc(pixels * sizeof(HfrHit));
+    if (!frame->rgba || !frame->hits)
+        hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
+                      frame->width, frame->height);
+    else if (device_setup(ctx, &tex, pixels, opt, &d, frame, err) == HFR_OK &&
+             render_tiles(ctx, &d, &params, opt, frame, err) == HFR_OK)
+        read_back(ctx, &d, pixels, frame, err);
+    device_release(&d);
+    hfr_textures_free(&tex);
+    if (err->status != HFR_OK)
+        hfr_render_frame_free(frame);
+    frame->seconds = now_seconds() - start;
+    return err->status;
+}
+
+void hfr_render_frame_free(HfrFrame *frame)
+{
+    free(frame->rgba);
+    free(frame->hits);
+    frame->rgba = NULL;
+    frame->hits = NULL;
+}

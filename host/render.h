@@ -1,0 +1,33 @@
+/* One frame: textures and parameters to the device, primary rays, shading, read-back.
+ * The frame is dispatched in tiles so long renders report progress. */
+#ifndef HFR_RENDER_H
+#define HFR_RENDER_H
+
+#include "cl_runtime.h"
+#include "scene.h"
+#include "shared/hfr_types.h"
+
+typedef struct HfrRenderOptions {
+    int no_cache;  /* 1: build kernels from source, leave the cache alone */
+    int quiet;     /* errors only */
+    int force_progress;
+    int tile_size; /* pixels per tile side; 0: HFR_RENDER_DEFAULT_TILE */
+} HfrRenderOptions;
+
+#define HFR_RENDER_DEFAULT_TILE 256
+
+typedef struct HfrFrame {
+    int width, height;
+    float *rgba;  /* linear RGBA, 4 floats a pixel, rows top to bottom */
+    HfrHit *hits; /* the hit buffer */
+    double seconds;      /* wall time from texture load to read-back */
+    double build_seconds;
+    int build_from_cache;
+    double primary_ms, shade_ms; /* summed kernel times from profiling events */
+} HfrFrame;
+
+HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                           HfrFrame *frame, HfrError *err);
+void hfr_render_frame_free(HfrFrame *frame);
+
+#endif

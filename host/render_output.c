@@ -1,0 +1,80 @@
+#define _POSIX_C_SOURCE 200809L
+#include "render_output.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "image_io.h"
+#include "version.h"
+
+HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err)
+{
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    HfrImage img = {frame->width, frame->height, 3, malloc(pixels * 3 * sizeof(float))};
+    if (!img.pixels)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of host memory", path);
+    /* Misses already carry the background colour: the preview is opaque. */
+    for (size_t i = 0; i < pixels; i++)
+        for (int c = 0; c < 3; c++)
+            img.pixels[3 * i + (size_t)c] = frame->rgba[4 * i + (size_t)c];
+    HfrStatus st = hfr_image_write_png(path, &img, 8, 1, err);
+    free(img.pixels);
+    return st;
+}
+
+enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_COUNT };
+static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv.U", "uv.V",
+                                                    "height.Y", "fetches.Y"};
+
+/* Splits the interleaved colour and the hit buffer into planar channels. */
+static void split_channels(const HfrFrame *frame, float *planes, size_t pixels)
+{
+    for (size_t i = 0; i < pixels; i++) {
+        const HfrHit *h = &frame->hits[i];
+        int hit = (h->flags & HFR_HIT_FLAG_HIT) != 0;
+        for (int c = 0; c < 4; c++)
+            planes[(size_t)c * pixels + i] = frame->rgba[4 * i + (size_t)c];
+        planes[CH_Z * pixels + i] = hit ? h->depth : INFINITY;
+        planes[CH_U * pixels + i] = hit ? h->u : 0.0f;
+        planes[CH_V * pixels + i] = hit ? h->v : 0.0f;
+        planes[CH_HEIGHT * pixels + i] = hit ? h->height : 0.0f;
+        planes[CH_FETCHES * pixels + i] = (float)h->fetches;
+    }
+}
+
+HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const HfrScene *scene,
+                                const HfrOutputMeta *meta, HfrError *err)
+{
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    float *planes = malloc(pixels * CH_COUNT * sizeof(float));
+    if (!planes)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of host memory", path);
+    split_channels(frame, planes, pixels);
+    HfrExrChannel channels[CH_COUNT];
+    for (int c = 0; c < CH_COUNT; c++) {
+        channels[c].name = channel_names[c];
+        channels[c].data = planes + (size_t)c * pixels;
+    }
+    char date[32], params[256];
+    time_t t = time(NULL);
+    struct tm tm;
+    localtime_r(&t, &tm);
+    strftime(date, sizeof date, "%Y:%m:%d %H:%M:%S", &tm); /* EXR capDate format */
+    snprintf(params, sizeof params, "technique=%s", scene->technique.name);
+    HfrExrAttr attrs[] = {
+        {"software", HFR_EXR_ATTR_STRING, "hfr " HFR_VERSION, 0.0f},
+        {"capDate", HFR_EXR_ATTR_STRING, date, 0.0f},
+        {"hfr.commandLine", HFR_EXR_ATTR_STRING, meta->command_line, 0.0f},
+        {"hfr.scene", HFR_EXR_ATTR_STRING, scene->path, 0.0f},
+        {"hfr.technique", HFR_EXR_ATTR_STRING, scene->technique.name, 0.0f},
+        {"hfr.techniqueParams", HFR_EXR_ATTR_STRING, params, 0.0f},
+        {"hfr.device", HFR_EXR_ATTR_STRING, meta->device->name, 0.0f},
+        {"hfr.driverVersion", HFR_EXR_ATTR_STRING, meta->device->driver_version, 0.0f},
+        {"hfr.renderTime", HFR_EXR_ATTR_FLOAT, NULL, (float)frame->seconds},
+    };
+    HfrStatus st = hfr_exr_write(path, frame->width, frame->height, channels, CH_COUNT, attrs,
+                                 (int)(sizeof attrs / sizeof attrs[0]), err);
+    free(planes);
+    return st;
+}

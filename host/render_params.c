@@ -1,0 +1,76 @@
+#include "render_params.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "shared/hfr_vec.h"
+
+static hfr_float4 v3(const float a[3]) { return hfr_vec3(a[0], a[1], a[2]); }
+
+static void camera_params(const HfrSceneCamera *c, HfrCameraParams *p)
+{
+    hfr_float4 forward = hfr_normalize(hfr_sub(v3(c->look_at), v3(c->position)));
+    hfr_float4 right = hfr_normalize(hfr_cross(forward, v3(c->up)));
+    hfr_float4 up = hfr_cross(right, forward);
+    float half_h = tanf(0.5f * c->fov_y_deg * 3.14159265358979f / 180.0f);
+    float aspect = (float)c->width / (float)c->height;
+    p->position = v3(c->position);
+    p->forward = forward;
+    p->right = hfr_scale(right, half_h * aspect);
+    p->up = hfr_scale(up, half_h);
+    p->width = c->width;
+    p->height = c->height;
+}
+
+static void surface_params(const HfrSceneSurface *s, HfrSurfaceParams *p)
+{
+    p->center = v3(s->center);
+    p->normal = hfr_normalize(v3(s->normal));
+    hfr_float4 t = v3(s->tangent);
+    p->tangent = hfr_normalize(hfr_madd(t, p->normal, -hfr_dot(t, p->normal)));
+    p->bitangent = hfr_cross(p->normal, p->tangent);
+    p->size_tiling.x = s->size[0];
+    p->size_tiling.y = s->size[1];
+    p->size_tiling.z = s->uv_tiling[0];
+    p->size_tiling.w = s->uv_tiling[1];
+    p->address = s->address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE : HFR_ADDRESS_WRAP_MODE;
+}
+
+static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, HfrMaterialParams *p)
+{
+    p->albedo_color = v3(m->albedo_color);
+    p->albedo_color.w = 1.0f;
+    p->height_width = tex->height.width;
+    p->height_height = tex->height.height;
+    p->albedo_width = tex->albedo.width;
+    p->albedo_height = tex->albedo.height;
+    p->normal_width = tex->normal.width;
+    p->normal_height = tex->normal.height;
+    p->has_albedo_map = tex->has_albedo;
+    p->has_height_map = tex->has_height;
+    p->has_normal_map = tex->has_normal;
+    p->convention = m->convention == HFR_DEPTH_MAP ? HFR_CONVENTION_DEPTH : HFR_CONVENTION_HEIGHT;
+    p->depth_scale = m->depth_scale;
+    p->specular = m->specular;
+    p->shininess = m->shininess;
+}
+
+static void light_params(const HfrSceneLight *l, HfrLightParams *p)
+{
+    p->type = l->type == HFR_LIGHT_POINT ? HFR_LIGHT_POINT_TYPE : HFR_LIGHT_DIRECTIONAL_TYPE;
+    p->direction = hfr_normalize(v3(l->direction));
+    p->position = v3(l->position);
+    p->radiance = hfr_scale(v3(l->color), l->intensity);
+    p->ambient = l->ambient;
+}
+
+void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRenderParams *p)
+{
+    memset(p, 0, sizeof *p);
+    camera_params(&scene->camera, &p->camera);
+    surface_params(&scene->surface, &p->surface);
+    material_params(&scene->material, tex, &p->material);
+    light_params(&scene->light, &p->light);
+    p->technique.id = scene->technique.id == HFR_TECH_NORMAL ? HFR_TECHNIQUE_NORMAL : HFR_TECHNIQUE_FLAT;
+    p->background = v3(scene->background);
+}

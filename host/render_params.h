@@ -1,0 +1,20 @@
+/* Scene (host structs) to the plain kernel parameter structs of kernels/shared/hfr_types.h. */
+#ifndef HFR_RENDER_PARAMS_H
+#define HFR_RENDER_PARAMS_H
+
+#include "scene.h"
+#include "shared/hfr_types.h"
+#include "textures.h"
+
+typedef struct HfrRenderParams {
+    HfrCameraParams camera;
+    HfrSurfaceParams surface;
+    HfrMaterialParams material;
+    HfrLightParams light;
+    HfrTechniqueParams technique;
+    hfr_float4 background;
+} HfrRenderParams;
+
+void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRenderParams *p);
+
+#endif

@@ -1,0 +1,835 @@
+/* Scene loading: JSON text -> cJSON tree -> --set overrides -> table-driven validation into
+ * HfrScene. The field tables below are the one place that lists keys, types, ranges and
+ * defaults; docs/scene-format.md describes the same table for users. */
+#define _POSIX_C_SOURCE 200809L
+#include "scene.h"
+
+#include <cjson/cJSON.h>
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "file_util.h"
+#include "scene_override.h"
+
+/* ---- Field tables ------------------------------------------------------------------------ */
+
+typedef enum Kind {
+    K_OBJECT,      /* nested table in .fields */
+    K_VEC,         /* .count floats */
+    K_NUMBER,      /* one float */
+    K_INT,         /* one int */
+    K_ENUM,        /* string from .names, stored as its index */
+    K_INPUT_PATH,  /* a file that must exist now (textures) */
+    K_OUTPUT_PATH, /* a file written later: only resolved */
+    K_ALBEDO,      /* texture path or [r, g, b] */
+    K_TECHNIQUE    /* technique name, or an object described by .fields */
+} Kind;
+
+enum { F_REQUIRED = 1 };
+
+typedef struct Range {
+    double lo, hi;
+    unsigned char lo_set, hi_set, lo_open, hi_open;
+} Range;
+
+/* clang-format off */
+#define R_ANY {0}
+#define R_GT0 {.lo = 0, .lo_set = 1, .lo_open = 1}
+#define R_GE0 {.lo = 0, .lo_set = 1}
+#define R_OPEN(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1, .lo_open = 1, .hi_open = 1}
+#define R_CLOSED(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1}
+/* clang-format on */
+
+typedef struct Field {
+    const char *key; /* NULL ends a table */
+    Kind kind;
+    unsigned flags;
+    size_t offset;              /* into HfrScene */
+    int count;                  /* K_VEC length */
+    Range range;                /* per number or vector component */
+    double def[3];              /* default value (enum/technique: index) */
+    const char *const *names;   /* K_ENUM choices, NULL-terminated */
+    const struct Field *fields; /* K_OBJECT / K_TECHNIQUE object members */
+} Field;
+
+#define OFF(member) offsetof(HfrScene, member)
+
+static const char *const address_names[] = {"wrap", "clamp", NULL};
+static const char *const convention_names[] = {"height", "depth", NULL};
+static const char *const light_type_names[] = {"directional", "point", NULL};
+static const char *const technique_names[HFR_TECH_COUNT + 1] = {"flat", "normal", NULL};
+
+/* Enums are stored through int pointers. */
+_Static_assert(sizeof(HfrAddressMode) == sizeof(int), "enum size");
+_Static_assert(sizeof(HfrHeightConvention) == sizeof(int), "enum size");
+_Static_assert(sizeof(HfrLightType) == sizeof(int), "enum size");
+
+/* Row constructors keep each field on one line of the tables below. */
+/* clang-format off */
+#define REQ_VEC(k, m, n) \
+    {.key = k, .kind = K_VEC, .flags = F_REQUIRED, .offset = OFF(m), .count = n}
+#define VEC(k, m, n, r, ...) \
+    {.key = k, .kind = K_VEC, .offset = OFF(m), .count = n, .range = r, .def = {__VA_ARGS__}}
+#define NUM(k, m, r, d) {.key = k, .kind = K_NUMBER, .offset = OFF(m), .range = r, .def = {d}}
+#define INT(k, m, r, d) {.key = k, .kind = K_INT, .offset = OFF(m), .range = r, .def = {d}}
+#define ENUM(k, m, list) {.key = k, .kind = K_ENUM, .offset = OFF(m), .names = list}
+#define PATH(k, kd, m) {.key = k, .kind = kd, .offset = OFF(m)}
+#define OBJ(k, flg, list) {.key = k, .kind = K_OBJECT, .flags = flg, .fields = list}
+
+static const Field camera_fields[] = {
+    REQ_VEC("position", camera.position, 3),
+    REQ_VEC("look_at", camera.look_at, 3),
+    VEC("up", camera.up, 3, R_ANY, 0, 1, 0),
+    NUM("fov_y", camera.fov_y_deg, R_OPEN(0, 180), 45),
+    INT("width", camera.width, R_CLOSED(1, 16384), 640),
+    INT("height", camera.height, R_CLOSED(1, 16384), 480),
+    {0},
+};
+
+static const Field surface_fields[] = {
+    VEC("size", surface.size, 2, R_GT0, 2, 2),
+    VEC("center", surface.center, 3, R_ANY, 0, 0, 0),
+    VEC("normal", surface.normal, 3, R_ANY, 0, 1, 0),
+    VEC("tangent", surface.tangent, 3, R_ANY, 1, 0, 0),
+    VEC("uv_tiling", surface.uv_tiling, 2, R_GT0, 1, 1),
+    ENUM("address", surface.address, address_names),
+    {0},
+};
+
+static const Field material_fields[] = {
+    {.key = "albedo", .kind = K_ALBEDO, .offset = OFF(material.albedo_color), .count = 3,
+     .range = R_GE0, .def = {0.8, 0.8, 0.8}},
+    PATH("height_map", K_INPUT_PATH, material.height_map),
+    PATH("normal_map", K_INPUT_PATH, material.normal_map),
+    NUM("depth_scale", material.depth_scale, R_GE0, 0.1),
+    ENUM("convention", material.convention, convention_names),
+    NUM("specular", material.specular, R_GE0, 0.2),
+    NUM("shininess", material.shininess, R_GT0, 32),
+    {0},
+};
+
+static const Field light_fields[] = {
+    ENUM("type", light.type, light_type_names),
+    VEC("direction", light.direction, 3, R_ANY, -0.5, -1, -0.3),
+    VEC("position", light.position, 3, R_ANY, 0, 0, 0),
+    VEC("color", light.color, 3, R_GE0, 1, 1, 1),
+    NUM("intensity", light.intensity, R_GE0, 1),
+    NUM("ambient", light.ambient, R_GE0, 0.1),
+    {0},
+};
+
+static const Field technique_fields[] = {
+    {.key = "name", .kind = K_TECHNIQUE, .flags = F_REQUIRED, .def = {HFR_TECH_FLAT}},
+    {0},
+};
+
+static const Field output_fields[] = {
+    PATH("png", K_OUTPUT_PATH, output.png),
+    PATH("exr", K_OUTPUT_PATH, output.exr),
+    {0},
+};
+
+static const Field scene_fields[] = {
+    OBJ("camera", F_REQUIRED, camera_fields),
+    OBJ("surface", 0, surface_fields),
+    OBJ("material", 0, material_fields),
+    OBJ("light", 0, light_fields),
+    {.key = "technique", .kind = K_TECHNIQUE, .fields = technique_fields, .def = {HFR_TECH_FLAT}},
+    OBJ("output", 0, output_fields),
+    VEC("background", background, 3, R_GE0, 0, 0, 0),
+    {0},
+};
+/* clang-format on */
+
+/* ---- Techniques -------------------------------------------------------------------------- */
+
+const char *hfr_scene_technique_name(HfrTechniqueId id)
+{
+    return (id >= 0 && id < HFR_TECH_COUNT) ? technique_names[id] : "unknown";
+}
+
+HfrTechniqueId hfr_scene_technique_find(const char *name)
+{
+    for (int i = 0; name && i < HFR_TECH_COUNT; i++)
+        if (strcmp(name, technique_names[i]) == 0)
+            return (HfrTechniqueId)i;
+    return HFR_TECH_COUNT;
+}
+
+/* ---- Errors ------------------------------------------------------------------------------ */
+
+typedef struct Ctx {
+    const char *file; /* the scene path as given, first in every message */
+    const char *const *overrides;
+    int override_count;
+    const cJSON *root;
+    HfrScene *scene;
+    HfrError *err;
+} Ctx;
+
+#define PATH_BUF 512
+
+/* True when field path p was set, or lies under a key set, by --set; p is "a.b[1]" style. */
+static int path_from_override(const Ctx *c, const char *p)
+{
+    for (int i = 0; i < c->override_count; i++) {
+        const char *key;
+        size_t n = hfr_scene_override_key(c->overrides[i], &key);
+        size_t plen = strlen(p);
+        if (n <= plen && strncmp(p, key, n) == 0 && (p[n] == '\0' || p[n] == '.' || p[n] == '['))
+            return 1;
+        if (plen < n && strncmp(p, key, plen) == 0 && key[plen] == '.')
+            return 1;
+    }
+    return 0;
+}
+
+/* Messages must stay on one line even when keys or values hold control characters. */
+static void flatten_line(char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || *s == 0x7f)
+            *s = '?';
+}
+
+static HfrStatus field_error(const Ctx *c, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static HfrStatus field_error(const Ctx *c, const char *path, const char *fmt, ...)
+{
+    char problem[1024], line[sizeof c->err->message];
+    va_list args;
+    va_start(args, fmt);
+    vsnprintf(problem, sizeof problem, fmt, args);
+    va_end(args);
+    snprintf(line, sizeof line, "%s: %s: %s%s", c->file, path, problem,
+             path_from_override(c, path) ? " (from --set)" : "");
+    flatten_line(line);
+    return hfr_error_set(c->err, HFR_ERR_INPUT, "%s", line);
+}
+
+static const char *json_kind(const cJSON *item)
+{
+    if (cJSON_IsObject(item))
+        return "an object";
+    if (cJSON_IsArray(item))
+        return "an array";
+    if (cJSON_IsString(item))
+        return "a string";
+    if (cJSON_IsNumber(item))
+        return "a number";
+    if (cJSON_IsBool(item))
+        return "a boolean";
+    return "null";
+}
+
+static HfrStatus type_error(const Ctx *c, const char *path, const char *expected, const cJSON *item)
+{
+    return field_error(c, path, "expected %s, got %s", expected, json_kind(item));
+}
+
+static HfrStatus no_memory(const Ctx *c)
+{
+    return hfr_error_set(c->err, HFR_ERR_INTERNAL, "%s: out of memory", c->file);
+}
+
+/* ---- Did-you-mean ------------------------------------------------------------------------ */
+
+#define HINT_MAX_LEN 64
+
+static int levenshtein(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > HINT_MAX_LEN || lb > HINT_MAX_LEN)
+        return HINT_MAX_LEN;
+    int row[HINT_MAX_LEN + 1];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= lb; j++) {
+            int up = row[j];
+            int best = diag + (a[i - 1] != b[j - 1]);
+            best = up + 1 < best ? up + 1 : best;
+            best = row[j - 1] + 1 < best ? row[j - 1] + 1 : best;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+/* Keeps cand as *best when it is the closest so far and close enough to be a likely typo:
+ * short names allow fewer edits, so "x" is not "corrected" to "up". */
+static void consider(const char *word, const char *cand, int *best_d, const char **best)
+{
+    int d = levenshtein(word, cand);
+    int limit = (int)strlen(cand) / 2 < 2 ? (int)strlen(cand) / 2 : 2;
+    if (d <= limit && d < *best_d) {
+        *best_d = d;
+        *best = cand;
+    }
+}
+
+/* Writes " (did you mean "x"?)" or "" into buf. */
+static const char *hint_from_names(const char *word, const char *const *names, char *buf, size_t n)
+{
+    int best_d = HINT_MAX_LEN;
+    const char *best = NULL;
+    for (int i = 0; names[i]; i++)
+        consider(word, names[i], &best_d, &best);
+    snprintf(buf, n, best ? " (did you mean \"%s\"?)" : "%s", best ? best : "");
+    return buf;
+}
+
+static const char *hint_from_fields(const char *word, const Field *fields, char *buf, size_t n)
+{
+    int best_d = HINT_MAX_LEN;
+    const char *best = NULL;
+    for (int i = 0; fields[i].key; i++)
+        consider(word, fields[i].key, &best_d, &best);
+    snprintf(buf, n, best ? " (did you mean \"%s\"?)" : "%s", best ? best : "");
+    return buf;
+}
+
+/* "\"a\", \"b\" or \"c\"" for messages listing the allowed values. */
+static const char *join_names(const char *const *names, char *buf, size_t n)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; names[i] && used < n; i++) {
+        const char *sep = i == 0 ? "" : names[i + 1] ? ", " : " or ";
+        int w = snprintf(buf + used, n - used, "%s\"%s\"", sep, names[i]);
+        used += w > 0 ? (size_t)w : 0;
+    }
+    return buf;
+}
+
+static const char *join_fields(const Field *fields, char *buf, size_t n)
+{
+    const char *names[16];
+    int count = 0;
+    for (; fields[count].key && count < 15; count++)
+        names[count] = fields[count].key;
+    names[count] = NULL;
+    return join_names(names, buf, n);
+}
+
+/* ---- Scalars and vectors ----------------------------------------------------------------- */
+
+static void *field_ptr(const Ctx *c, const Field *f)
+{
+    return (char *)c->scene + f->offset;
+}
+
+static int in_range(const Range *r, double v)
+{
+    if (r->lo_set && (r->lo_open ? v <= r->lo : v < r->lo))
+        return 0;
+    if (r->hi_set && (r->hi_open ? v >= r->hi : v > r->hi))
+        return 0;
+    return 1;
+}
+
+static const char *describe_range(const Range *r, char *buf, size_t n)
+{
+    if (r->lo_set && r->hi_set)
+        snprintf(buf, n, "in %c%g, %g%c", r->lo_open ? '(' : '[', r->lo, r->hi,
+                 r->hi_open ? ')' : ']');
+    else if (r->lo_set)
+        snprintf(buf, n, "%s %g", r->lo_open ? ">" : ">=", r->lo);
+    else
+        snprintf(buf, n, "%s %g", r->hi_open ? "<" : "<=", r->hi);
+    return buf;
+}
+
+/* Reads one number: finite (cJSON turns 1e999 into inf), representable as a float, in range. */
+static HfrStatus read_number(const Ctx *c, const cJSON *item, const Range *r, const char *path,
+                             float *out)
+{
+    if (!cJSON_IsNumber(item))
+        return type_error(c, path, "a number", item);
+    double v = item->valuedouble;
+    if (!isfinite(v) || fabs(v) > FLT_MAX)
+        return field_error(c, path, "must be a finite number, got %g", v);
+    char desc[64];
+    if (!in_range(r, v))
+        return field_error(c, path, "must be %s, got %.10g", describe_range(r, desc, sizeof desc),
+                           v);
+    *out = (float)v;
+    return HFR_OK;
+}
+
+static HfrStatus read_int(const Ctx *c, const cJSON *item, const Range *r, const char *path,
+                          int *out)
+{
+    if (!cJSON_IsNumber(item))
+        return type_error(c, path, "an integer", item);
+    double v = item->valuedouble;
+    if (!isfinite(v))
+        return field_error(c, path, "must be a finite number, got %g", v);
+    char desc[64];
+    if (v != floor(v) || !in_range(r, v))
+        return field_error(c, path, "must be an integer %s, got %.10g",
+                           describe_range(r, desc, sizeof desc), v);
+    *out = (int)v;
+    return HFR_OK;
+}
+
+static HfrStatus read_vec(const Ctx *c, const Field *f, const cJSON *item, const char *path,
+                          float *out)
+{
+    char expected[48];
+    snprintf(expected, sizeof expected, "an array of %d numbers", f->count);
+    if (!cJSON_IsArray(item))
+        return type_error(c, path, expected, item);
+    int n = cJSON_GetArraySize(item);
+    if (n != f->count)
+        return field_error(c, path, "expected %s, got %d element%s", expected, n,
+                           n == 1 ? "" : "s");
+    const cJSON *elem = item->child;
+    for (int i = 0; i < n; i++, elem = elem->next) {
+        char elem_path[PATH_BUF];
+        snprintf(elem_path, sizeof elem_path, "%s[%d]", path, i);
+        if (read_number(c, elem, &f->range, elem_path, &out[i]) != HFR_OK)
+            return c->err->status;
+    }
+    return HFR_OK;
+}
+
+static HfrStatus read_enum(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    if (!cJSON_IsString(item))
+        return type_error(c, path, "a string", item);
+    for (int i = 0; f->names[i]; i++) {
+        if (strcmp(item->valuestring, f->names[i]) == 0) {
+            *(int *)field_ptr(c, f) = i;
+            return HFR_OK;
+        }
+    }
+    char list[128], hint[96];
+    return field_error(c, path, "must be %s, got \"%.64s\"%s",
+                       join_names(f->names, list, sizeof list), item->valuestring,
+                       hint_from_names(item->valuestring, f->names, hint, sizeof hint));
+}
+
+/* ---- Paths ------------------------------------------------------------------------------- */
+
+/* Textures are loaded later by another module; checking now gives the error a field path. */
+static HfrStatus check_input_file(const Ctx *c, const char *path, const char *given,
+                                  const char *resolved)
+{
+    char where[HFR_SCENE_PATH_MAX + 32] = "";
+    if (strcmp(given, resolved) != 0)
+        snprintf(where, sizeof where, " (resolved to \"%s\")", resolved);
+    struct stat st;
+    if (stat(resolved, &st) != 0)
+        return field_error(c, path, "cannot read \"%s\": %s%s", given, strerror(errno), where);
+    if (S_ISDIR(st.st_mode))
+        return field_error(c, path, "cannot read \"%s\": is a directory%s", given, where);
+    if (!S_ISREG(st.st_mode))
+        return field_error(c, path, "cannot read \"%s\": not a regular file%s", given, where);
+    return HFR_OK;
+}
+
+static HfrStatus check_output_file(const Ctx *c, const char *path, const char *given,
+                                   const char *resolved)
+{
+    struct stat st;
+    if (stat(resolved, &st) == 0 && S_ISDIR(st.st_mode))
+        return field_error(c, path, "cannot write \"%s\": is a directory", given);
+    return HFR_OK;
+}
+
+static HfrStatus store_path(const Ctx *c, const char *path, const char *resolved, char *out)
+{
+    size_t n = strlen(resolved);
+    if (n >= HFR_SCENE_PATH_MAX)
+        return field_error(c, path, "path too long (%zu bytes, limit %d)", n,
+                           HFR_SCENE_PATH_MAX - 1);
+    memcpy(out, resolved, n + 1);
+    return HFR_OK;
+}
+
+static HfrStatus read_path(const Ctx *c, const cJSON *item, int must_exist, const char *path,
+                           char *out)
+{
+    if (!cJSON_IsString(item))
+        return type_error(c, path, "a file path (string)", item);
+    const char *given = item->valuestring;
+    if (given[0] == '\0')
+        return field_error(c, path, "expected a file path, got an empty string");
+    char *resolved = hfr_path_relative_to(c->file, given);
+    if (!resolved)
+        return no_memory(c);
+    HfrStatus status = must_exist ? check_input_file(c, path, given, resolved)
+                                  : check_output_file(c, path, given, resolved);
+    if (status == HFR_OK)
+        status = store_path(c, path, resolved, out);
+    free(resolved);
+    return status;
+}
+
+/* ---- Composite fields -------------------------------------------------------------------- */
+
+static HfrStatus read_object(const Ctx *c, const Field *fields, const cJSON *obj, const char *path);
+
+static HfrStatus read_albedo(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    if (cJSON_IsString(item))
+        return read_path(c, item, 1, path, c->scene->material.albedo_map);
+    if (cJSON_IsArray(item))
+        return read_vec(c, f, item, path, field_ptr(c, f));
+    return type_error(c, path, "a texture path (string) or an [r, g, b] array", item);
+}
+
+static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    if (cJSON_IsObject(item) && f->fields)
+        return read_object(c, f->fields, item, path);
+    if (!cJSON_IsString(item))
+        return type_error(c, path,
+                          f->fields ? "a technique name (string) or an object" : "a string", item);
+    HfrTechniqueId id = hfr_scene_technique_find(item->valuestring);
+    char list[128], hint[96];
+    if (id == HFR_TECH_COUNT)
+        return field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
+                           hint_from_names(item->valuestring, technique_names, hint, sizeof hint),
+                           join_names(technique_names, list, sizeof list));
+    c->scene->technique.id = id;
+    snprintf(c->scene->technique.name, sizeof c->scene->technique.name, "%s", technique_names[id]);
+    return HFR_OK;
+}
+
+static HfrStatus read_field(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    switch (f->kind) {
+    case K_OBJECT:
+        return read_object(c, f->fields, item, path);
+    case K_VEC:
+        return read_vec(c, f, item, path, field_ptr(c, f));
+    case K_NUMBER:
+        return read_number(c, item, &f->range, path, field_ptr(c, f));
+    case K_INT:
+        return read_int(c, item, &f->range, path, field_ptr(c, f));
+    case K_ENUM:
+        return read_enum(c, f, item, path);
+    case K_INPUT_PATH:
+    case K_OUTPUT_PATH:
+        return read_path(c, item, f->kind == K_INPUT_PATH, path, field_ptr(c, f));
+    case K_ALBEDO:
+        return read_albedo(c, f, item, path);
+    case K_TECHNIQUE:
+        return read_technique(c, f, item, path);
+    }
+    return hfr_error_set(c->err, HFR_ERR_INTERNAL, "%s: %s: unhandled field kind", c->file, path);
+}
+
+static void child_path(const char *parent, const char *key, char *out, size_t n)
+{
+    snprintf(out, n, "%s%s%s", parent, parent[0] ? "." : "", key);
+}
+
+static const Field *find_field(const Field *fields, const char *key)
+{
+    for (int i = 0; fields[i].key; i++)
+        if (strcmp(fields[i].key, key) == 0)
+            return &fields[i];
+    return NULL;
+}
+
+static int is_duplicate(const cJSON *obj, const cJSON *member)
+{
+    for (const cJSON *m = obj->child; m != member; m = m->next)
+        if (strcmp(m->string, member->string) == 0)
+            return 1;
+    return 0;
+}
+
+/* Rejects keys the table does not know (typos would otherwise be silently ignored) and
+ * repeated keys (cJSON keeps both and only the first would count). */
+static HfrStatus check_keys(const Ctx *c, const Field *fields, const cJSON *obj, const char *path)
+{
+    for (const cJSON *m = obj->child; m; m = m->next) {
+        char p[PATH_BUF], hint[96], list[256];
+        child_path(path, m->string, p, sizeof p);
+        if (!find_field(fields, m->string)) {
+            hint_from_fields(m->string, fields, hint, sizeof hint);
+            if (hint[0])
+                return field_error(c, p, "unknown key%s", hint);
+            return field_error(c, p, "unknown key (expected one of %s)",
+                               join_fields(fields, list, sizeof list));
+        }
+        if (is_duplicate(obj, m))
+            return field_error(c, p, "duplicate key");
+    }
+    return HFR_OK;
+}
+
+static HfrStatus read_object(const Ctx *c, const Field *fields, const cJSON *obj, const char *path)
+{
+    if (!cJSON_IsObject(obj))
+        return type_error(c, path[0] ? path : "(top level)", "an object", obj);
+    if (check_keys(c, fields, obj, path) != HFR_OK)
+        return c->err->status;
+    for (const Field *f = fields; f->key; f++) {
+        char p[PATH_BUF];
+        child_path(path, f->key, p, sizeof p);
+        const cJSON *item = cJSON_GetObjectItemCaseSensitive(obj, f->key);
+        /* null means "use the default", so --set x=null can undo a value from the file. */
+        if (!item || (cJSON_IsNull(item) && !(f->flags & F_REQUIRED))) {
+            if (f->flags & F_REQUIRED)
+                return field_error(c, p, "required field is missing");
+            continue;
+        }
+        if (read_field(c, f, item, p) != HFR_OK)
+            return c->err->status;
+    }
+    return HFR_OK;
+}
+
+/* ---- Defaults ---------------------------------------------------------------------------- */
+
+static void apply_defaults(HfrScene *scene, const Field *fields)
+{
+    for (const Field *f = fields; f->key; f++) {
+        void *p = (char *)scene + f->offset;
+        if (f->kind == K_OBJECT)
+            apply_defaults(scene, f->fields);
+        else if (f->kind == K_VEC || f->kind == K_ALBEDO)
+            for (int i = 0; i < f->count; i++)
+                ((float *)p)[i] = (float)f->def[i];
+        else if (f->kind == K_NUMBER)
+            *(float *)p = (float)f->def[0];
+        else if (f->kind == K_INT || f->kind == K_ENUM)
+            *(int *)p = (int)f->def[0];
+        else if (f->kind == K_TECHNIQUE) {
+            scene->technique.id = (HfrTechniqueId)f->def[0];
+            snprintf(scene->technique.name, sizeof scene->technique.name, "%s",
+                     technique_names[scene->technique.id]);
+        }
+    }
+}
+
+/* ---- Cross-field checks ------------------------------------------------------------------ */
+
+static void sub3(const float *a, const float *b, double *out)
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = (double)a[i] - (double)b[i];
+}
+
+static void to3(const float *a, double *out)
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = a[i];
+}
+
+static double dot3(const double *a, const double *b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static double len3(const double *a)
+{
+    return sqrt(dot3(a, a));
+}
+
+/* |sin| of the angle between two non-zero vectors; ~0 means parallel or anti-parallel. */
+static double sin_between(const double *a, const double *b)
+{
+    double cx = a[1] * b[2] - a[2] * b[1];
+    double cy = a[2] * b[0] - a[0] * b[2];
+    double cz = a[0] * b[1] - a[1] * b[0];
+    return sqrt(cx * cx + cy * cy + cz * cz) / (len3(a) * len3(b));
+}
+
+static void store_unit(const double *v, float *out)
+{
+    double l = len3(v);
+    for (int i = 0; i < 3; i++)
+        out[i] = (float)(v[i] / l);
+}
+
+#define PARALLEL_SIN 1e-4
+
+static HfrStatus check_camera(const Ctx *c)
+{
+    const HfrSceneCamera *cam = &c->scene->camera;
+    double view[3], up[3];
+    sub3(cam->look_at, cam->position, view);
+    to3(cam->up, up);
+    if (!(len3(view) > 0))
+        return field_error(c, "camera.look_at",
+                           "must differ from camera.position (both are [%g, %g, %g])",
+                           cam->position[0], cam->position[1], cam->position[2]);
+    if (!(len3(up) > 0))
+        return field_error(c, "camera.up", "must be non-zero");
+    if (sin_between(view, up) < PARALLEL_SIN)
+        return field_error(
+            c, "camera.up",
+            "must not be parallel to the view direction (camera.look_at - camera.position)");
+    return HFR_OK;
+}
+
+/* The surface frame must be orthonormal for the tangent-space maths in the kernels. */
+static HfrStatus orthonormalise_surface(const Ctx *c)
+{
+    HfrSceneSurface *s = &c->scene->surface;
+    double n[3], t[3];
+    to3(s->normal, n);
+    to3(s->tangent, t);
+    if (!(len3(n) > 0))
+        return field_error(c, "surface.normal", "must be non-zero");
+    if (!(len3(t) > 0))
+        return field_error(c, "surface.tangent", "must be non-zero");
+    if (sin_between(n, t) < PARALLEL_SIN)
+        return field_error(c, "surface.tangent", "must not be parallel to surface.normal");
+    double nl = len3(n);
+    for (int i = 0; i < 3; i++)
+        n[i] /= nl;
+    double d = dot3(n, t);
+    for (int i = 0; i < 3; i++)
+        t[i] -= d * n[i];
+    store_unit(n, s->normal);
+    store_unit(t, s->tangent);
+    return HFR_OK;
+}
+
+static int light_has_position(const cJSON *root)
+{
+    const cJSON *light = cJSON_GetObjectItemCaseSensitive(root, "light");
+    const cJSON *pos =
+        cJSON_IsObject(light) ? cJSON_GetObjectItemCaseSensitive(light, "position") : NULL;
+    return pos && !cJSON_IsNull(pos);
+}
+
+static HfrStatus check_light(const Ctx *c)
+{
+    HfrSceneLight *l = &c->scene->light;
+    if (l->type == HFR_LIGHT_POINT) {
+        if (!light_has_position(c->root))
+            return field_error(c, "light.position",
+                               "required field is missing (light.type is \"point\")");
+        return HFR_OK;
+    }
+    double d[3];
+    to3(l->direction, d);
+    if (!(len3(d) > 0))
+        return field_error(c, "light.direction", "must be non-zero");
+    store_unit(d, l->direction);
+    return HFR_OK;
+}
+
+/* ---- Loading ----------------------------------------------------------------------------- */
+
+static void locate(const char *text, size_t offset, int *line, int *column)
+{
+    *line = 1;
+    *column = 1;
+    for (size_t i = 0; i < offset && text[i]; i++) {
+        if (text[i] == '\n') {
+            (*line)++;
+            *column = 1;
+        } else {
+            (*column)++;
+        }
+    }
+}
+
+static HfrStatus read_scene_text(const char *path, char **text, size_t *size, HfrError *err)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: %s", path,
+                             strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: is a directory", path);
+    HfrError local;
+    hfr_error_clear(&local);
+    if (hfr_file_read_all(path, text, size, &local) == HFR_OK)
+        return HFR_OK;
+    /* file_util's message starts with the path too; keep only the reason. */
+    size_t n = strlen(path);
+    const char *why = local.message;
+    if (strncmp(why, path, n) == 0 && strncmp(why + n, ": ", 2) == 0)
+        why += n + 2;
+    return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: %s", path, why);
+}
+
+static HfrStatus parse_scene(const char *path, cJSON **root, HfrError *err)
+{
+    char *text;
+    size_t size;
+    if (read_scene_text(path, &text, &size, err) != HFR_OK)
+        return err->status;
+    const char *end = NULL;
+    /* size + 1 takes in the NUL, which cJSON's trailing-garbage check wants to see. */
+    *root = cJSON_ParseWithLengthOpts(text, size + 1, &end, 1);
+    HfrStatus status = HFR_OK;
+    if (!*root || (size_t)(end - text) < size) { /* an early stop means an embedded NUL */
+        int line, column;
+        locate(text, end ? (size_t)(end - text) : 0, &line, &column);
+        status = hfr_error_set(err, HFR_ERR_INPUT, "%s: line %d column %d: malformed JSON", path,
+                               line, column);
+        cJSON_Delete(*root);
+        *root = NULL;
+    }
+    free(text);
+    return status;
+}
+
+static HfrStatus apply_overrides(const Ctx *c, cJSON *root)
+{
+    if (!cJSON_IsObject(root))
+        return type_error(c, "(top level)", "an object", root);
+    for (int i = 0; i < c->override_count; i++)
+        if (hfr_scene_override_apply(root, c->overrides[i], c->err) != HFR_OK)
+            return c->err->status;
+    return HFR_OK;
+}
+
+static HfrStatus build_scene(const Ctx *c)
+{
+    apply_defaults(c->scene, scene_fields);
+    if (read_object(c, scene_fields, c->root, "") != HFR_OK)
+        return c->err->status;
+    if (check_camera(c) != HFR_OK || orthonormalise_surface(c) != HFR_OK ||
+        check_light(c) != HFR_OK)
+        return c->err->status;
+    return HFR_OK;
+}
+
+HfrStatus hfr_scene_load(const char *path, const char *const *overrides, int override_count,
+                         HfrScene *scene, HfrError *err)
+{
+    if (!path || !scene || (override_count > 0 && !overrides))
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "hfr_scene_load: invalid arguments");
+    memset(scene, 0, sizeof *scene);
+    if (strlen(path) >= sizeof scene->path)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%.200s...: scene path too long", path);
+    strcpy(scene->path, path);
+    Ctx c = {.file = path,
+             .overrides = overrides,
+             .override_count = override_count > 0 ? override_count : 0,
+             .scene = scene,
+             .err = err};
+    cJSON *root = NULL;
+    HfrStatus status = parse_scene(path, &root, err);
+    if (status == HFR_OK)
+        status = apply_overrides(&c, root);
+    if (status == HFR_OK) {
+        c.root = root;
+        status = build_scene(&c);
+    }
+    cJSON_Delete(root);
+    return status;
+}

@@ -1,0 +1,85 @@
+/* Scene description: a JSON file (docs/scene-format.md) parsed with cJSON into validated
+ * host structs. Every error names the file, the field path and the problem. */
+#ifndef HFR_SCENE_H
+#define HFR_SCENE_H
+
+#include "error.h"
+
+#define HFR_SCENE_PATH_MAX 4096
+
+typedef enum HfrAddressMode { HFR_ADDRESS_WRAP = 0, HFR_ADDRESS_CLAMP = 1 } HfrAddressMode;
+typedef enum HfrHeightConvention { HFR_HEIGHT_MAP = 0, HFR_DEPTH_MAP = 1 } HfrHeightConvention;
+typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL = 0, HFR_LIGHT_POINT = 1 } HfrLightType;
+typedef enum HfrTechniqueId { HFR_TECH_FLAT = 0, HFR_TECH_NORMAL = 1, HFR_TECH_COUNT } HfrTechniqueId;
+
+typedef struct HfrSceneCamera {
+    float position[3];
+    float look_at[3];
+    float up[3];      /* default (0,1,0) */
+    float fov_y_deg;  /* vertical field of view, (0,180); default 45 */
+    int width, height; /* pixels; default 640x480 */
+} HfrSceneCamera;
+
+/* A planar quad. u runs along tangent, v along bitangent = normal x tangent. */
+typedef struct HfrSceneSurface {
+    float size[2];      /* world units along tangent and bitangent; default (2,2) */
+    float center[3];    /* default origin */
+    float normal[3];    /* default (0,1,0); normalised on load */
+    float tangent[3];   /* default (1,0,0); made orthogonal to normal on load */
+    float uv_tiling[2]; /* texture repeats across the quad; default (1,1) */
+    HfrAddressMode address; /* "wrap" (default) or "clamp" */
+} HfrSceneSurface;
+
+typedef struct HfrSceneMaterial {
+    char albedo_map[HFR_SCENE_PATH_MAX]; /* resolved path, "" when a colour is used */
+    float albedo_color[3];               /* linear RGB; default (0.8,0.8,0.8) */
+    char height_map[HFR_SCENE_PATH_MAX]; /* resolved path, "" for none (a flat surface) */
+    char normal_map[HFR_SCENE_PATH_MAX]; /* resolved path, "" to derive from the height map */
+    float depth_scale;                   /* world units of the full [0,1] height range; default 0.1 */
+    HfrHeightConvention convention;      /* "height" (default) or "depth" */
+    float specular;                      /* Blinn-Phong specular weight; default 0.2 */
+    float shininess;                     /* Blinn-Phong exponent; default 32 */
+} HfrSceneMaterial;
+
+typedef struct HfrSceneLight {
+    HfrLightType type;  /* "directional" (default) or "point" */
+    float direction[3]; /* directional: direction the light travels; default (-0.5,-1,-0.3) */
+    float position[3];  /* point light position */
+    float color[3];     /* default (1,1,1) */
+    float intensity;    /* default 1; point lights fall off with 1/d^2 */
+    float ambient;      /* ambient term as a fraction of albedo; default 0.1 */
+} HfrSceneLight;
+
+typedef struct HfrSceneTechnique {
+    HfrTechniqueId id;  /* "flat" or "normal" in this version */
+    char name[32];
+} HfrSceneTechnique;
+
+typedef struct HfrSceneOutput {
+    char png[HFR_SCENE_PATH_MAX]; /* resolved path, "" for none */
+    char exr[HFR_SCENE_PATH_MAX]; /* resolved path, "" for none */
+} HfrSceneOutput;
+
+typedef struct HfrScene {
+    char path[HFR_SCENE_PATH_MAX]; /* the scene file as given */
+    HfrSceneCamera camera;
+    HfrSceneSurface surface;
+    HfrSceneMaterial material;
+    HfrSceneLight light;
+    HfrSceneTechnique technique;
+    HfrSceneOutput output;
+    float background[3]; /* linear RGB of pixels that miss the surface; default (0,0,0) */
+} HfrScene;
+
+/* Parses and validates a scene. overrides are "key.path=value" strings (from --set) applied to
+ * the JSON tree before validation; value is parsed as JSON when it is valid JSON, else taken
+ * as a string. Relative paths are resolved against the scene file's folder. */
+HfrStatus hfr_scene_load(const char *path, const char *const *overrides, int override_count,
+                         HfrScene *scene, HfrError *err);
+
+/* Technique names for messages and lookups. */
+const char *hfr_scene_technique_name(HfrTechniqueId id);
+/* Returns HFR_TECH_COUNT when unknown. */
+HfrTechniqueId hfr_scene_technique_find(const char *name);
+
+#endif

@@ -1,0 +1,86 @@
+#include "textures.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Copies channels into a new `channels`-wide buffer; missing colour channels repeat the
+ * first (grey), a missing alpha is 1. */
+static int reshape(HfrImage *img, int channels)
+{
+    if (img->channels == channels)
+        return 1;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    float *out = malloc(n * (size_t)channels * sizeof *out);
+    if (!out)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < channels; c++) {
+            const float *src = img->pixels + i * (size_t)img->channels;
+            int from = c < img->channels ? c : (c == 3 ? -1 : (img->channels >= 3 ? c : 0));
+            out[i * (size_t)channels + (size_t)c] = from < 0 ? 1.0f : src[from];
+        }
+    free(img->pixels);
+    img->pixels = out;
+    img->channels = channels;
+    return 1;
+}
+
+static int placeholder(HfrImage *img, int channels)
+{
+    img->width = img->height = 1;
+    img->channels = channels;
+    img->pixels = calloc((size_t)channels, sizeof(float));
+    return img->pixels != NULL;
+}
+
+/* Height maps outside [0, 1] (float files) are clamped: the depth scale gives the units. */
+static void clamp_unit(HfrImage *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    for (size_t i = 0; i < n; i++) {
+        float h = img->pixels[i];
+        img->pixels[i] = h > 0.0f ? (h < 1.0f ? h : 1.0f) : 0.0f; /* NaN becomes 0 */
+    }
+}
+
+static HfrStatus load_one(const HfrScene *scene, const char *field, const char *path,
+                          HfrImageKind kind, int channels, HfrImage *img, int *present,
+                          HfrError *err)
+{
+    *present = path[0] != '\0';
+    if (!*present)
+        return placeholder(img, channels) ? HFR_OK
+                                          : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    HfrError inner;
+    hfr_error_clear(&inner);
+    if (hfr_image_load(path, kind, img, &inner) != HFR_OK)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: %s", scene->path, field, inner.message);
+    if (!reshape(img, channels))
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    return HFR_OK;
+}
+
+HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+{
+    memset(tex, 0, sizeof *tex);
+    const HfrSceneMaterial *m = &scene->material;
+    if (load_one(scene, "material.height_map", m->height_map, HFR_IMAGE_DATA, 1, &tex->height,
+                 &tex->has_height, err) == HFR_OK &&
+        load_one(scene, "material.albedo", m->albedo_map, HFR_IMAGE_COLOR, 4, &tex->albedo,
+                 &tex->has_albedo, err) == HFR_OK)
+        load_one(scene, "material.normal_map", m->normal_map, HFR_IMAGE_DATA, 4, &tex->normal,
+                 &tex->has_normal, err);
+    if (err->status != HFR_OK) {
+        hfr_textures_free(tex);
+        return err->status;
+    }
+    clamp_unit(&tex->height);
+    return HFR_OK;
+}
+
+void hfr_textures_free(HfrTextures *tex)
+{
+    hfr_image_free(&tex->height);
+    hfr_image_free(&tex->albedo);
+    hfr_image_free(&tex->normal);
+}

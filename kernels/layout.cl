@@ -1,0 +1,30 @@
+/* Reports the device compiler's view of every shared struct (sizes and field offsets), so
+ * tests can compare it with the host's. Layout: for each struct, its size then its offsets. */
+#include "shared/hfr_types.h"
+
+#define HFR_OFFSET(type, field) ((uint)(size_t)&(((type *)0)->field))
+
+__kernel void hfr_struct_layout(__global uint *out)
+{
+    int i = 0;
+    out[i++] = sizeof(HfrCameraParams);
+    out[i++] = HFR_OFFSET(HfrCameraParams, forward);
+    out[i++] = HFR_OFFSET(HfrCameraParams, width);
+    out[i++] = sizeof(HfrSurfaceParams);
+    out[i++] = HFR_OFFSET(HfrSurfaceParams, size_tiling);
+    out[i++] = HFR_OFFSET(HfrSurfaceParams, address);
+    out[i++] = sizeof(HfrMaterialParams);
+    out[i++] = HFR_OFFSET(HfrMaterialParams, height_width);
+    out[i++] = HFR_OFFSET(HfrMaterialParams, has_normal_map);
+    out[i++] = HFR_OFFSET(HfrMaterialParams, depth_scale);
+    out[i++] = sizeof(HfrLightParams);
+    out[i++] = HFR_OFFSET(HfrLightParams, radiance);
+    out[i++] = HFR_OFFSET(HfrLightParams, ambient);
+    out[i++] = sizeof(HfrTechniqueParams);
+    out[i++] = HFR_OFFSET(HfrTechniqueParams, refine_steps);
+    out[i++] = HFR_OFFSET(HfrTechniqueParams, reference_plane);
+    out[i++] = sizeof(HfrHit);
+    out[i++] = HFR_OFFSET(HfrHit, depth);
+    out[i++] = HFR_OFFSET(HfrHit, fetches);
+    out[i++] = HFR_OFFSET(HfrHit, iterations);
+}

@@ -1,0 +1,50 @@
+/* The one file that branches on __OPENCL_C_VERSION__: lets the headers in kernels/shared/
+ * compile both as OpenCL C 1.2 and as host C11 (host unit tests, native reference). */
+#ifndef HFR_COMPAT_H
+#define HFR_COMPAT_H
+
+#ifdef __OPENCL_C_VERSION__
+
+#define HFR_GLOBAL __global
+#define HFR_INLINE inline
+#define HFR_STATIC_ASSERT(cond, msg)
+typedef int hfr_int;
+typedef uint hfr_uint;
+typedef float4 hfr_float4;
+#define hfr_sqrt sqrt
+#define hfr_floor floor
+#define hfr_pow pow
+#define hfr_fabs fabs
+#define hfr_min fmin
+#define hfr_max fmax
+#define hfr_clamp clamp
+#define hfr_mix mix
+
+#else
+
+#include <math.h>
+#include <stdint.h>
+#define HFR_GLOBAL
+#define HFR_INLINE static inline
+#define HFR_STATIC_ASSERT(cond, msg) _Static_assert(cond, msg)
+typedef int32_t hfr_int;
+typedef uint32_t hfr_uint;
+/* Same size and alignment as cl_float4 / OpenCL float4. */
+typedef struct hfr_float4 {
+    _Alignas(16) float x;
+    float y, z, w;
+} hfr_float4;
+#define hfr_sqrt sqrtf
+#define hfr_floor floorf
+#define hfr_pow powf
+#define hfr_fabs fabsf
+
+#define hfr_min fminf
+#define hfr_max fmaxf
+HFR_INLINE float hfr_clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+/* OpenCL's mix(): a + (b - a) * t. */
+HFR_INLINE float hfr_mix(float a, float b, float t) { return a + (b - a) * t; }
+
+#endif
+
+#endif

@@ -1,0 +1,77 @@
+/* Shading of a hit: the shading normal (flat, from the normal map, or from the height map
+ * by central differences) and Blinn-Phong lighting (Blinn 1977). */
+#ifndef HFR_SHADING_H
+#define HFR_SHADING_H
+
+#include "hfr_sample.h"
+#include "hfr_vec.h"
+
+/* Height as a surface elevation in [0, 1]: a depth map stores 1 - elevation. */
+HFR_INLINE float hfr_elevation(float stored, int convention)
+{
+    return convention == HFR_CONVENTION_DEPTH ? 1.0f - stored : stored;
+}
+
+/* Tangent-space normal of the height field at (u, v) by central differences one texel
+ * apart: n ~ (-dH/dx, -dH/dy, 1) with H the elevation in world units and x, y world
+ * distances along tangent and bitangent. */
+HFR_INLINE hfr_float4 hfr_normal_from_height(const HFR_GLOBAL float *height,
+                                             const HfrMaterialParams *mat,
+                                             const HfrSurfaceParams *surf, float u, float v)
+{
+    int w = mat->height_width, h = mat->height_height;
+    float du = 1.0f / (float)w, dv = 1.0f / (float)h;
+    float hl = hfr_sample1(height, w, h, u - du, v, surf->address);
+    float hr = hfr_sample1(height, w, h, u + du, v, surf->address);
+    float hd = hfr_sample1(height, w, h, u, v - dv, surf->address);
+    float hu = hfr_sample1(height, w, h, u, v + dv, surf->address);
+    float sign = mat->convention == HFR_CONVENTION_DEPTH ? -1.0f : 1.0f;
+    /* world length of one texel along u and v */
+    float texel_x = surf->size_tiling.x / (surf->size_tiling.z * (float)w);
+    float texel_y = surf->size_tiling.y / (surf->size_tiling.w * (float)h);
+    float dhdx = sign * mat->depth_scale * (hr - hl) / (2.0f * texel_x);
+    float dhdy = sign * mat->depth_scale * (hu - hd) / (2.0f * texel_y);
+    return hfr_normalize(hfr_vec3(-dhdx, -dhdy, 1.0f));
+}
+
+/* Normal maps store (n + 1) / 2 with x along +u, y along +v, z out of the surface. */
+HFR_INLINE hfr_float4 hfr_normal_from_map(const HFR_GLOBAL float *normal_map,
+                                          const HfrMaterialParams *mat,
+                                          const HfrSurfaceParams *surf, float u, float v)
+{
+    hfr_float4 c = hfr_sample4(normal_map, mat->normal_width, mat->normal_height, u, v,
+                               surf->address);
+    return hfr_normalize(hfr_vec3(2.0f * c.x - 1.0f, 2.0f * c.y - 1.0f, 2.0f * c.z - 1.0f));
+}
+
+HFR_INLINE hfr_float4 hfr_tangent_to_world(const HfrSurfaceParams *surf, hfr_float4 n)
+{
+    return hfr_normalize(hfr_madd(hfr_madd(hfr_scale(surf->tangent, n.x), surf->bitangent, n.y),
+                                  surf->normal, n.z));
+}
+
+/* Blinn-Phong: albedo (ambient + E max(N.L, 0)) + ks E max(N.H, 0)^shininess, with E the
+ * light's radiance (point lights: / d^2). Light from below the base quad is blocked. */
+HFR_INLINE hfr_float4 hfr_blinn_phong(const HfrLightParams *light, const HfrMaterialParams *mat,
+                                      const HfrSurfaceParams *surf, hfr_float4 albedo,
+                                      hfr_float4 n, hfr_float4 p, hfr_float4 eye)
+{
+    hfr_float4 to_light = hfr_scale(light->direction, -1.0f);
+    hfr_float4 radiance = light->radiance;
+    if (light->type == HFR_LIGHT_POINT_TYPE) {
+        hfr_float4 d = hfr_sub(light->position, p);
+        float d2 = hfr_max(hfr_dot(d, d), 1e-12f);
+        to_light = hfr_normalize(d);
+        radiance = hfr_scale(radiance, 1.0f / d2);
+    }
+    hfr_float4 color = hfr_scale(albedo, light->ambient);
+    float n_dot_l = hfr_dot(n, to_light);
+    if (n_dot_l <= 0.0f || hfr_dot(surf->normal, to_light) <= 0.0f)
+        return color;
+    hfr_float4 half_vec = hfr_normalize(hfr_add(to_light, hfr_normalize(hfr_sub(eye, p))));
+    float spec = mat->specular * hfr_pow(hfr_max(hfr_dot(n, half_vec), 0.0f), mat->shininess);
+    color = hfr_add(color, hfr_mul(radiance, hfr_scale(albedo, n_dot_l)));
+    return hfr_add(color, hfr_scale(radiance, spec));
+}
+
+#endif

@@ -1,0 +1,89 @@
+/* Plain structs passed to kernels, compiled by both the host and OpenCL C.
+ * Rules (DESIGN.md): 32-bit scalars and 4-wide vectors only, pads written out,
+ * sizes a multiple of 16. tests/opencl/test_struct_layout.c checks the device agrees. */
+#ifndef HFR_TYPES_H
+#define HFR_TYPES_H
+
+#include "hfr_compat.h"
+
+/* Pinhole camera. A pixel (x, y), y down, looks along
+ * forward + (2(x+.5)/W - 1) right - (2(y+.5)/H - 1) up, where right and up are
+ * pre-scaled by the half-extent of the image plane at distance 1. */
+typedef struct HfrCameraParams {
+    hfr_float4 position;
+    hfr_float4 forward; /* unit */
+    hfr_float4 right;   /* tan(fov/2) * aspect along the camera's right */
+    hfr_float4 up;      /* tan(fov/2) along the camera's up */
+    hfr_int width, height, pad0, pad1;
+} HfrCameraParams;
+
+/* The base quad; (tangent, bitangent, normal) is a right-handed orthonormal frame. */
+typedef struct HfrSurfaceParams {
+    hfr_float4 center;
+    hfr_float4 tangent;   /* +u */
+    hfr_float4 bitangent; /* +v = normal x tangent */
+    hfr_float4 normal;
+    hfr_float4 size_tiling; /* x, y: size in world units; z, w: uv tiling */
+    hfr_int address;        /* HFR_ADDRESS_* */
+    hfr_int pad0, pad1, pad2;
+} HfrSurfaceParams;
+
+#define HFR_ADDRESS_WRAP_MODE 0
+#define HFR_ADDRESS_CLAMP_MODE 1
+#define HFR_CONVENTION_HEIGHT 0
+#define HFR_CONVENTION_DEPTH 1
+
+/* Texture sizes and material constants. Textures are float buffers: height 1 channel,
+ * albedo and normal 4 channels (linear RGBA; normal xyz in [0,1] encoding). */
+typedef struct HfrMaterialParams {
+    hfr_float4 albedo_color; /* used when has_albedo_map == 0 */
+    hfr_int height_width, height_height, albedo_width, albedo_height;
+    hfr_int normal_width, normal_height, has_albedo_map, has_height_map;
+    hfr_int has_normal_map, convention, pad0, pad1;
+    float depth_scale, specular, shininess, pad2;
+} HfrMaterialParams;
+
+#define HFR_LIGHT_DIRECTIONAL_TYPE 0
+#define HFR_LIGHT_POINT_TYPE 1
+
+typedef struct HfrLightParams {
+    hfr_float4 direction; /* unit, the direction light travels (directional) */
+    hfr_float4 position;  /* point light */
+    hfr_float4 radiance;  /* colour * intensity */
+    hfr_int type;
+    float ambient;
+    hfr_int pad0, pad1;
+} HfrLightParams;
+
+#define HFR_TECHNIQUE_FLAT 0
+#define HFR_TECHNIQUE_NORMAL 1
+
+typedef struct HfrTechniqueParams {
+    hfr_int id;
+    hfr_int min_steps, max_steps;
+    hfr_int refine_kind, refine_steps;
+    hfr_int shadows, silhouettes, pad0;
+    float reference_plane, pad1, pad2, pad3;
+} HfrTechniqueParams;
+
+#define HFR_HIT_FLAG_HIT 1u
+
+/* One pixel of the hit buffer: what every technique produces and shading consumes. */
+typedef struct HfrHit {
+    float u, v;     /* texture coordinates of the hit (tiled) */
+    float height;   /* height-map value at the hit, [0, 1] */
+    float depth;    /* camera-space depth (distance along the view axis) */
+    hfr_uint fetches;    /* height-map fetches spent by the technique */
+    hfr_uint flags;      /* HFR_HIT_FLAG_* */
+    hfr_uint iterations; /* technique-specific (search steps + refinements) */
+    hfr_uint pad0;
+} HfrHit;
+
+HFR_STATIC_ASSERT(sizeof(HfrCameraParams) == 80, "HfrCameraParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrSurfaceParams) == 96, "HfrSurfaceParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrMaterialParams) == 80, "HfrMaterialParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrLightParams) == 64, "HfrLightParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrTechniqueParams) == 48, "HfrTechniqueParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrHit) == 32, "HfrHit layout");
+
+#endif

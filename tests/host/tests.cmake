@@ -1,0 +1,4 @@
+# Host tier: plain C against hfr_io / shared headers, no OpenCL.
+include(host/image_io.cmake OPTIONAL)
+include(host/scene.cmake OPTIONAL)
+include(host/core.cmake OPTIONAL)
