@@ -39,5 +39,7 @@ target_include_directories(hfr_core PUBLIC
 target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL)
 
+include(gen.cmake)
+
 add_executable(hfr main.c)
 target_link_libraries(hfr PRIVATE hfr_core)

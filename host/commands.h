@@ -7,5 +7,6 @@
 /* argv[0] is the first argument after the command name. */
 HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrError *err);
 HfrStatus hfr_cmd_devices(int argc, char **argv, HfrError *err);
+HfrStatus hfr_cmd_gen(int argc, char **argv, HfrError *err);
 
 #endif
