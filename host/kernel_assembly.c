@@ -15,7 +15,7 @@ typedef struct Assembly {
     char *text;
     size_t length, capacity;
     const char *kernel_dir; /* NULL: embedded */
-    char included[MAX_INCLUDED][256];
+    char included[MAX_INCLUDED][512];
     int included_count;
 } Assembly;
 
