@@ -9,8 +9,10 @@ add_library(hfr_io STATIC
   exr_io.c
   scene.c
   scene_override.c
+  scene_describe.c
 )
-target_include_directories(hfr_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(hfr_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels
+                           ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(hfr_io PUBLIC PkgConfig::OIIO PkgConfig::OPENEXR PkgConfig::CJSON ${MATH_LIBRARY})
 
 add_library(hfr_core STATIC
@@ -25,6 +27,7 @@ add_library(hfr_core STATIC
   render.c
   render_output.c
   stage_primary.c
+  stage_march.c
   stage_shade.c
   textures.c
   progress.c
@@ -40,6 +43,7 @@ target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL)
 
 include(gen.cmake)
+include(exact.cmake OPTIONAL)
 
 add_executable(hfr main.c)
 target_link_libraries(hfr PRIVATE hfr_core)

@@ -7,7 +7,7 @@
 static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
-                                             "--width", "--height"};
+                                             "--width", "--height", "--steps", "--refine"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (strcmp(opt, with_value[i]) == 0)
             return 1;
@@ -16,18 +16,32 @@ static int takes_value(const char *opt)
 
 static HfrStatus add_set(HfrRenderArgs *a, const char *assignment, HfrError *err)
 {
-    if (a->set_count >= HFR_CLI_MAX_SETS + 3)
+    if (a->set_count >= HFR_CLI_MAX_SETS + HFR_CLI_SHORTHANDS)
         return hfr_error_set(err, HFR_ERR_INPUT, "--set: more than %d overrides", HFR_CLI_MAX_SETS);
     a->sets[a->set_count++] = assignment;
     return HFR_OK;
 }
 
-/* --technique/--width/--height are shorthands for scene overrides. */
+/* --technique/--width/--height/--steps/--refine are shorthands for scene overrides. */
 static HfrStatus add_derived(HfrRenderArgs *a, int slot, const char *key, const char *value,
                              int quote, HfrError *err)
 {
     snprintf(a->derived[slot], sizeof a->derived[slot], quote ? "%s=\"%s\"" : "%s=%s", key, value);
     return add_set(a, a->derived[slot], err);
+}
+
+/* --steps N or MIN:MAX becomes technique.steps=N or [MIN, MAX]. */
+static HfrStatus add_steps(HfrRenderArgs *a, const char *value, HfrError *err)
+{
+    char json[64];
+    const char *colon = strchr(value, ':');
+    if (strlen(value) > 40)
+        return hfr_error_set(err, HFR_ERR_INPUT, "--steps %s: expected N or MIN:MAX", value);
+    if (colon)
+        snprintf(json, sizeof json, "[%.*s, %s]", (int)(colon - value), value, colon + 1);
+    else
+        snprintf(json, sizeof json, "%s", value);
+    return add_derived(a, 3, "technique.steps", json, 0, err);
 }
 
 static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char *value,
@@ -42,7 +56,11 @@ static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char
     else if (strcmp(opt, "--set") == 0)
         return add_set(a, value, err);
     else if (strcmp(opt, "--technique") == 0)
-        return add_derived(a, 0, "technique", value, 1, err);
+        return add_derived(a, 0, "technique.name", value, 1, err);
+    else if (strcmp(opt, "--steps") == 0)
+        return add_steps(a, value, err);
+    else if (strcmp(opt, "--refine") == 0)
+        return add_derived(a, 4, "technique.refine", value, 1, err);
     else if (strcmp(opt, "--width") == 0)
         return add_derived(a, 1, "camera.width", value, 0, err);
     else if (strcmp(opt, "--height") == 0)

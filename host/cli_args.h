@@ -5,15 +5,16 @@
 #include "error.h"
 
 #define HFR_CLI_MAX_SETS 64
+#define HFR_CLI_SHORTHANDS 5 /* --technique --width --height --steps --refine */
 
 typedef struct HfrRenderArgs {
     const char *scene;
     const char *png;    /* -o */
     const char *exr;    /* --exr */
     const char *device; /* --device */
-    const char *sets[HFR_CLI_MAX_SETS + 3]; /* --set, plus --technique/--width/--height */
+    const char *sets[HFR_CLI_MAX_SETS + HFR_CLI_SHORTHANDS]; /* --set, then the shorthands */
     int set_count;
-    char derived[3][96]; /* storage for the overrides made from --technique/--width/--height */
+    char derived[HFR_CLI_SHORTHANDS][96]; /* the overrides made from the shorthands */
     int quiet, verbose, no_cache, progress, help;
 } HfrRenderArgs;
 

@@ -11,6 +11,7 @@
 
 static const char *usage =
     "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
+    "                  [--steps N|MIN:MAX] [--refine none|secant:N|binary:N]\n"
     "                  [--width W --height H] [--device D] [--set key.path=value]...\n"
     "                  [--no-cache] [--progress] [--quiet|--verbose]\n";
 
@@ -37,12 +38,13 @@ static void print_verbose(const HfrScene *s, const HfrClContext *ctx, const HfrF
 {
     fprintf(stderr, "device: %s (%s, driver %s)\n", ctx->device.name, ctx->device.platform_name,
             ctx->device.driver_version);
-    fprintf(stderr, "scene: %s, technique %s, %dx%d\n", s->path, s->technique.name,
-            s->camera.width, s->camera.height);
+    char technique[512];
+    hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
+    fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
     fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
             f->build_from_cache ? "from cache" : "compiled");
-    fprintf(stderr, "kernels: primary %.3f ms, shade %.3f ms; frame %.3f s\n", f->primary_ms,
-            f->shade_ms, f->seconds);
+    fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
+            f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
 }
 
 static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame *frame,

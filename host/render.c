@@ -15,7 +15,7 @@
 
 typedef struct FrameDevice {
     cl_program program;
-    cl_kernel primary, shade;
+    cl_kernel primary, march, shade;
     HfrFrameBuffers buffers;
 } FrameDevice;
 
@@ -38,13 +38,14 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
-    static const char *const files[] = {"primary.cl", "shade.cl"};
+    static const char *const files[] = {"primary.cl", "march.cl", "shade.cl"};
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 2, NULL, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
+        hfr_cl_build_kernel(d->program, "hfr_march", &d->march, err) ||
         hfr_cl_build_kernel(d->program, "hfr_shade", &d->shade, err) ||
         upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
         upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
@@ -66,29 +67,36 @@ static void device_release(FrameDevice *d)
             clReleaseMemObject(*mems[i]);
     if (d->shade)
         clReleaseKernel(d->shade);
+    if (d->march)
+        clReleaseKernel(d->march);
     if (d->primary)
         clReleaseKernel(d->primary);
     if (d->program)
         clReleaseProgram(d->program);
 }
 
-/* Runs both stages on one tile and waits, so progress reflects finished work. */
+static int has_relief(const HfrRenderParams *p) { return p->technique.id >= HFR_TECHNIQUE_PARALLAX; }
+
+/* Runs the stages on one tile and waits, so progress reflects finished work. */
 static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
                              const size_t origin[2], const size_t size[2], HfrFrame *frame,
                              HfrError *err)
 {
-    cl_event ev[2] = {NULL, NULL};
+    cl_event ev[3] = {NULL, NULL, NULL};
     if (hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK &&
-        hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) {
+        (!has_relief(p) ||
+         hfr_stage_march_enqueue(ctx->queue, d->march, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) &&
+        hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[2], err) == HFR_OK) {
         cl_int rc = clFinish(ctx->queue);
         if (rc != CL_SUCCESS)
             hfr_cl_errors_fail(err, "clFinish(render tile)", rc);
-        frame->primary_ms += hfr_cl_launch_event_ms(ev[0]);
-        frame->shade_ms += hfr_cl_launch_event_ms(ev[1]);
     }
-    for (int i = 0; i < 2; i++)
-        if (ev[i])
+    double *times[3] = {&frame->primary_ms, &frame->march_ms, &frame->shade_ms};
+    for (int i = 0; i < 3; i++)
+        if (ev[i]) {
+            *times[i] += hfr_cl_launch_event_ms(ev[i]);
             clReleaseEvent(ev[i]);
+        }
     return err->status;
 }
 

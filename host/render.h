@@ -23,7 +23,7 @@ typedef struct HfrFrame {
     double seconds;      /* wall time from texture load to read-back */
     double build_seconds;
     int build_from_cache;
-    double primary_ms, shade_ms; /* summed kernel times from profiling events */
+    double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
 } HfrFrame;
 
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,

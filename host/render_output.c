@@ -23,9 +23,9 @@ HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrErro
     return st;
 }
 
-enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_COUNT };
+enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_ITERATIONS, CH_COUNT };
 static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv.U", "uv.V",
-                                                    "height.Y", "fetches.Y"};
+                                                    "height.Y", "fetches.Y", "iterations.Y"};
 
 /* Splits the interleaved colour and the hit buffer into planar channels. */
 static void split_channels(const HfrFrame *frame, float *planes, size_t pixels)
@@ -40,6 +40,7 @@ static void split_channels(const HfrFrame *frame, float *planes, size_t pixels)
         planes[CH_V * pixels + i] = hit ? h->v : 0.0f;
         planes[CH_HEIGHT * pixels + i] = hit ? h->height : 0.0f;
         planes[CH_FETCHES * pixels + i] = (float)h->fetches;
+        planes[CH_ITERATIONS * pixels + i] = (float)h->iterations;
     }
 }
 
@@ -56,12 +57,12 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
         channels[c].name = channel_names[c];
         channels[c].data = planes + (size_t)c * pixels;
     }
-    char date[32], params[256];
+    char date[32], params[512];
     time_t t = time(NULL);
     struct tm tm;
     localtime_r(&t, &tm);
     strftime(date, sizeof date, "%Y:%m:%d %H:%M:%S", &tm); /* EXR capDate format */
-    snprintf(params, sizeof params, "technique=%s", scene->technique.name);
+    hfr_scene_describe_technique(&scene->technique, params, sizeof params);
     HfrExrAttr attrs[] = {
         {"software", HFR_EXR_ATTR_STRING, "hfr " HFR_VERSION, 0.0f},
         {"capDate", HFR_EXR_ATTR_STRING, date, 0.0f},

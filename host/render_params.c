@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "shared/hfr_march.h"
 #include "shared/hfr_vec.h"
 
 static hfr_float4 v3(const float a[3]) { return hfr_vec3(a[0], a[1], a[2]); }
@@ -64,6 +65,27 @@ static void light_params(const HfrSceneLight *l, HfrLightParams *p)
     p->ambient = l->ambient;
 }
 
+/* Scene technique ids and kernel ids are kept equal; the static asserts say so. */
+_Static_assert((int)HFR_TECH_EXACT == HFR_TECHNIQUE_EXACT, "technique ids");
+_Static_assert((int)HFR_TECH_POM == HFR_TECHNIQUE_POM, "technique ids");
+_Static_assert((int)HFR_REFINE_KIND_BINARY == HFR_REFINE_BINARY, "refine ids");
+_Static_assert((int)HFR_SHADOW_SOFT == HFR_SHADOWS_SOFT, "shadow ids");
+
+static void technique_params(const HfrSceneTechnique *t, HfrTechniqueParams *p)
+{
+    p->id = (hfr_int)t->id;
+    p->min_steps = t->min_steps;
+    p->max_steps = t->max_steps;
+    p->refine_kind = (hfr_int)t->refine_kind;
+    p->refine_steps = t->refine_steps;
+    p->shadows = (hfr_int)t->shadows;
+    p->silhouettes = t->silhouettes;
+    p->shadow_steps = t->shadow_steps;
+    p->reference_plane = t->reference_plane;
+    p->parallax_min_cos = t->parallax_min_cos;
+    p->shadow_softness = t->shadow_softness;
+}
+
 void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRenderParams *p)
 {
     memset(p, 0, sizeof *p);
@@ -71,6 +93,6 @@ void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRe
     surface_params(&scene->surface, &p->surface);
     material_params(&scene->material, tex, &p->material);
     light_params(&scene->light, &p->light);
-    p->technique.id = scene->technique.id == HFR_TECH_NORMAL ? HFR_TECHNIQUE_NORMAL : HFR_TECHNIQUE_FLAT;
+    technique_params(&scene->technique, &p->technique);
     p->background = v3(scene->background);
 }

@@ -17,6 +17,7 @@
 
 #include "file_util.h"
 #include "scene_override.h"
+#include "shared/hfr_limits.h"
 
 /* ---- Field tables ------------------------------------------------------------------------ */
 
@@ -29,7 +30,10 @@ typedef enum Kind {
     K_INPUT_PATH,  /* a file that must exist now (textures) */
     K_OUTPUT_PATH, /* a file written later: only resolved */
     K_ALBEDO,      /* texture path or [r, g, b] */
-    K_TECHNIQUE    /* technique name, or an object described by .fields */
+    K_TECHNIQUE,   /* technique name, or an object described by .fields */
+    K_BOOL,        /* true / false, stored as int */
+    K_STEPS,       /* linear search steps: N or [min, max], stored as two ints */
+    K_REFINE       /* "none", "secant[:N]" or "binary[:N]", stored as kind + estimates */
 } Kind;
 
 enum { F_REQUIRED = 1 };
@@ -64,12 +68,17 @@ typedef struct Field {
 static const char *const address_names[] = {"wrap", "clamp", NULL};
 static const char *const convention_names[] = {"height", "depth", NULL};
 static const char *const light_type_names[] = {"directional", "point", NULL};
-static const char *const technique_names[HFR_TECH_COUNT + 1] = {"flat", "normal", NULL};
+static const char *const technique_names[HFR_TECH_COUNT + 1] = {
+    "flat", "normal", "parallax", "parallax-limited", "steep", "pom", "relief", "exact", NULL};
+static const char *const shadow_names[] = {"off", "hard", "soft", NULL};
+static const char *const refine_names[] = {"none", "secant", "binary", NULL};
 
 /* Enums are stored through int pointers. */
 _Static_assert(sizeof(HfrAddressMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(HfrHeightConvention) == sizeof(int), "enum size");
 _Static_assert(sizeof(HfrLightType) == sizeof(int), "enum size");
+_Static_assert(sizeof(HfrShadowMode) == sizeof(int), "enum size");
+_Static_assert(sizeof(HfrRefineKind) == sizeof(int), "enum size");
 
 /* Row constructors keep each field on one line of the tables below. */
 /* clang-format off */
@@ -80,6 +89,8 @@ _Static_assert(sizeof(HfrLightType) == sizeof(int), "enum size");
 #define NUM(k, m, r, d) {.key = k, .kind = K_NUMBER, .offset = OFF(m), .range = r, .def = {d}}
 #define INT(k, m, r, d) {.key = k, .kind = K_INT, .offset = OFF(m), .range = r, .def = {d}}
 #define ENUM(k, m, list) {.key = k, .kind = K_ENUM, .offset = OFF(m), .names = list}
+#define ENUM_D(k, m, list, d) {.key = k, .kind = K_ENUM, .offset = OFF(m), .names = list, .def = {d}}
+#define BOOL(k, m, d) {.key = k, .kind = K_BOOL, .offset = OFF(m), .def = {d}}
 #define PATH(k, kd, m) {.key = k, .kind = kd, .offset = OFF(m)}
 #define OBJ(k, flg, list) {.key = k, .kind = K_OBJECT, .flags = flg, .fields = list}
 
@@ -125,8 +136,19 @@ static const Field light_fields[] = {
     {0},
 };
 
+/* Preset-dependent defaults (refine, shadows) start at -1 and are resolved after reading. */
 static const Field technique_fields[] = {
     {.key = "name", .kind = K_TECHNIQUE, .flags = F_REQUIRED, .def = {HFR_TECH_FLAT}},
+    {.key = "steps", .kind = K_STEPS, .offset = OFF(technique.min_steps),
+     .range = R_CLOSED(1, HFR_MAX_LINEAR_STEPS), .def = {8, 32}},
+    {.key = "refine", .kind = K_REFINE, .offset = OFF(technique.refine_kind),
+     .range = R_CLOSED(1, HFR_MAX_REFINE_STEPS), .names = refine_names, .def = {-1, -1}},
+    ENUM_D("shadows", technique.shadows, shadow_names, -1),
+    BOOL("silhouettes", technique.silhouettes, 0),
+    INT("shadow_steps", technique.shadow_steps, R_CLOSED(1, HFR_MAX_SHADOW_STEPS), 16),
+    NUM("reference_plane", technique.reference_plane, R_CLOSED(0, 1), 1),
+    NUM("parallax_min_cos", technique.parallax_min_cos, R_OPEN(0, 1.0000001), 0.1),
+    NUM("shadow_softness", technique.shadow_softness, R_GT0, 4),
     {0},
 };
 
@@ -421,6 +443,65 @@ static HfrStatus read_enum(const Ctx *c, const Field *f, const cJSON *item, cons
                        hint_from_names(item->valuestring, f->names, hint, sizeof hint));
 }
 
+static HfrStatus read_bool(const Ctx *c, const cJSON *item, const char *path, int *out)
+{
+    if (!cJSON_IsBool(item))
+        return type_error(c, path, "true or false", item);
+    *out = cJSON_IsTrue(item) ? 1 : 0;
+    return HFR_OK;
+}
+
+/* steps: N (the same count at every angle) or [min, max] (Tatarchuk's lerp on N.V). */
+static HfrStatus read_steps(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    int *out = field_ptr(c, f);
+    if (cJSON_IsNumber(item)) {
+        if (read_int(c, item, &f->range, path, &out[0]) != HFR_OK)
+            return c->err->status;
+        out[1] = out[0];
+        return HFR_OK;
+    }
+    if (!cJSON_IsArray(item) || cJSON_GetArraySize(item) != 2)
+        return type_error(c, path, "an integer or an array [min, max]", item);
+    char elem[PATH_BUF];
+    for (int i = 0; i < 2; i++) {
+        snprintf(elem, sizeof elem, "%s[%d]", path, i);
+        if (read_int(c, cJSON_GetArrayItem(item, i), &f->range, elem, &out[i]) != HFR_OK)
+            return c->err->status;
+    }
+    if (out[0] > out[1])
+        return field_error(c, path, "min %d is above max %d", out[0], out[1]);
+    return HFR_OK;
+}
+
+/* refine: "none", "secant", "binary", or "KIND:N" with N estimates. */
+static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, const char *path)
+{
+    int *out = field_ptr(c, f);
+    if (!cJSON_IsString(item))
+        return type_error(c, path, "a string such as \"secant:2\" or \"binary:6\"", item);
+    const char *text = item->valuestring, *colon = strchr(text, ':');
+    size_t kind_len = colon ? (size_t)(colon - text) : strlen(text);
+    for (int k = 0; f->names[k]; k++) {
+        if (strlen(f->names[k]) != kind_len || strncmp(text, f->names[k], kind_len) != 0)
+            continue;
+        out[0] = k;
+        out[1] = -1; /* the kind's default */
+        if (!colon)
+            return HFR_OK;
+        char *end = NULL;
+        long n = strtol(colon + 1, &end, 10);
+        if (k == HFR_REFINE_KIND_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
+            return field_error(c, path, "\"%.64s\": the count after ':' must be an integer in [1, %d] "
+                               "(and \"none\" takes none)", text, HFR_MAX_REFINE_STEPS);
+        out[1] = (int)n;
+        return HFR_OK;
+    }
+    char list[128];
+    return field_error(c, path, "must be none, secant[:N] or binary[:N], got \"%.64s\" (kinds: %s)",
+                       text, join_names(f->names, list, sizeof list));
+}
+
 /* ---- Paths ------------------------------------------------------------------------------- */
 
 /* Textures are loaded later by another module; checking now gives the error a field path. */
@@ -529,6 +610,12 @@ static HfrStatus read_field(const Ctx *c, const Field *f, const cJSON *item, con
         return read_albedo(c, f, item, path);
     case K_TECHNIQUE:
         return read_technique(c, f, item, path);
+    case K_BOOL:
+        return read_bool(c, item, path, field_ptr(c, f));
+    case K_STEPS:
+        return read_steps(c, f, item, path);
+    case K_REFINE:
+        return read_refine(c, f, item, path);
     }
     return hfr_error_set(c->err, HFR_ERR_INTERNAL, "%s: %s: unhandled field kind", c->file, path);
 }
@@ -609,12 +696,17 @@ static void apply_defaults(HfrScene *scene, const Field *fields)
                 ((float *)p)[i] = (float)f->def[i];
         else if (f->kind == K_NUMBER)
             *(float *)p = (float)f->def[0];
-        else if (f->kind == K_INT || f->kind == K_ENUM)
+        else if (f->kind == K_INT || f->kind == K_ENUM || f->kind == K_BOOL)
             *(int *)p = (int)f->def[0];
+        else if (f->kind == K_STEPS || f->kind == K_REFINE)
+            for (int i = 0; i < 2; i++)
+                ((int *)p)[i] = (int)f->def[i];
         else if (f->kind == K_TECHNIQUE) {
             scene->technique.id = (HfrTechniqueId)f->def[0];
             snprintf(scene->technique.name, sizeof scene->technique.name, "%s",
                      technique_names[scene->technique.id]);
+            if (f->fields)
+                apply_defaults(scene, f->fields);
         }
     }
 }
@@ -787,10 +879,44 @@ static HfrStatus parse_scene(const char *path, cJSON **root, HfrError *err)
     return status;
 }
 
+/* A technique given as a bare name is shorthand for {"name": ...}: make it an object so
+ * --set technique.steps=... (and --technique, which sets technique.name) keep the rest. */
+static HfrStatus technique_to_object(const Ctx *c, cJSON *root)
+{
+    cJSON *t = cJSON_GetObjectItemCaseSensitive(root, "technique");
+    if (!cJSON_IsString(t))
+        return HFR_OK;
+    cJSON *obj = cJSON_CreateObject();
+    if (!obj || !cJSON_AddStringToObject(obj, "name", t->valuestring)) {
+        cJSON_Delete(obj);
+        return no_memory(c);
+    }
+    cJSON_ReplaceItemInObjectCaseSensitive(root, "technique", obj);
+    return HFR_OK;
+}
+
+/* Fills the parameters left at -1 with the technique's preset: pom = linear + secant:1
+ * (Brawley & Tatarchuk 2004), relief = linear + binary:6 (Policarpo et al. 2005), steep =
+ * linear alone; self-shadowing on for the searching techniques, off for the others. */
+static void resolve_technique_presets(HfrSceneTechnique *t)
+{
+    int searches = t->id >= HFR_TECH_STEEP;
+    if ((int)t->refine_kind < 0)
+        t->refine_kind = t->id == HFR_TECH_POM      ? HFR_REFINE_KIND_SECANT
+                         : t->id == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY
+                                                    : HFR_REFINE_KIND_NONE;
+    if (t->refine_steps < 0)
+        t->refine_steps = t->refine_kind == HFR_REFINE_KIND_BINARY ? 6 : 1;
+    if ((int)t->shadows < 0)
+        t->shadows = searches ? HFR_SHADOW_HARD : HFR_SHADOW_OFF;
+}
+
 static HfrStatus apply_overrides(const Ctx *c, cJSON *root)
 {
     if (!cJSON_IsObject(root))
         return type_error(c, "(top level)", "an object", root);
+    if (technique_to_object(c, root) != HFR_OK)
+        return c->err->status;
     for (int i = 0; i < c->override_count; i++)
         if (hfr_scene_override_apply(root, c->overrides[i], c->err) != HFR_OK)
             return c->err->status;
@@ -805,6 +931,7 @@ static HfrStatus build_scene(const Ctx *c)
     if (check_camera(c) != HFR_OK || orthonormalise_surface(c) != HFR_OK ||
         check_light(c) != HFR_OK)
         return c->err->status;
+    resolve_technique_presets(&c->scene->technique);
     return HFR_OK;
 }
 

@@ -3,6 +3,8 @@
 #ifndef HFR_SCENE_H
 #define HFR_SCENE_H
 
+#include <stddef.h>
+
 #include "error.h"
 
 #define HFR_SCENE_PATH_MAX 4096
@@ -10,7 +12,19 @@
 typedef enum HfrAddressMode { HFR_ADDRESS_WRAP = 0, HFR_ADDRESS_CLAMP = 1 } HfrAddressMode;
 typedef enum HfrHeightConvention { HFR_HEIGHT_MAP = 0, HFR_DEPTH_MAP = 1 } HfrHeightConvention;
 typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL = 0, HFR_LIGHT_POINT = 1 } HfrLightType;
-typedef enum HfrTechniqueId { HFR_TECH_FLAT = 0, HFR_TECH_NORMAL = 1, HFR_TECH_COUNT } HfrTechniqueId;
+typedef enum HfrTechniqueId {
+    HFR_TECH_FLAT = 0,
+    HFR_TECH_NORMAL,
+    HFR_TECH_PARALLAX,
+    HFR_TECH_PARALLAX_LIMITED,
+    HFR_TECH_STEEP,
+    HFR_TECH_POM,
+    HFR_TECH_RELIEF,
+    HFR_TECH_EXACT,
+    HFR_TECH_COUNT
+} HfrTechniqueId;
+typedef enum HfrRefineKind { HFR_REFINE_KIND_NONE = 0, HFR_REFINE_KIND_SECANT, HFR_REFINE_KIND_BINARY } HfrRefineKind;
+typedef enum HfrShadowMode { HFR_SHADOW_OFF = 0, HFR_SHADOW_HARD, HFR_SHADOW_SOFT } HfrShadowMode;
 
 typedef struct HfrSceneCamera {
     float position[3];
@@ -50,9 +64,20 @@ typedef struct HfrSceneLight {
     float ambient;      /* ambient term as a fraction of albedo; default 0.1 */
 } HfrSceneLight;
 
+/* The technique and its parameters. pom and relief are presets of the linear search with
+ * secant and binary refinement; parameters not given take the preset's value. */
 typedef struct HfrSceneTechnique {
-    HfrTechniqueId id;  /* "flat" or "normal" in this version */
+    HfrTechniqueId id;
     char name[32];
+    int min_steps, max_steps;   /* linear search samples at N.V = 1 and N.V = 0; default 8, 32 */
+    HfrRefineKind refine_kind;  /* default: secant for pom, binary for relief, none otherwise */
+    int refine_steps;           /* estimates; default 1 (secant), 6 (binary) */
+    HfrShadowMode shadows;      /* default: off for flat/normal/parallax variants, hard otherwise */
+    int silhouettes;            /* default 0 */
+    int shadow_steps;           /* default 16 */
+    float reference_plane;      /* height of the base quad within the relief; default 1 (top) */
+    float parallax_min_cos;     /* parallax grazing clamp on N.V; default 0.1 */
+    float shadow_softness;      /* soft shadow gain; default 4 */
 } HfrSceneTechnique;
 
 typedef struct HfrSceneOutput {
@@ -76,6 +101,9 @@ typedef struct HfrScene {
  * as a string. Relative paths are resolved against the scene file's folder. */
 HfrStatus hfr_scene_load(const char *path, const char *const *overrides, int override_count,
                          HfrScene *scene, HfrError *err);
+
+/* "technique=pom steps=8:32 refine=secant:1 ...": every resolved parameter, one line. */
+void hfr_scene_describe_technique(const HfrSceneTechnique *t, char *out, size_t size);
 
 /* Technique names for messages and lookups. */
 const char *hfr_scene_technique_name(HfrTechniqueId id);

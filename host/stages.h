@@ -16,6 +16,11 @@ HfrStatus hfr_stage_primary_enqueue(cl_command_queue queue, cl_kernel kernel,
                                     const HfrRenderParams *p, const HfrFrameBuffers *b,
                                     const size_t origin[2], const size_t size[2], cl_event *event,
                                     HfrError *err);
+/* Only for techniques with relief (parallax and on); flat and normal keep the base hit. */
+HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                  const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                  const size_t origin[2], const size_t size[2], cl_event *event,
+                                  HfrError *err);
 HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const HfrRenderParams *p, const HfrFrameBuffers *b,
                                   const size_t origin[2], const size_t size[2], cl_event *event,

@@ -14,10 +14,10 @@ HFR_INLINE hfr_float4 hfr_primary_direction(const HfrCameraParams *cam, int x, i
     return hfr_madd(hfr_madd(cam->forward, cam->right, sx), cam->up, sy);
 }
 
-/* Intersects the ray with the front face of the base quad. On a hit, fills the tiled uv
- * and the depth; the height is left for the technique. */
+/* Intersects the ray with the front face of the base quad. On a hit, fills the tiled uv,
+ * the depth, and the height: the quad sits at `reference_plane` within the relief. */
 HFR_INLINE HfrHit hfr_primary_hit(const HfrCameraParams *cam, const HfrSurfaceParams *surf,
-                                  int x, int y)
+                                  float reference_plane, int x, int y)
 {
     HfrHit hit;
     hit.u = hit.v = hit.height = 0.0f;
@@ -39,6 +39,7 @@ HFR_INLINE HfrHit hfr_primary_hit(const HfrCameraParams *cam, const HfrSurfacePa
     hit.u = s * surf->size_tiling.z;
     hit.v = r * surf->size_tiling.w;
     hit.depth = t;
+    hit.height = reference_plane;
     hit.flags = HFR_HIT_FLAG_HIT;
     return hit;
 }

@@ -50,19 +50,26 @@ HFR_INLINE hfr_float4 hfr_tangent_to_world(const HfrSurfaceParams *surf, hfr_flo
                                   surf->normal, n.z));
 }
 
-/* Blinn-Phong: albedo (ambient + E max(N.L, 0)) + ks E max(N.H, 0)^shininess, with E the
- * light's radiance (point lights: / d^2). Light from below the base quad is blocked. */
+/* Unit direction from p toward the light. */
+HFR_INLINE hfr_float4 hfr_to_light(const HfrLightParams *light, hfr_float4 p)
+{
+    if (light->type == HFR_LIGHT_POINT_TYPE)
+        return hfr_normalize(hfr_sub(light->position, p));
+    return hfr_scale(light->direction, -1.0f);
+}
+
+/* Blinn-Phong: albedo (ambient + V E max(N.L, 0)) + V ks E max(N.H, 0)^shininess, with E the
+ * light's radiance (point lights: / d^2) and V the light's visibility (self-shadowing).
+ * Light from below the base quad is blocked. */
 HFR_INLINE hfr_float4 hfr_blinn_phong(const HfrLightParams *light, const HfrMaterialParams *mat,
                                       const HfrSurfaceParams *surf, hfr_float4 albedo,
-                                      hfr_float4 n, hfr_float4 p, hfr_float4 eye)
+                                      hfr_float4 n, hfr_float4 p, hfr_float4 eye, float visibility)
 {
-    hfr_float4 to_light = hfr_scale(light->direction, -1.0f);
-    hfr_float4 radiance = light->radiance;
+    hfr_float4 to_light = hfr_to_light(light, p);
+    hfr_float4 radiance = hfr_scale(light->radiance, visibility);
     if (light->type == HFR_LIGHT_POINT_TYPE) {
         hfr_float4 d = hfr_sub(light->position, p);
-        float d2 = hfr_max(hfr_dot(d, d), 1e-12f);
-        to_light = hfr_normalize(d);
-        radiance = hfr_scale(radiance, 1.0f / d2);
+        radiance = hfr_scale(radiance, 1.0f / hfr_max(hfr_dot(d, d), 1e-12f));
     }
     hfr_float4 color = hfr_scale(albedo, light->ambient);
     float n_dot_l = hfr_dot(n, to_light);

@@ -57,13 +57,29 @@ typedef struct HfrLightParams {
 
 #define HFR_TECHNIQUE_FLAT 0
 #define HFR_TECHNIQUE_NORMAL 1
+#define HFR_TECHNIQUE_PARALLAX 2
+#define HFR_TECHNIQUE_PARALLAX_LIMITED 3
+#define HFR_TECHNIQUE_STEEP 4
+#define HFR_TECHNIQUE_POM 5
+#define HFR_TECHNIQUE_RELIEF 6
+#define HFR_TECHNIQUE_EXACT 7
+
+#define HFR_SHADOWS_OFF 0
+#define HFR_SHADOWS_HARD 1
+#define HFR_SHADOWS_SOFT 2
 
 typedef struct HfrTechniqueParams {
-    hfr_int id;
-    hfr_int min_steps, max_steps;
-    hfr_int refine_kind, refine_steps;
-    hfr_int shadows, silhouettes, pad0;
-    float reference_plane, pad1, pad2, pad3;
+    hfr_int id;                      /* HFR_TECHNIQUE_* */
+    hfr_int min_steps, max_steps;    /* linear search samples at N.V = 1 and N.V = 0 */
+    hfr_int refine_kind;             /* HFR_REFINE_* (hfr_march.h) */
+    hfr_int refine_steps;            /* estimates of the refinement */
+    hfr_int shadows;                 /* HFR_SHADOWS_* */
+    hfr_int silhouettes;             /* 1: rays leaving the quad's [0,1]^2 before a hit miss */
+    hfr_int shadow_steps;            /* linear samples along a shadow ray */
+    float reference_plane;           /* height of the base quad within the relief, [0, 1] */
+    float parallax_min_cos;          /* grazing clamp of parallax mapping */
+    float shadow_softness;           /* soft shadows: occlusion gain */
+    float pad0;
 } HfrTechniqueParams;
 
 #define HFR_HIT_FLAG_HIT 1u

@@ -96,13 +96,13 @@ static void test_blinn_phong_point(void)
     HfrSurfaceParams surf = {0};
     surf.normal = hfr_vec3(0, 1, 0);
     hfr_float4 c = hfr_blinn_phong(&light, &mat, &surf, hfr_vec3(0.5f, 0.5f, 0.5f), surf.normal,
-                                   hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0));
+                                   hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0), 1.0f);
     CHECK_NEAR(c.x, 0.5 * 1.0 + 0.25 * 1.0, 1e-6);
     /* light below the surface: ambient only */
     light.position = hfr_vec3(0, -2, 0);
     light.ambient = 0.1f;
     c = hfr_blinn_phong(&light, &mat, &surf, hfr_vec3(0.5f, 0.5f, 0.5f), surf.normal,
-                        hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0));
+                        hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0), 1.0f);
     CHECK_NEAR(c.x, 0.05, 1e-7);
 }
 
@@ -121,13 +121,13 @@ static void test_primary_host(void)
     surf.bitangent = hfr_vec3(0, 0, -1);
     surf.normal = hfr_vec3(0, 1, 0);
     surf.size_tiling = (hfr_float4){8, 8, 1, 1};
-    HfrHit h = hfr_primary_hit(&cam, &surf, 1, 1);
+    HfrHit h = hfr_primary_hit(&cam, &surf, 1.0f, 1, 1);
     CHECK(h.flags == HFR_HIT_FLAG_HIT);
     CHECK_NEAR(h.depth, 3.0, 1e-6);
     CHECK_NEAR(h.u, 0.5, 1e-7);
     CHECK_NEAR(h.v, 0.5, 1e-7);
     /* pixel (2, 1): direction (2/3, -1, 0) meets y = 0 at x = 2 */
-    h = hfr_primary_hit(&cam, &surf, 2, 1);
+    h = hfr_primary_hit(&cam, &surf, 1.0f, 2, 1);
     CHECK_NEAR(h.u, 2.0 / 8 + 0.5, 1e-6);
     CHECK_NEAR(h.depth, 3.0, 1e-6);
 }

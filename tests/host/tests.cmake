@@ -2,3 +2,4 @@
 include(host/image_io.cmake OPTIONAL)
 include(host/scene.cmake OPTIONAL)
 include(host/core.cmake OPTIONAL)
+include(host/exact.cmake OPTIONAL)

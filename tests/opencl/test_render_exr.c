@@ -56,7 +56,8 @@ static void check_exr(const char *path, const char *technique)
     CHECK_NEAR(hfr_exr_channel(&exr, "uv.U")[centre], -0.25 / 2 + 0.5, 1e-5);
     CHECK_NEAR(hfr_exr_channel(&exr, "uv.V")[centre], -0.35 / 2 + 0.5, 1e-5);
     CHECK_NEAR(hfr_exr_channel(&exr, "Z")[centre], sqrt(0.65 * 0.65 + 1.2 * 1.2 + 2.15 * 2.15), 1e-4);
-    CHECK_NEAR(hfr_exr_channel(&exr, "height.Y")[centre], 26214.0 / 65535.0, 1e-6);
+    /* flat and normal see the quad itself, which sits at the top of the relief */
+    CHECK_NEAR(hfr_exr_channel(&exr, "height.Y")[centre], 1.0, 1e-6);
     CHECK(hfr_exr_channel(&exr, "A")[centre] == 1.0f);
     CHECK(hfr_exr_channel(&exr, "fetches.Y")[centre] == 0.0f);
     /* the top-left corner looks over the quad's far edge: a miss */

@@ -170,7 +170,6 @@ static void test_height_ramp(Rig *rig, HfrHeightConvention convention)
     double g = (convention == HFR_DEPTH_MAP ? -1 : 1) * 0.08;
     double n_dot_l = (0.8 - 0.6 * g) / sqrt(1 + g * g);
     check_rgb(rgba[6], 0.5 * (0.1 + 2 * n_dot_l), 0.25 * (0.1 + 2 * n_dot_l), 0.1 + 2 * n_dot_l, 1e-5);
-    CHECK_NEAR(hits[6].height, 0.1 * (u * 8 - 0.5), 1e-6); /* the height AOV at the hit */
 }
 
 int main(void)

@@ -1,0 +1,19 @@
+#include "cl_launch.h"
+#include "stages.h"
+
+HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                  const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                  const size_t origin[2], const size_t size[2], cl_event *event,
+                                  HfrError *err)
+{
+    const char *name = "hfr_march";
+    cl_uint i = 0;
+    if (hfr_cl_launch_arg(kernel, name, i++, sizeof p->camera, &p->camera, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->surface, &p->surface, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->material, &p->material, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->technique, &p->technique, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->hits, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err))
+        return err->status;
+    return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
+}

@@ -1,0 +1,50 @@
+/* Dispatch from a pixel's base-quad hit to its technique, and the hit record it produces. */
+#ifndef HFR_TECHNIQUE_H
+#define HFR_TECHNIQUE_H
+
+#include "hfr_march.h"
+
+/* Runs the technique on the ray (parallax variants adjust the ray they use). */
+HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, HfrReliefRay *ray,
+                                              const HfrTechniqueParams *t)
+{
+    switch (t->id) {
+    case HFR_TECHNIQUE_PARALLAX:
+        return hfr_march_parallax(hf, ray, t->parallax_min_cos);
+    case HFR_TECHNIQUE_PARALLAX_LIMITED:
+        return hfr_march_parallax_limited(hf, ray);
+    default: /* steep, pom, relief: presets of the same search */
+        return hfr_march_search(hf, ray, t->min_steps, t->max_steps, t->refine_kind,
+                                t->refine_steps);
+    }
+}
+
+/* 1 when uv lies on the quad itself: [0, tiling] in each axis. */
+HFR_INLINE int hfr_technique_on_quad(const HfrSurfaceParams *surf, float u, float v)
+{
+    return u >= 0.0f && u <= surf->size_tiling.z && v >= 0.0f && v <= surf->size_tiling.w;
+}
+
+/* The hit at depth d of the ray: uv, elevation (1 - d) and the true camera depth of the
+ * displaced point. With silhouettes, a hit off the quad (the ray left it first: the quad is
+ * convex, so a ray starting on it leaves it once) is a miss. */
+HFR_INLINE HfrHit hfr_technique_hit(const HfrReliefRay *ray, const HfrMarchResult *res,
+                                    const HfrSurfaceParams *surf, const HfrTechniqueParams *t)
+{
+    HfrHit hit;
+    hit.u = hfr_relief_u(ray, res->d);
+    hit.v = hfr_relief_v(ray, res->d);
+    hit.height = 1.0f - res->d;
+    hit.depth = ray->z0 + res->d * ray->dist_per_depth * ray->z_per_dist;
+    hit.fetches = res->fetches;
+    hit.iterations = res->steps;
+    hit.flags = HFR_HIT_FLAG_HIT;
+    hit.pad0 = 0u;
+    if (t->silhouettes && !hfr_technique_on_quad(surf, hit.u, hit.v)) {
+        hit.flags = 0u;
+        hit.depth = INFINITY;
+    }
+    return hit;
+}
+
+#endif
