@@ -463,7 +463,7 @@ static HfrStatus read_steps(const Ctx *c, const Field *f, const cJSON *item, con
     }
     if (!cJSON_IsArray(item) || cJSON_GetArraySize(item) != 2)
         return type_error(c, path, "an integer or an array [min, max]", item);
-    char elem[PATH_BUF];
+    char elem[PATH_BUF + 16];
     for (int i = 0; i < 2; i++) {
         snprintf(elem, sizeof elem, "%s[%d]", path, i);
         if (read_int(c, cJSON_GetArrayItem(item, i), &f->range, elem, &out[i]) != HFR_OK)
