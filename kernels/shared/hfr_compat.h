@@ -5,6 +5,10 @@
 
 #ifdef __OPENCL_C_VERSION__
 
+/* No fused multiply-add contraction: the host build (x86-64 baseline, no FMA) and the device
+ * then round alike, so host and device hits agree to the last bits (the parity tests). */
+#pragma OPENCL FP_CONTRACT OFF
+
 #define HFR_GLOBAL __global
 #define HFR_INLINE inline
 #define HFR_STATIC_ASSERT(cond, msg)

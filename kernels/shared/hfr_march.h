@@ -17,40 +17,39 @@ typedef struct HfrMarchResult {
     hfr_uint steps;    /* linear samples + refinement estimates */
 } HfrMarchResult;
 
-/* Parallax mapping, Kaneko et al. 2001: T_n = T_o + (h s + b) V_xy / V_z. With our depth
- * parametrisation the offset is depth(T_o) * delta (s = -depth_scale, b = depth_scale: the top
- * plane is the reference), i.e. d = depth at the entry point. delta grows as 1 / V_z: at
- * grazing angles the offset explodes, so the ray is given at least `min_cos` of N.V
- * (HfrTechniqueParams.parallax_min_cos). */
-HFR_INLINE HfrMarchResult hfr_march_parallax(const HfrHeightField *hf, HfrReliefRay *ray,
-                                             float min_cos)
+/* Parallax mapping, Kaneko et al. 2001, and offset limiting, Welsh 2004 (his eqs. 4-1, 4-2):
+ *   T_n = T_o + h_sb V_xy / V_z      (parallax)
+ *   T_n = T_o + h_sb V_xy            (offset limiting: no division by V_z)
+ * with T_o the uv where the view ray meets the base quad and h_sb = h s + b the scaled and
+ * biased height. In our terms (hfr_relief.h) the quad lies at depth d_ref = 1 - reference_plane,
+ * h_sb V_xy / V_z = (depth(T_o) - d_ref) * delta (s = -depth_scale, b = depth_scale * d_ref,
+ * signs as the ray goes down), and offset limiting multiplies that by N.V = -V_z. Both are
+ * returned as the depth d on the view ray whose uv is T_n: d = d_ref + (depth(T_o) - d_ref) k.
+ * At grazing angles V_z -> 0 and parallax's offset explodes: it is clamped to its value at
+ * N.V = min_cos (k = N.V / min_cos below that). */
+HFR_INLINE HfrMarchResult hfr_march_parallax_offset(const HfrHeightField *hf, const HfrReliefRay *ray,
+                                                    float reference_plane, float k)
 {
     HfrMarchResult r;
     r.fetches = 0u;
     r.steps = 1u;
-    if (ray->cos_view < min_cos) {
-        float k = ray->cos_view / min_cos; /* shrink delta to its value at N.V = min_cos */
-        ray->du *= k;
-        ray->dv *= k;
-        ray->dist_per_depth *= k;
-    }
-    r.d = hfr_relief_depth(hf, ray->u0, ray->v0, &r.fetches);
+    float d_ref = 1.0f - reference_plane;
+    float depth = hfr_relief_depth(hf, hfr_relief_u(ray, d_ref), hfr_relief_v(ray, d_ref), &r.fetches);
+    r.d = d_ref + (depth - d_ref) * k;
     return r;
 }
 
-/* Offset limiting, Welsh 2004: T_n = T_o + h V_xy, dropping the division by V_z so the
- * offset never exceeds the depth at the entry point. In our terms the ray is flattened to
- * delta * N.V and the hit taken at the entry point's depth. */
-HFR_INLINE HfrMarchResult hfr_march_parallax_limited(const HfrHeightField *hf, HfrReliefRay *ray)
+HFR_INLINE HfrMarchResult hfr_march_parallax(const HfrHeightField *hf, const HfrReliefRay *ray,
+                                             float reference_plane, float min_cos)
 {
-    HfrMarchResult r;
-    r.fetches = 0u;
-    r.steps = 1u;
-    ray->du *= ray->cos_view;
-    ray->dv *= ray->cos_view;
-    ray->dist_per_depth *= ray->cos_view;
-    r.d = hfr_relief_depth(hf, ray->u0, ray->v0, &r.fetches);
-    return r;
+    float k = ray->cos_view < min_cos ? ray->cos_view / min_cos : 1.0f;
+    return hfr_march_parallax_offset(hf, ray, reference_plane, k);
+}
+
+HFR_INLINE HfrMarchResult hfr_march_parallax_limited(const HfrHeightField *hf, const HfrReliefRay *ray,
+                                                     float reference_plane)
+{
+    return hfr_march_parallax_offset(hf, ray, reference_plane, ray->cos_view);
 }
 
 /* Linear search step count, Tatarchuk 2006 (sec. 3.2): n = lerp(max, min, N.V), more samples
@@ -117,8 +116,8 @@ HFR_INLINE float hfr_march_secant_point(const HfrBracket *b)
 HFR_INLINE float hfr_march_refine(const HfrHeightField *hf, const HfrReliefRay *ray, HfrBracket b,
                                   int kind, int estimates, HfrMarchResult *res)
 {
-    if (kind == HFR_REFINE_NONE || b.d_below <= b.d_above)
-        return b.d_below;
+    if (kind == HFR_REFINE_NONE || b.d_below <= b.d_above || b.gap_below == 0.0f)
+        return b.d_below; /* nothing to refine, or the sample lies on the surface */
     int n = estimates < 1 ? 1 : (estimates > HFR_MAX_REFINE_STEPS ? HFR_MAX_REFINE_STEPS : estimates);
     float d = b.d_below;
     for (int k = 0; k < n; k++) {
@@ -127,7 +126,9 @@ HFR_INLINE float hfr_march_refine(const HfrHeightField *hf, const HfrReliefRay *
         if (k == n - 1)
             break;
         float gap = hfr_relief_gap(hf, ray, d, &res->fetches);
-        if (gap >= 0.0f) {
+        if (gap == 0.0f)
+            break;
+        if (gap > 0.0f) {
             b.d_below = d;
             b.gap_below = gap;
         } else {

@@ -4,15 +4,14 @@
 
 #include "hfr_march.h"
 
-/* Runs the technique on the ray (parallax variants adjust the ray they use). */
-HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, HfrReliefRay *ray,
+HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, const HfrReliefRay *ray,
                                               const HfrTechniqueParams *t)
 {
     switch (t->id) {
     case HFR_TECHNIQUE_PARALLAX:
-        return hfr_march_parallax(hf, ray, t->parallax_min_cos);
+        return hfr_march_parallax(hf, ray, t->reference_plane, t->parallax_min_cos);
     case HFR_TECHNIQUE_PARALLAX_LIMITED:
-        return hfr_march_parallax_limited(hf, ray);
+        return hfr_march_parallax_limited(hf, ray, t->reference_plane);
     default: /* steep, pom, relief: presets of the same search */
         return hfr_march_search(hf, ray, t->min_steps, t->max_steps, t->refine_kind,
                                 t->refine_steps);

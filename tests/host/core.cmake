@@ -1,3 +1,4 @@
 # Host tier tests of the shared kernel math (kernels/shared/ compiled as C) and host helpers.
 hfr_add_c_test(test_shared_math host hfr_core host/test_shared_math.c)
 hfr_add_c_test(test_kernel_assembly host hfr_core host/test_kernel_assembly.c)
+hfr_add_c_test(test_march host hfr_core host/test_march.c)
