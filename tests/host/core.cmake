@@ -2,3 +2,4 @@
 hfr_add_c_test(test_shared_math host hfr_core host/test_shared_math.c)
 hfr_add_c_test(test_kernel_assembly host hfr_core host/test_kernel_assembly.c)
 hfr_add_c_test(test_march host hfr_core host/test_march.c)
+hfr_add_c_test(test_shadow host hfr_core host/test_shadow.c)
