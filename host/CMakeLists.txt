@@ -34,6 +34,7 @@ add_library(hfr_core STATIC
   cli_args.c
   cmd_render.c
   cmd_devices.c
+  cmd_grid.c
 )
 target_include_directories(hfr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

@@ -30,6 +30,11 @@ void hfr_image_free(HfrImage *img);
 HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb,
                               HfrError *err);
 
+/* Draws text into the image (top-left corner at x, y; size in pixels), in the given colour,
+ * with DejaVu Sans or the font file $HFR_FONT names. For labelled grids. */
+HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,
+                              const float rgb[3], HfrError *err);
+
 /* EXR: single part, planar float channels, lossless (ZIP) compression. */
 typedef struct HfrExrChannel {
     const char *name;  /* e.g. "R", "Z", "uv.U", "fetches.Y" */

@@ -8,6 +8,7 @@ extern "C" {
 }
 #include "image_io.h"
 
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <sys/stat.h>
@@ -272,6 +273,34 @@ HfrStatus write_png(const char *path, const HfrImage *img, int bits, int srgb, H
     hfr_file_track_temp(NULL);
     return st;
 }
+/* Labels use $HFR_FONT, else DejaVu Sans (Debian: fonts-dejavu-core). */
+std::string label_font()
+{
+    const char *env = std::getenv("HFR_FONT");
+    const char *fallback = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    const char *path = (env && *env) ? env : fallback;
+    struct stat st;
+    return stat(path, &st) == 0 ? std::string(path) : std::string();
+}
+
+HfrStatus draw_text(HfrImage *img, int x, int y, int size, const char *text, const float rgb[3],
+                    HfrError *err)
+{
+    std::string font = label_font();
+    if (font.empty())
+        return hfr_error_set(err, HFR_ERR_IO,
+                             "no font for labels: install fonts-dejavu-core or set HFR_FONT to a .ttf file");
+    OIIO::ImageSpec spec(img->width, img->height, img->channels, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf buf(spec, img->pixels); /* wraps the pixels: drawing writes into them */
+    float color[4] = {rgb[0], rgb[1], rgb[2], 1.0f};
+    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, font,
+                                         OIIO::cspan<float>(color, img->channels > 4 ? 4 : img->channels),
+                                         OIIO::ImageBufAlgo::TextAlignX::Left,
+                                         OIIO::ImageBufAlgo::TextAlignY::Top))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot draw text: %s", font.c_str(),
+                             one_line(buf.geterror()).c_str());
+    return HFR_OK;
+}
 
 } // namespace
 
@@ -294,4 +323,10 @@ extern "C" HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, 
                                          int srgb, HfrError *err)
 {
     return guarded(path, err, [&] { return write_png(path, img, bits, srgb, err); });
+}
+
+extern "C" HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,
+                                         const float rgb[3], HfrError *err)
+{
+    return guarded("label", err, [&] { return draw_text(img, x, y, size, text, rgb, err); });
 }

@@ -15,6 +15,7 @@ static const char *usage =
     "usage: hfr COMMAND [options]\n"
     "commands:\n"
     "  render SCENE   render a scene to PNG and EXR (hfr render --help)\n"
+    "  grid SCENE     every technique side by side, labelled (hfr grid --help)\n"
     "  gen PATTERN    generate procedural height, albedo and normal maps (hfr gen --list)\n"
     "  devices        list OpenCL platforms and devices\n"
     "  --version      print the version\n";
@@ -41,6 +42,8 @@ int main(int argc, char **argv)
     char *command_line = hfr_cli_args_join(argc, argv);
     if (strcmp(cmd, "render") == 0)
         hfr_cmd_render(argc - 2, argv + 2, command_line ? command_line : "", &err);
+    else if (strcmp(cmd, "grid") == 0)
+        hfr_cmd_grid(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "gen") == 0)
         hfr_cmd_gen(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "devices") == 0)

@@ -1,0 +1,147 @@
+/* hfr grid: the same scene rendered with several techniques, side by side and labelled. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cl_runtime.h"
+#include "cli_args.h"
+#include "commands.h"
+#include "file_util.h"
+#include "image_io.h"
+#include "render.h"
+#include "scene.h"
+
+#define MAX_CELLS 16
+
+static const char *usage =
+    "usage: hfr grid SCENE -o grid.png [--techniques a,b,...] [--columns N]\n"
+    "                [--width W --height H] [--device D] [--set key.path=value]... [--quiet]\n"
+    "  every technique by default; W x H is the size of one cell\n";
+
+static const char *default_techniques = "flat,normal,parallax,parallax-limited,steep,pom,relief,exact";
+
+typedef struct GridArgs {
+    HfrRenderArgs render;
+    char techniques[512];
+    char *names[MAX_CELLS];
+    int count, columns;
+} GridArgs;
+
+/* Takes --techniques and --columns out of argv; the rest are render's options. */
+static HfrStatus parse(int argc, char **argv, GridArgs *g, char **rest, int *rest_count, HfrError *err)
+{
+    snprintf(g->techniques, sizeof g->techniques, "%s", default_techniques);
+    g->columns = 4;
+    *rest_count = 0;
+    for (int i = 0; i < argc; i++) {
+        int is_list = strcmp(argv[i], "--techniques") == 0, is_cols = strcmp(argv[i], "--columns") == 0;
+        if (!is_list && !is_cols) {
+            if (strcmp(argv[i], "--exr") == 0)
+                return hfr_error_set(err, HFR_ERR_INPUT, "grid: --exr is not an option of grid (it writes one PNG)");
+            rest[(*rest_count)++] = argv[i];
+            continue;
+        }
+        if (i + 1 >= argc)
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: %s needs a value", argv[i]);
+        if (is_list)
+            snprintf(g->techniques, sizeof g->techniques, "%s", argv[++i]);
+        else if ((g->columns = atoi(argv[++i])) < 1 || g->columns > MAX_CELLS)
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: --columns %s: must be in [1, %d]", argv[i], MAX_CELLS);
+    }
+    g->count = 0;
+    for (char *tok = strtok(g->techniques, ","); tok; tok = strtok(NULL, ","))
+        if (g->count < MAX_CELLS)
+            g->names[g->count++] = tok;
+        else
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: at most %d techniques", MAX_CELLS);
+    return hfr_cli_args_render(*rest_count, rest, &g->render, err);
+}
+
+/* Loads the scene with the user's overrides plus the cell's technique. */
+static HfrStatus load_cell_scene(const GridArgs *g, const char *technique, HfrScene *scene, HfrError *err)
+{
+    const char *sets[HFR_CLI_MAX_SETS + HFR_CLI_SHORTHANDS + 1];
+    char name_set[96];
+    int n = g->render.set_count;
+    memcpy(sets, g->render.sets, (size_t)n * sizeof sets[0]);
+    snprintf(name_set, sizeof name_set, "technique.name=\"%.64s\"", technique);
+    sets[n++] = name_set;
+    return hfr_scene_load(g->render.scene, sets, n, scene, err);
+}
+
+/* "pom 8:32 secant:1": the name and what sets its cost. */
+static void cell_label(const HfrSceneTechnique *t, char *out, size_t size)
+{
+    static const char *const refine[] = {"", " secant:", " binary:"};
+    if (t->id < HFR_TECH_STEEP || t->id == HFR_TECH_EXACT)
+        snprintf(out, size, "%s", t->name);
+    else if (t->refine_kind == HFR_REFINE_KIND_NONE)
+        snprintf(out, size, "%s %d:%d", t->name, t->min_steps, t->max_steps);
+    else
+        snprintf(out, size, "%s %d:%d%s%d", t->name, t->min_steps, t->max_steps,
+                 refine[t->refine_kind], t->refine_steps);
+}
+
+static void blit(HfrImage *grid, const HfrFrame *f, int x0, int y0)
+{
+    for (int y = 0; y < f->height; y++)
+        for (int x = 0; x < f->width; x++)
+            for (int c = 0; c < 3; c++)
+                grid->pixels[3 * ((size_t)(y0 + y) * (size_t)grid->width + (size_t)(x0 + x)) + (size_t)c] =
+                    f->rgba[4 * ((size_t)y * (size_t)f->width + (size_t)x) + (size_t)c];
+}
+
+static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, HfrImage *grid,
+                             HfrError *err)
+{
+    static HfrScene scene;
+    if (load_cell_scene(g, g->names[index], &scene, err) != HFR_OK)
+        return err->status;
+    int w = scene.camera.width, h = scene.camera.height;
+    if (!grid->pixels) {
+        int rows = (g->count + g->columns - 1) / g->columns;
+        int cols = g->count < g->columns ? g->count : g->columns;
+        *grid = (HfrImage){w * cols, h * rows, 3, calloc((size_t)w * cols * (size_t)h * rows * 3, sizeof(float))};
+        if (!grid->pixels)
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
+    }
+    HfrRenderOptions opt = {g->render.no_cache, 1, 0, 0};
+    HfrFrame frame;
+    if (hfr_render_frame(ctx, &scene, &opt, &frame, err) != HFR_OK)
+        return err->status;
+    int x0 = (index % g->columns) * w, y0 = (index / g->columns) * h;
+    blit(grid, &frame, x0, y0);
+    hfr_render_frame_free(&frame);
+    const float white[3] = {1.0f, 1.0f, 1.0f};
+    int size = h / 14 < 12 ? 12 : h / 14;
+    char label[96];
+    cell_label(&scene.technique, label, sizeof label);
+    return hfr_image_draw_text(grid, x0 + size / 2, y0 + size / 3, size, label, white, err);
+}
+
+HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
+{
+    static GridArgs g;
+    char **rest = calloc((size_t)argc + 1, sizeof *rest);
+    int rest_count = 0;
+    if (!rest)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
+    if (parse(argc, argv, &g, rest, &rest_count, err) == HFR_OK && g.render.help)
+        fputs(usage, stdout);
+    else if (err->status == HFR_OK && !g.render.png)
+        hfr_error_set(err, HFR_ERR_INPUT, "grid: -o grid.png is required");
+    else if (err->status == HFR_OK && hfr_file_check_writable_dir(g.render.png, err) == HFR_OK) {
+        HfrClContext ctx;
+        HfrImage grid = {0, 0, 0, NULL};
+        if (hfr_cl_runtime_open(g.render.device, &ctx, err) == HFR_OK) {
+            for (int i = 0; i < g.count && err->status == HFR_OK; i++)
+                render_cell(&ctx, &g, i, &grid, err);
+            hfr_cl_runtime_close(&ctx);
+        }
+        if (err->status == HFR_OK && hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
+            printf("%s\n", g.render.png);
+        hfr_image_free(&grid);
+    }
+    free(rest);
+    return err->status;
+}
