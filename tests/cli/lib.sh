@@ -22,6 +22,15 @@ cli_init()
     cd "$SCRATCH"
     # The tests see a plain pipe on stderr; a user's HFR_DEVICE/HFR_KERNEL_DIR must not leak in.
     unset HFR_DEVICE HFR_KERNEL_DIR
+    # In an ASan build (-DHFR_SANITIZE=ON), PoCL's pthread device leaks LLVM state when it
+    # compiles a kernel variant for a new work-group size (seen with PoCL 3.1 / LLVM 15, all
+    # stacks inside libpocl/libLLVM worker threads). Suppress those, not hfr's own leaks.
+    # Harmless in other builds; a caller's own LSAN_OPTIONS wins.
+    if [ -z "${LSAN_OPTIONS:-}" ]; then
+        printf '%s\n' 'leak:libpocl.so' 'leak:libpocl-devices-' 'leak:libLLVM' 'leak:libclang' \
+            >"$SCRATCH/.lsan.supp"
+        export LSAN_OPTIONS="suppressions=$SCRATCH/.lsan.supp:print_suppressions=0"
+    fi
 }
 
 check() { echo "check: $*"; }
@@ -124,6 +133,10 @@ expect_image_size()
     [ "$got" = "$2" ] || fail "$1: expected size $2, got '${got}'"
 }
 
-default_scene() { echo "$SRC/assets/scenes/default.json"; }
+# The scene most tests render: the frozen copy of the default scene with its own small textures
+# (tests/data/reference/), so that regenerating assets/ does not break or slow unrelated tests.
+default_scene() { echo "$SRC/tests/data/reference/default_scene.json"; }
+# The scene shipped to users (smoke-tested in cli_render_default.sh).
+shipped_scene() { echo "$SRC/assets/scenes/default.json"; }
 
 pass() { echo "PASS: $(basename "$0")"; }

@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# hfr render's outputs and reporting: output folders, what goes to stdout/stderr under
+# --quiet/--progress/--verbose, size and technique options.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+cli_init "$@"
+
+SCENE=$(default_scene)
+SMALL=(--width 64 --height 48)
+
+check "output folder that does not exist -> non-zero exit, one line naming it, nothing written"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/missing/out.png" --exr "$SCRATCH/ok.exr"
+expect_rc_nonzero
+expect_stdout_empty
+expect_one_line_stderr "$SCRATCH/missing"
+expect_no_file "$SCRATCH/missing"
+expect_no_file "$SCRATCH/ok.exr"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/ok.png" --exr "$SCRATCH/missing/out.exr"
+expect_rc_nonzero
+expect_stdout_empty
+expect_one_line_stderr "$SCRATCH/missing"
+expect_no_file "$SCRATCH/ok.png"
+expect_no_file "$SCRATCH/missing"
+expect_no_temps "$SCRATCH"
+
+check "read-only output folder -> non-zero exit, one line naming it, nothing written"
+mkdir "$SCRATCH/ro"
+chmod 555 "$SCRATCH/ro"
+if [ -w "$SCRATCH/ro" ]; then
+    note "skipped: this user ($(id -un)) can write into a mode 555 folder (root?)"
+else
+    run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/ro/out.png" --exr "$SCRATCH/ro/out.exr"
+    expect_rc_nonzero
+    expect_stdout_empty
+    expect_one_line_stderr "$SCRATCH/ro"
+    [ -z "$(ls -A "$SCRATCH/ro")" ] || fail "something was written into the read-only folder"
+fi
+chmod 755 "$SCRATCH/ro"
+rm -rf "$SCRATCH/ro"
+
+mkdir "$SCRATCH/out"
+check "success: stdout is exactly the two written paths, files exist, no temp files left"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/a.png" --exr "$SCRATCH/out/a.exr"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/a.png" "$SCRATCH/out/a.exr"
+expect_file "$SCRATCH/out/a.png"
+expect_file "$SCRATCH/out/a.exr"
+expect_no_temps "$SCRATCH/out"
+expect_image_size "$SCRATCH/out/a.png" 64x48
+expect_image_size "$SCRATCH/out/a.exr" 64x48
+
+check "no -o/--exr and no output block: <scene name>.png/.exr in the current folder"
+mkdir "$SCRATCH/cwd"
+(cd "$SCRATCH/cwd" && run "$HFR" render "$SCENE" "${SMALL[@]}" && [ "$RC" -eq 0 ] &&
+    [ "$(cat "$OUT_FILE")" = "$(printf 'default_scene.png\ndefault_scene.exr')" ]) ||
+    fail "render without -o/--exr did not print default_scene.png and default_scene.exr"
+expect_file "$SCRATCH/cwd/default_scene.png"
+expect_file "$SCRATCH/cwd/default_scene.exr"
+expect_no_temps "$SCRATCH/cwd"
+
+check "only -o: only the PNG is written and printed"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/only.png"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/only.png"
+expect_no_file "$SCRATCH/out/only.exr"
+
+check "--quiet prints nothing on stderr (even with --progress)"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --quiet -o "$SCRATCH/out/q.png" --exr "$SCRATCH/out/q.exr"
+expect_rc 0
+expect_stderr_empty
+expect_stdout_exactly "$SCRATCH/out/q.png" "$SCRATCH/out/q.exr"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --quiet --progress -o "$SCRATCH/out/q.png"
+expect_rc 0
+expect_stderr_empty
+
+check "a short render without --progress prints nothing on stderr"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/s.png"
+expect_rc 0
+expect_stderr_empty
+
+# progress_lines: stderr is only "render: N%" lines, N never decreasing, the last 100%.
+progress_lines()
+{
+    [ -s "$ERR_FILE" ] || fail "--progress printed nothing on stderr"
+    if grep -vqE '^render: [0-9]+%$' "$ERR_FILE"; then
+        fail "--progress printed a line that is not 'render: N%'"
+    fi
+    [ "$(tail -n 1 "$ERR_FILE")" = "render: 100%" ] || fail "--progress did not end in 'render: 100%'"
+    local prev=-1 p
+    for p in $(sed 's/^render: \([0-9]*\)%$/\1/' "$ERR_FILE"); do
+        [ "$p" -ge "$prev" ] || fail "--progress went backwards ($prev% then $p%)"
+        prev=$p
+    done
+}
+check "--progress (stderr not a terminal): 'render: N%' lines ending in 'render: 100%'"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --progress -o "$SCRATCH/out/p.png" --exr "$SCRATCH/out/p.exr"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/p.png" "$SCRATCH/out/p.exr"
+progress_lines
+# A wide, short image spans several 256-pixel tiles, so there is more than one step.
+run "$HFR" render "$SCENE" --width 600 --height 8 --progress -o "$SCRATCH/out/p2.png"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/p2.png"
+progress_lines
+[ "$(wc -l <"$ERR_FILE")" -ge 2 ] || fail "--progress over 3 tiles printed fewer than 2 lines"
+
+check "--verbose prints device, scene and timing lines on stderr; stdout still only the paths"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --verbose -o "$SCRATCH/out/v.png" --exr "$SCRATCH/out/v.exr"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/v.png" "$SCRATCH/out/v.exr"
+grep -qE '^device: .+' "$ERR_FILE" || fail "--verbose: no 'device:' line"
+grep -qE '^scene: .*default_scene\.json.*64x48' "$ERR_FILE" || fail "--verbose: no 'scene: ... 64x48' line"
+grep -qE '^kernel build: [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no 'kernel build: N s' line"
+grep -qE '^kernels: .*frame [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no kernel timing line"
+
+check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
+run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
+    -o "$SCRATCH/out/set.png" --exr "$SCRATCH/out/set.exr"
+expect_rc 0
+expect_image_size "$SCRATCH/out/set.png" 37x23
+expect_image_size "$SCRATCH/out/set.exr" 37x23
+
+check "--width 37 --height 23 -> 37x23 images"
+run "$HFR" render "$SCENE" --width 37 --height 23 -o "$SCRATCH/out/wh.png" --exr "$SCRATCH/out/wh.exr"
+expect_rc 0
+expect_image_size "$SCRATCH/out/wh.png" 37x23
+expect_image_size "$SCRATCH/out/wh.exr" 37x23
+cmp -s "$SCRATCH/out/set.png" "$SCRATCH/out/wh.png" || fail "--width/--height and --set camera.* differ"
+
+check "--technique flat and --technique normal give different images"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --technique flat -o "$SCRATCH/out/flat.png"
+expect_rc 0
+run "$HFR" render "$SCENE" "${SMALL[@]}" --technique normal -o "$SCRATCH/out/normal.png"
+expect_rc 0
+run idiff "$SCRATCH/out/flat.png" "$SCRATCH/out/normal.png"
+[ "$RC" -ne 0 ] && grep -q FAILURE "$OUT_FILE" || fail "idiff found flat and normal renders alike"
+
+check "--technique bogus -> exit 2, one line with a hint"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --technique bogus -o "$SCRATCH/out/bogus.png"
+expect_rc 2
+expect_stdout_empty
+expect_one_line_stderr "bogus"
+grep -qE 'did you mean|known:' "$ERR_FILE" || fail "no 'did you mean' or list of techniques"
+expect_no_file "$SCRATCH/out/bogus.png"
+
+expect_no_temps "$SCRATCH/out"
+pass
