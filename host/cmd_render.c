@@ -47,12 +47,52 @@ static void print_verbose(const HfrScene *s, const HfrClContext *ctx, const HfrF
             f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
 }
 
+/* Output paths are checked before any work: the right extension, not a folder, a folder that
+ * exists and is writable, and not the same file twice. */
+static HfrStatus check_output(const char *path, const char *ext, const char *what, HfrError *err)
+{
+    if (!path)
+        return HFR_OK;
+    if (hfr_file_is_dir(path))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output is a directory", path, what);
+    if (!hfr_file_has_extension(path, ext))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output must end in %s", path, what, ext);
+    return hfr_file_check_writable_dir(path, err);
+}
+
+static HfrStatus check_outputs(const char *png, const char *exr, HfrError *err)
+{
+    if (check_output(png, ".png", "PNG", err) || check_output(exr, ".exr", "EXR", err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Both files are written under temporary names first and renamed only when both are complete,
+ * so a failure leaves neither (and any older file under the final name stays as it was). */
 static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame *frame,
                                const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
 {
-    if (png && hfr_render_output_png(png, frame, err) == HFR_OK)
+    char png_tmp[4096] = "", exr_tmp[4096] = "";
+    int tracked = 0;
+    if (png && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
+        hfr_file_track_temp(png_tmp), tracked++;
+        hfr_render_output_png(png_tmp, frame, err);
+    }
+    if (exr && err->status == HFR_OK && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
+        hfr_file_track_temp(exr_tmp), tracked++;
+        hfr_render_output_exr(exr_tmp, frame, scene, meta, err);
+    }
+    if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
+        png_tmp[0] = '\0';
+    if (err->status == HFR_OK && exr && hfr_file_commit(exr_tmp, exr, err) == HFR_OK)
+        exr_tmp[0] = '\0';
+    remove(png_tmp); /* whatever was not committed */
+    remove(exr_tmp);
+    while (tracked-- > 0)
+        hfr_file_track_temp(NULL);
+    if (err->status == HFR_OK && png)
         printf("%s\n", png);
-    if (exr && err->status == HFR_OK && hfr_render_output_exr(exr, frame, scene, meta, err) == HFR_OK)
+    if (err->status == HFR_OK && exr)
         printf("%s\n", exr);
     return err->status;
 }
@@ -72,8 +112,10 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     const char *png, *exr;
     char png_buf[1024], exr_buf[1024];
     choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
-    if ((png && hfr_file_check_writable_dir(png, err)) || (exr && hfr_file_check_writable_dir(exr, err)))
+    if (check_outputs(png, exr, err) != HFR_OK)
         return err->status;
+    if (png && exr && strcmp(png, exr) == 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
     HfrClContext ctx;
     if (hfr_cl_runtime_open(args.device, &ctx, err) != HFR_OK)
         return err->status;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -112,27 +113,45 @@ HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err)
     return HFR_OK;
 }
 
+int hfr_file_is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+int hfr_file_has_extension(const char *path, const char *ext)
+{
+    size_t n = strlen(path), m = strlen(ext);
+    return n > m && strcasecmp(path + n - m, ext) == 0;
+}
+
 int hfr_file_exists(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0;
 }
 
-/* One temp file at a time is in flight per writer; the signal handler only calls unlink(). */
-static char tracked_temp[4096];
-static volatile sig_atomic_t tracked_set;
+/* Temp files in flight, innermost last (a staged output holds its own writer's temp while
+ * it is written). The signal handler only calls unlink(). */
+#define MAX_TRACKED 8
+static char tracked[MAX_TRACKED][4096];
+static volatile sig_atomic_t tracked_count;
 
 void hfr_file_track_temp(const char *tmp)
 {
-    tracked_set = 0;
-    if (tmp) {
-        snprintf(tracked_temp, sizeof tracked_temp, "%s", tmp);
-        tracked_set = 1;
+    if (!tmp) {
+        if (tracked_count > 0)
+            tracked_count--;
+        return;
     }
+    if (tracked_count >= MAX_TRACKED)
+        return;
+    snprintf(tracked[tracked_count], sizeof tracked[0], "%s", tmp);
+    tracked_count++;
 }
 
 void hfr_file_remove_tracked_temps(void)
 {
-    if (tracked_set)
-        unlink(tracked_temp);
+    for (int i = 0; i < tracked_count; i++)
+        unlink(tracked[i]);
 }

@@ -20,7 +20,11 @@ char *hfr_path_relative_to(const char *base_file, const char *rel);
 /* Fails with a clear message when the folder that would hold path is missing or not writable. */
 HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err);
 int hfr_file_exists(const char *path);
-/* Registers a temp file so a SIGINT/SIGTERM handler can remove it; NULL unregisters. */
+int hfr_file_is_dir(const char *path);
+/* 1 when path ends in ext (".png"), ignoring case. */
+int hfr_file_has_extension(const char *path, const char *ext);
+/* Registers a temp file so a SIGINT/SIGTERM handler can remove it; NULL unregisters the one
+ * registered last (registrations nest). */
 void hfr_file_track_temp(const char *tmp);
 void hfr_file_remove_tracked_temps(void);
 

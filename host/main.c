@@ -53,7 +53,7 @@ int main(int argc, char **argv)
     else if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
         fputs(usage, stdout);
     else
-        hfr_error_set(&err, HFR_ERR_INPUT, "unknown command %s\n%s", cmd, usage);
+        hfr_error_set(&err, HFR_ERR_INPUT, "unknown command %s (see hfr --help)", cmd);
     free(command_line);
     if (err.status != HFR_OK)
         fprintf(stderr, "hfr: %s\n", err.message);

@@ -232,7 +232,7 @@ static HfrStatus field_error(const Ctx *c, const char *path, const char *fmt, ..
     vsnprintf(problem, sizeof problem, fmt, args);
     va_end(args);
     snprintf(line, sizeof line, "%s: %s: %s%s", c->file, path, problem,
-             path_from_override(c, path) ? " (from --set)" : "");
+             path_from_override(c, path) ? " (from the command line)" : "");
     flatten_line(line);
     return hfr_error_set(c->err, HFR_ERR_INPUT, "%s", line);
 }

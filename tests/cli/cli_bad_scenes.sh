@@ -72,7 +72,7 @@ bad_cli()
     expect_no_file "$SCRATCH/out.png"
     expect_no_file "$SCRATCH/out.exr"
 }
-bad_cli "--set camera.width=0" "camera.width" "(from --set)" -- \
+bad_cli "--set camera.width=0" "camera.width" "(from the command line)" -- \
     render "$SCENE" --set camera.width=0 -o "$SCRATCH/out.png" --exr "$SCRATCH/out.exr"
 bad_cli "--set nonsense" "--set nonsense" -- \
     render "$SCENE" --set nonsense -o "$SCRATCH/out.png" --exr "$SCRATCH/out.exr"

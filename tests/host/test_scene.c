@@ -202,22 +202,22 @@ static void test_override_validation(void)
 {
     const char *file = "good/minimal.json";
     check_bad_override("camera.width=0",
-                       "camera.width: must be an integer in [1, 16384], got 0 (from --set)");
+                       "camera.width: must be an integer in [1, 16384], got 0 (from the command line)");
     check_bad_override("camera.fov_y=1e999",
-                       "camera.fov_y: must be a finite number, got inf (from --set)");
+                       "camera.fov_y: must be a finite number, got inf (from the command line)");
     check_bad_override("camera.fov_y=nan",
-                       "camera.fov_y: expected a number, got a string (from --set)");
+                       "camera.fov_y: expected a number, got a string (from the command line)");
     check_bad_override("camra.width=5",
-                       "camra: unknown key (did you mean \"camera\"?) (from --set)");
+                       "camra: unknown key (did you mean \"camera\"?) (from the command line)");
     check_bad_override("camera.up=[0,1]",
-                       "camera.up: expected an array of 3 numbers, got 2 elements (from --set)");
+                       "camera.up: expected an array of 3 numbers, got 2 elements (from the command line)");
     check_bad_override("camera.up=[0,\"a\",0]",
-                       "camera.up[1]: expected a number, got a string (from --set)");
+                       "camera.up[1]: expected a number, got a string (from the command line)");
     check_bad_override("material.height_map=nope.png",
                        "material.height_map: cannot read \"nope.png\"");
     check_bad_override("technique=flatt",
                        "technique: unknown technique \"flatt\" (did you mean \"flat\"?)");
-    check_bad_override("camera=null", "camera: expected an object, got null (from --set)");
+    check_bad_override("camera=null", "camera: expected an object, got null (from the command line)");
     HfrError err;
     const char *ok[] = {"camera.width=100"};
     CHECK(load(file, ok, 1, &err) == HFR_OK);
