@@ -38,6 +38,22 @@ fi
 chmod 755 "$SCRATCH/ro"
 rm -rf "$SCRATCH/ro"
 
+check "an output that is a folder, lacks its extension, or names the same file twice -> exit 2, nothing written"
+mkdir "$SCRATCH/adir"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/p.png" --exr "$SCRATCH/adir"
+expect_rc 2
+expect_one_line_stderr "EXR output is a directory"
+expect_no_file "$SCRATCH/p.png"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/noext"
+expect_rc 2
+expect_one_line_stderr "must end in .png"
+expect_no_file "$SCRATCH/noext"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/same.exr" --exr "$SCRATCH/same.exr"
+expect_rc 2
+expect_no_file "$SCRATCH/same.exr"
+rmdir "$SCRATCH/adir"
+expect_no_temps "$SCRATCH"
+
 mkdir "$SCRATCH/out"
 check "success: stdout is exactly the two written paths, files exist, no temp files left"
 run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/a.png" --exr "$SCRATCH/out/a.exr"
