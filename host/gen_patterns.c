@@ -64,7 +64,7 @@ static const HfrGenParamInfo rings_params[] = {
 };
 
 static const HfrGenParamInfo flat_params[] = {
-    {"level", HFR_FLAT_LEVEL, 0.5f, 0, 1, 0, "the constant height"},
+    {"level", HFR_FLAT_LEVEL, 1.0f, 0, 1, 0, "the constant height (1: at the reference plane)"},
 };
 
 #define ROWS(a) a, (int)(sizeof a / sizeof a[0])
