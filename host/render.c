@@ -50,6 +50,9 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
         upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
         upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
         upload(ctx->context, &tex->normal, "normal map", &d->buffers.normal, err) ||
+        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                             (size_t)tex->pyramid.params.total * sizeof(float), tex->pyramid.values,
+                             "height pyramid", &d->buffers.pyramid, err) ||
         hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE, pixels * sizeof(HfrHit), NULL,
                              "hit buffer", &d->buffers.hits, err) ||
         hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY, pixels * 4 * sizeof(float), NULL,
@@ -61,7 +64,7 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
 static void device_release(FrameDevice *d)
 {
     cl_mem *mems[] = {&d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
-                      &d->buffers.albedo, &d->buffers.normal};
+                      &d->buffers.albedo, &d->buffers.normal, &d->buffers.pyramid};
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
         if (*mems[i])
             clReleaseMemObject(*mems[i]);

@@ -94,5 +94,6 @@ void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRe
     material_params(&scene->material, tex, &p->material);
     light_params(&scene->light, &p->light);
     technique_params(&scene->technique, &p->technique);
+    p->pyramid = tex->pyramid.params;
     p->background = v3(scene->background);
 }

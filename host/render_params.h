@@ -3,6 +3,7 @@
 #define HFR_RENDER_PARAMS_H
 
 #include "scene.h"
+#include "shared/hfr_pyramid.h"
 #include "shared/hfr_types.h"
 #include "textures.h"
 
@@ -12,6 +13,7 @@ typedef struct HfrRenderParams {
     HfrMaterialParams material;
     HfrLightParams light;
     HfrTechniqueParams technique;
+    HfrPyramidParams pyramid;
     hfr_float4 background;
 } HfrRenderParams;
 

@@ -12,8 +12,10 @@ HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->surface, &p->surface, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->material, &p->material, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->technique, &p->technique, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->pyramid, &p->pyramid, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->hits, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err))
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err))
         return err->status;
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

@@ -13,11 +13,13 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->material, &p->material, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->light, &p->light, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->technique, &p->technique, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->pyramid, &p->pyramid, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->background, &p->background, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->hits, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->albedo, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->normal, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->rgba, err))
         return err->status;
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);

@@ -10,6 +10,7 @@
 typedef struct HfrFrameBuffers {
     cl_mem hits, rgba;
     cl_mem height, albedo, normal;
+    cl_mem pyramid; /* the height map's max-mipmap (exact) */
 } HfrFrameBuffers;
 
 HfrStatus hfr_stage_primary_enqueue(cl_command_queue queue, cl_kernel kernel,

@@ -1,5 +1,7 @@
 #include "textures.h"
 
+#include "shared/hfr_types.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -75,6 +77,15 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
         return err->status;
     }
     clamp_unit(&tex->height);
+    if (hfr_height_pyramid_build(tex->height.pixels, tex->height.width, tex->height.height,
+                                 scene->surface.address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE
+                                                                             : HFR_ADDRESS_WRAP_MODE,
+                                 m->convention == HFR_DEPTH_MAP ? HFR_CONVENTION_DEPTH
+                                                                : HFR_CONVENTION_HEIGHT,
+                                 &tex->pyramid, err) != HFR_OK) {
+        hfr_textures_free(tex);
+        return err->status;
+    }
     return HFR_OK;
 }
 
@@ -83,4 +94,5 @@ void hfr_textures_free(HfrTextures *tex)
     hfr_image_free(&tex->height);
     hfr_image_free(&tex->albedo);
     hfr_image_free(&tex->normal);
+    hfr_height_pyramid_free(&tex->pyramid);
 }

@@ -1,14 +1,17 @@
 /* The scene's textures as float buffers ready for upload: height 1 channel clamped to [0, 1],
- * albedo and normal maps 4 channels. Absent maps become a 1x1 placeholder. */
+ * albedo and normal maps 4 channels, and the height map's max-mipmap. Absent maps become a
+ * 1x1 placeholder. */
 #ifndef HFR_TEXTURES_H
 #define HFR_TEXTURES_H
 
+#include "height_pyramid.h"
 #include "image_io.h"
 #include "scene.h"
 
 typedef struct HfrTextures {
     HfrImage height, albedo, normal;
     int has_height, has_albedo, has_normal;
+    HfrHeightPyramid pyramid; /* max-mipmap of the height map, for the exact intersector */
 } HfrTextures;
 
 HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err);

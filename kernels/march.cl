@@ -3,8 +3,9 @@
 #include "shared/hfr_technique.h"
 
 __kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
-                        HfrTechniqueParams tech, __global HfrHit *hits,
-                        __global const float *height_map)
+                        HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
+                        __global HfrHit *hits, __global const float *height_map,
+                        __global const float *pyramid)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     if (x >= cam.width || y >= cam.height)
@@ -17,6 +18,6 @@ __kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialP
                          mat.convention};
     HfrReliefRay ray = hfr_relief_ray(&surf, &mat, &cam, hfr_primary_direction(&cam, x, y),
                                       base.u, base.v, base.depth, tech.reference_plane);
-    HfrMarchResult res = hfr_technique_march(&hf, &ray, &tech);
+    HfrMarchResult res = hfr_technique_march(&hf, pyramid, &pyramid_params, &ray, &tech);
     hits[idx] = hfr_technique_hit(&ray, &res, &surf, &tech);
 }

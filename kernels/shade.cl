@@ -20,7 +20,8 @@ static hfr_float4 shading_normal(const HfrSurfaceParams *surf, const HfrMaterial
 
 static float light_visibility(const HfrSurfaceParams *surf, const HfrMaterialParams *mat,
                               const HfrTechniqueParams *tech, const HfrLightParams *light,
-                              __global const float *height_map, HfrHit hit, hfr_float4 p)
+                              __global const float *height_map, __global const float *pyramid,
+                              const HfrPyramidParams *pp, HfrHit hit, hfr_float4 p)
 {
     if (tech->shadows == HFR_SHADOWS_OFF || !mat->has_height_map)
         return 1.0f;
@@ -35,14 +36,17 @@ static float light_visibility(const HfrSurfaceParams *surf, const HfrMaterialPar
         return 0.0f;
     if (tech->shadows == HFR_SHADOWS_SOFT)
         return hfr_shadow_soft(&hf, &r, d_hit, tech->shadow_steps, tech->shadow_softness, &fetches);
+    if (tech->id == HFR_TECHNIQUE_EXACT)
+        return hfr_shadow_exact(&hf, pyramid, pp, &r, d_hit, &fetches);
     return hfr_shadow_hard(&hf, &r, d_hit, tech->shadow_steps, &fetches);
 }
 
 __kernel void hfr_shade(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
-                        HfrLightParams light, HfrTechniqueParams tech, float4 background,
+                        HfrLightParams light, HfrTechniqueParams tech,
+                        HfrPyramidParams pyramid_params, float4 background,
                         __global const HfrHit *hits, __global const float *height_map,
                         __global const float *albedo_map, __global const float *normal_map,
-                        __global float4 *rgba)
+                        __global const float *pyramid, __global float4 *rgba)
 {
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     if (x >= cam.width || y >= cam.height)
@@ -59,7 +63,8 @@ __kernel void hfr_shade(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialP
         albedo = hfr_sample4(albedo_map, mat.albedo_width, mat.albedo_height, hit.u, hit.v,
                              surf.address);
     hfr_float4 p = hfr_madd(cam.position, hfr_primary_direction(&cam, x, y), hit.depth);
-    float visibility = light_visibility(&surf, &mat, &tech, &light, height_map, hit, p);
+    float visibility = light_visibility(&surf, &mat, &tech, &light, height_map, pyramid,
+                                        &pyramid_params, hit, p);
     hfr_float4 c = hfr_blinn_phong(&light, &mat, &surf, albedo, n, p, cam.position, visibility);
     rgba[idx] = (float4)(c.x, c.y, c.z, 1.0f);
 }

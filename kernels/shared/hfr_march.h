@@ -14,7 +14,8 @@
 typedef struct HfrMarchResult {
     float d;           /* depth of the hit along the ray */
     hfr_uint fetches;  /* height fetches spent */
-    hfr_uint steps;    /* linear samples + refinement estimates */
+    hfr_uint steps;    /* linear samples + refinement estimates (exact: nodes visited) */
+    hfr_uint found;    /* 0: no hit could be given (exact stopped at its visit limit) */
 } HfrMarchResult;
 
 /* Parallax mapping, Kaneko et al. 2001, and offset limiting, Welsh 2004 (his eqs. 4-1, 4-2):
@@ -33,6 +34,7 @@ HFR_INLINE HfrMarchResult hfr_march_parallax_offset(const HfrHeightField *hf, co
     HfrMarchResult r;
     r.fetches = 0u;
     r.steps = 1u;
+    r.found = 1u;
     float d_ref = 1.0f - reference_plane;
     float depth = hfr_relief_depth(hf, hfr_relief_u(ray, d_ref), hfr_relief_v(ray, d_ref), &r.fetches);
     r.d = d_ref + (depth - d_ref) * k;
@@ -147,6 +149,7 @@ HFR_INLINE HfrMarchResult hfr_march_search(const HfrHeightField *hf, const HfrRe
     HfrMarchResult res;
     res.fetches = 0u;
     res.steps = 0u;
+    res.found = 1u;
     int n = hfr_march_step_count(min_steps, max_steps, ray->cos_view);
     HfrBracket b = hfr_march_linear(hf, ray, n, &res);
     res.d = hfr_march_refine(hf, ray, b, refine_kind, refine_estimates, &res);

@@ -5,6 +5,7 @@
 #ifndef HFR_SHADOW_H
 #define HFR_SHADOW_H
 
+#include "hfr_exact.h"
 #include "hfr_limits.h"
 #include "hfr_relief.h"
 
@@ -42,6 +43,17 @@ HFR_INLINE float hfr_shadow_hard(const HfrHeightField *hf, const HfrReliefRay *r
             return 0.0f;
     }
     return 1.0f;
+}
+
+/* Exact hard shadow: the light ray's first intersection with the bilinear surface lies before
+ * the hit point (by more than float noise). Used with the exact technique. */
+HFR_INLINE float hfr_shadow_exact(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                                  const HfrPyramidParams *pp, const HfrReliefRay *r, float d_hit,
+                                  hfr_uint *fetches)
+{
+    HfrExactResult e = hfr_exact_intersect(hf, pyramid, pp, r);
+    *fetches += e.fetches;
+    return (e.found && e.d < d_hit - 1e-4f) ? 0.0f : 1.0f;
 }
 
 /* Approximate soft shadow after Tatarchuk 2006 (sec. 3.4): the surface's height above the light

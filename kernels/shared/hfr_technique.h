@@ -2,12 +2,30 @@
 #ifndef HFR_TECHNIQUE_H
 #define HFR_TECHNIQUE_H
 
+#include "hfr_exact.h"
 #include "hfr_march.h"
 
-HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, const HfrReliefRay *ray,
+/* The exact reference as a technique: its visits count as steps. */
+HFR_INLINE HfrMarchResult hfr_technique_exact(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                                              const HfrPyramidParams *pp, const HfrReliefRay *ray)
+{
+    HfrExactResult e = hfr_exact_intersect(hf, pyramid, pp, ray);
+    HfrMarchResult r;
+    r.d = e.d;
+    r.fetches = e.fetches;
+    r.steps = e.visits;
+    r.found = e.found;
+    return r;
+}
+
+/* pyramid / pp: the height map's max-mipmap, used by `exact` only (may be NULL otherwise). */
+HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                                              const HfrPyramidParams *pp, const HfrReliefRay *ray,
                                               const HfrTechniqueParams *t)
 {
     switch (t->id) {
+    case HFR_TECHNIQUE_EXACT:
+        return hfr_technique_exact(hf, pyramid, pp, ray);
     case HFR_TECHNIQUE_PARALLAX:
         return hfr_march_parallax(hf, ray, t->reference_plane, t->parallax_min_cos);
     case HFR_TECHNIQUE_PARALLAX_LIMITED:
@@ -39,7 +57,7 @@ HFR_INLINE HfrHit hfr_technique_hit(const HfrReliefRay *ray, const HfrMarchResul
     hit.iterations = res->steps;
     hit.flags = HFR_HIT_FLAG_HIT;
     hit.pad0 = 0u;
-    if (t->silhouettes && !hfr_technique_on_quad(surf, hit.u, hit.v)) {
+    if (!res->found || (t->silhouettes && !hfr_technique_on_quad(surf, hit.u, hit.v))) {
         hit.flags = 0u;
         hit.depth = INFINITY;
     }

@@ -62,7 +62,7 @@ static void test_flat_zero_offset(float elevation, const int *ids, int id_count)
             /* base uv (0.3, 0.6): the top-plane crossing lies d_ref * delta before it */
             float du = 0.02f * slope, dv = -0.01f * slope;
             HfrReliefRay r = ray_of(0.3f - d_ref * du, 0.6f - d_ref * dv, du, dv, cos_view);
-            HfrMarchResult res = hfr_technique_march(&hf, &r, &t);
+            HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
             CHECK_NEAR(hfr_relief_u(&r, res.d), 0.3, 2e-6);
             CHECK_NEAR(hfr_relief_v(&r, res.d), 0.6, 2e-6);
         }
@@ -88,16 +88,16 @@ static void test_parallax_equations(void)
     cam.forward = hfr_vec3(0.6f, 0, -0.8f);
     HfrReliefRay r = hfr_relief_ray(&surf, &mat, &cam, hfr_vec3(0.6f, 0, -0.8f), 0.5f, 0.5f, 1.0f, 1.0f);
     HfrTechniqueParams t = technique(HFR_TECHNIQUE_PARALLAX);
-    HfrMarchResult res = hfr_technique_march(&hf, &r, &t);
+    HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
     CHECK_NEAR(hfr_relief_u(&r, res.d), 0.5 + 0.05625, 1e-6);
     CHECK_NEAR(hfr_relief_v(&r, res.d), 0.5, 1e-7);
     CHECK(res.fetches == 1);
     t = technique(HFR_TECHNIQUE_PARALLAX_LIMITED);
-    res = hfr_technique_march(&hf, &r, &t);
+    res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
     CHECK_NEAR(hfr_relief_u(&r, res.d), 0.5 + 0.045, 1e-6);
     /* Z of the chosen point: on the view ray, 0.75 * 0.1 / 0.8 (parallax) beyond the quad */
     t = technique(HFR_TECHNIQUE_PARALLAX);
-    res = hfr_technique_march(&hf, &r, &t);
+    res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
     HfrHit hit = hfr_technique_hit(&r, &res, &surf, &t);
     CHECK_NEAR(hit.depth, 1.0 + 0.075 / 0.8, 1e-6); /* forward = view: depth = distance */
 }
@@ -110,7 +110,7 @@ static void test_parallax_grazing_clamp(void)
     float cos_view = 1e-4f, slope = sqrtf(1 - cos_view * cos_view) / cos_view;
     HfrReliefRay r = ray_of(0.5f, 0.5f, 0.01f * slope, 0.0f, cos_view);
     HfrTechniqueParams t = technique(HFR_TECHNIQUE_PARALLAX);
-    HfrMarchResult res = hfr_technique_march(&hf, &r, &t);
+    HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
     float u = hfr_relief_u(&r, res.d);
     CHECK(isfinite(u) && isfinite(res.d));
     CHECK_NEAR(u - 0.5f, 0.01 * slope * (cos_view / 0.1), 1e-3);
@@ -285,15 +285,15 @@ static void test_silhouette(void)
     t.silhouettes = 1;
     HfrHeightField hf = field();
     HfrReliefRay leaves = ray_of(0.95f, 0.5f, 0.1f, 0.0f, 0.5f); /* hits at u = 1.05 */
-    HfrMarchResult res = hfr_technique_march(&hf, &leaves, &t);
+    HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &leaves, &t);
     CHECK(!(hfr_technique_hit(&leaves, &res, &surf, &t).flags & HFR_HIT_FLAG_HIT));
     HfrReliefRay stays = ray_of(0.5f, 0.5f, 0.1f, 0.0f, 0.5f);
-    res = hfr_technique_march(&hf, &stays, &t);
+    res = hfr_technique_march(&hf, NULL, NULL, &stays, &t);
     HfrHit hit = hfr_technique_hit(&stays, &res, &surf, &t);
     CHECK(hit.flags & HFR_HIT_FLAG_HIT);
     CHECK_NEAR(hit.u, 0.6, 1e-6);
     t.silhouettes = 0;
-    res = hfr_technique_march(&hf, &leaves, &t);
+    res = hfr_technique_march(&hf, NULL, NULL, &leaves, &t);
     CHECK(hfr_technique_hit(&leaves, &res, &surf, &t).flags & HFR_HIT_FLAG_HIT);
 }
 

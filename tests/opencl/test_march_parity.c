@@ -5,6 +5,7 @@
 
 #include "cl_build.h"
 #include "cl_fixture.h"
+#include "height_pyramid.h"
 #include "render_params.h"
 #include "shared/hfr_primary.h"
 #include "shared/hfr_technique.h"
@@ -14,6 +15,7 @@
 enum { W = 96, H = 64, TEX = 64 };
 
 static float height[TEX * TEX];
+static HfrHeightPyramid pyramid;
 
 /* Smooth waves plus a step: both the refinements' easy and hard cases. */
 static void make_height(void)
@@ -58,7 +60,7 @@ static HfrHit host_hit(const HfrRenderParams *p, int x, int y)
     HfrReliefRay ray = hfr_relief_ray(&p->surface, &p->material, &p->camera,
                                       hfr_primary_direction(&p->camera, x, y), base.u, base.v,
                                       base.depth, p->technique.reference_plane);
-    HfrMarchResult res = hfr_technique_march(&hf, &ray, &p->technique);
+    HfrMarchResult res = hfr_technique_march(&hf, pyramid.values, &pyramid.params, &ray, &p->technique);
     return hfr_technique_hit(&ray, &res, &p->surface, &p->technique);
 }
 
@@ -72,11 +74,13 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int techn
     tex.has_height = 1;
     tex.albedo = tex.normal = (HfrImage){1, 1, 4, NULL};
     HfrRenderParams p;
+    tex.pyramid = pyramid;
     hfr_render_params_make(&s, &tex, &p);
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
     b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * W * H, NULL);
     b.height = cl_fixture_buffer(fx, sizeof height, height);
+    b.pyramid = cl_fixture_buffer(fx, (size_t)pyramid.params.total * sizeof(float), pyramid.values);
     size_t origin[2] = {0, 0}, size[2] = {W, H};
     CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, &p, &b, origin, size, NULL, &fx->err) == HFR_OK);
     CHECK(hfr_stage_march_enqueue(fx->ctx.queue, march, &p, &b, origin, size, NULL, &fx->err) == HFR_OK);
@@ -103,11 +107,16 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int techn
     CHECK(bad == 0);
     clReleaseMemObject(b.hits);
     clReleaseMemObject(b.height);
+    clReleaseMemObject(b.pyramid);
 }
 
 int main(void)
 {
     make_height();
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_height_pyramid_build(height, TEX, TEX, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT,
+                                   &pyramid, &err) == HFR_OK);
     ClFixture fx;
     if (!cl_fixture_open(&fx))
         return 1;
@@ -119,12 +128,13 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx.err) == HFR_OK);
     CHECK(hfr_cl_build_kernel(program, "hfr_march", &march, &fx.err) == HFR_OK);
     const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
-                       HFR_TECH_RELIEF};
-    for (int i = 0; i < 5; i++)
+                       HFR_TECH_RELIEF, HFR_TECH_EXACT};
+    for (int i = 0; i < 6; i++)
         compare(&fx, primary, march, ids[i]);
     clReleaseKernel(primary);
     clReleaseKernel(march);
     clReleaseProgram(program);
     cl_fixture_close(&fx);
+    hfr_height_pyramid_free(&pyramid);
     return test_report("test_march_parity");
 }

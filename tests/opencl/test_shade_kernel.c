@@ -33,6 +33,7 @@ static void run_shade(Rig *rig, const HfrRenderParams *p, const HfrTextures *tex
         hits[i].flags = i == 0 ? 0u : HFR_HIT_FLAG_HIT; /* pixel 0 misses */
     }
     HfrFrameBuffers b;
+    memset(&b, 0, sizeof b); /* no pyramid: these scenes never use the exact technique */
     b.hits = cl_fixture_buffer(&rig->fx, sizeof hits, hits);
     b.rgba = cl_fixture_buffer(&rig->fx, sizeof(float) * 4 * W * H, NULL);
     b.height = upload(rig, &tex->height);
