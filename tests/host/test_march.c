@@ -4,6 +4,7 @@
 #define _DEFAULT_SOURCE /* M_PI */
 #include <stdlib.h>
 
+#include "height_pyramid.h"
 #include "shared/hfr_technique.h"
 #include "test_util.h"
 
@@ -273,6 +274,56 @@ static void test_spike_skipped(void)
     double fine = hfr_march_search(&hf, &r, 256, 256, HFR_REFINE_BINARY, 8).d;
     CHECK(fabs(coarse - want) > 0.05); /* layer skipped: it lands on the ground beyond */
     CHECK_NEAR(fine, want, 1e-4);
+    /* the exact intersector finds the spike whatever the step count */
+    HfrHeightPyramid pyr;
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_height_pyramid_build(texels, N, N, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_HEIGHT, &pyr, &err) == HFR_OK);
+    HfrTechniqueParams t = technique(HFR_TECHNIQUE_EXACT);
+    HfrMarchResult exact = hfr_technique_march(&hf, pyr.values, &pyr.params, &r, &t);
+    CHECK(exact.found);
+    CHECK_NEAR(exact.d, want, 1e-5);
+    hfr_height_pyramid_free(&pyr);
+}
+
+/* steep, pom and relief converge to exact as the step count grows, on a rough map (sum of
+ * sines of several frequencies plus steps) over many rays: the mean uv error falls, and at
+ * 256 steps is below 1e-3 texel for the refined searches. */
+static void test_convergence_to_exact(void)
+{
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++)
+            texels[j * N + i] = (float)(0.5 + 0.2 * sin(2 * M_PI * 3 * i / N) * sin(2 * M_PI * 5 * j / N) +
+                                        0.1 * sin(2 * M_PI * 11 * (i + j) / N) + ((i / 16) % 2 ? 0.15 : -0.15));
+    HfrHeightField hf = field();
+    HfrHeightPyramid pyr;
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_height_pyramid_build(texels, N, N, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT, &pyr, &err) == HFR_OK);
+    HfrTechniqueParams exact_t = technique(HFR_TECHNIQUE_EXACT);
+    const int kinds[3] = {HFR_REFINE_NONE, HFR_REFINE_SECANT, HFR_REFINE_BINARY};
+    double prev[3] = {1e9, 1e9, 1e9};
+    for (int steps = 4; steps <= 512; steps *= 4) {
+        double sum[3] = {0, 0, 0};
+        for (int k = 0; k < 200; k++) {
+            float az = 0.7f * (float)k, len = 0.05f + 0.002f * (float)(k % 50);
+            HfrReliefRay r = ray_of(0.013f * (float)k, 0.007f * (float)k, len * cosf(az), len * sinf(az), 0.5f);
+            HfrMarchResult e = hfr_technique_march(&hf, pyr.values, &pyr.params, &r, &exact_t);
+            for (int m = 0; m < 3; m++) {
+                HfrMarchResult s = hfr_march_search(&hf, &r, steps, steps, kinds[m], 4);
+                sum[m] += fabs((double)s.d - e.d) * len * N; /* depth error x texels per depth */
+            }
+        }
+        for (int m = 0; m < 3; m++) {
+            CHECK(sum[m] / 200 <= prev[m] * 1.05 + 1e-6);
+            prev[m] = sum[m] / 200;
+        }
+    }
+    fprintf(stderr, "at 256 steps, mean error vs exact: steep %.2e, secant %.2e, binary %.2e texel\n",
+            prev[0], prev[1], prev[2]);
+    CHECK(prev[1] < 1e-3 && prev[2] < 1e-3);
+    CHECK(prev[0] < 0.1);
+    hfr_height_pyramid_free(&pyr);
 }
 
 /* Silhouettes: a ray leaving the quad before its hit is a miss; one that hits on it is not. */
@@ -310,6 +361,7 @@ int main(void)
     test_step_edge();
     test_sine_convergence();
     test_spike_skipped();
+    test_convergence_to_exact();
     test_silhouette();
     return test_report("test_march");
 }
