@@ -7,7 +7,8 @@
 static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
-                                             "--width", "--height", "--steps", "--refine"};
+                                             "--width", "--height", "--steps", "--refine",
+                                             "--tess-level", "--tess-pixels", "--tess-memory"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (strcmp(opt, with_value[i]) == 0)
             return 1;
@@ -61,6 +62,12 @@ static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char
         return add_steps(a, value, err);
     else if (strcmp(opt, "--refine") == 0)
         return add_derived(a, 4, "technique.refine", value, 1, err);
+    else if (strcmp(opt, "--tess-level") == 0)
+        return add_derived(a, 5, "technique.tess_level", value, 0, err);
+    else if (strcmp(opt, "--tess-pixels") == 0)
+        return add_derived(a, 6, "technique.tess_pixels", value, 0, err);
+    else if (strcmp(opt, "--tess-memory") == 0)
+        return add_derived(a, 7, "technique.tess_memory", value, 0, err);
     else if (strcmp(opt, "--width") == 0)
         return add_derived(a, 1, "camera.width", value, 0, err);
     else if (strcmp(opt, "--height") == 0)

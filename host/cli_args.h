@@ -5,7 +5,7 @@
 #include "error.h"
 
 #define HFR_CLI_MAX_SETS 64
-#define HFR_CLI_SHORTHANDS 5 /* --technique --width --height --steps --refine */
+#define HFR_CLI_SHORTHANDS 8 /* --technique --width --height --steps --refine --tess-* */
 
 typedef struct HfrRenderArgs {
     const char *scene;

@@ -69,7 +69,8 @@ static const char *const address_names[] = {"wrap", "clamp", NULL};
 static const char *const convention_names[] = {"height", "depth", NULL};
 static const char *const light_type_names[] = {"directional", "point", NULL};
 static const char *const technique_names[HFR_TECH_COUNT + 1] = {
-    "flat", "normal", "parallax", "parallax-limited", "steep", "pom", "relief", "exact", NULL};
+    "flat", "normal", "parallax", "parallax-limited", "steep", "pom", "relief", "exact",
+    "tessellation", NULL};
 static const char *const shadow_names[] = {"off", "hard", "soft", NULL};
 static const char *const refine_names[] = {"none", "secant", "binary", NULL};
 
@@ -149,6 +150,9 @@ static const Field technique_fields[] = {
     NUM("reference_plane", technique.reference_plane, R_CLOSED(0, 1), 1),
     NUM("parallax_min_cos", technique.parallax_min_cos, R_OPEN(0, 1.0000001), 0.1),
     NUM("shadow_softness", technique.shadow_softness, R_GT0, 4),
+    INT("tess_level", technique.tess_level, R_CLOSED(1, 4096), 64),
+    NUM("tess_pixels", technique.tess_pixels, R_GE0, 0),
+    INT("tess_memory", technique.tess_memory_mib, R_CLOSED(16, 1048576), 1024),
     {0},
 };
 
@@ -900,7 +904,7 @@ static HfrStatus technique_to_object(const Ctx *c, cJSON *root)
  * linear alone; self-shadowing on for the searching techniques, off for the others. */
 static void resolve_technique_presets(HfrSceneTechnique *t)
 {
-    int searches = t->id >= HFR_TECH_STEEP;
+    int searches = t->id >= HFR_TECH_STEEP; /* steep .. exact, and tessellation */
     if ((int)t->refine_kind < 0)
         t->refine_kind = t->id == HFR_TECH_POM      ? HFR_REFINE_KIND_SECANT
                          : t->id == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY

@@ -21,6 +21,7 @@ typedef enum HfrTechniqueId {
     HFR_TECH_POM,
     HFR_TECH_RELIEF,
     HFR_TECH_EXACT,
+    HFR_TECH_TESSELLATION,
     HFR_TECH_COUNT
 } HfrTechniqueId;
 typedef enum HfrRefineKind { HFR_REFINE_KIND_NONE = 0, HFR_REFINE_KIND_SECANT, HFR_REFINE_KIND_BINARY } HfrRefineKind;
@@ -78,6 +79,9 @@ typedef struct HfrSceneTechnique {
     float reference_plane;      /* height of the base quad within the relief; default 1 (top) */
     float parallax_min_cos;     /* parallax grazing clamp on N.V; default 0.1 */
     float shadow_softness;      /* soft shadow gain; default 4 */
+    int tess_level;             /* tessellation: N x N micro-quads per patch (uniform); default 64 */
+    float tess_pixels;          /* tessellation: target pixels per micro-edge (adaptive); 0: uniform */
+    int tess_memory_mib;        /* tessellation: cap on micro-geometry memory; default 1024 */
 } HfrSceneTechnique;
 
 typedef struct HfrSceneOutput {

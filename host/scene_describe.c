@@ -22,8 +22,9 @@ void hfr_scene_describe_technique(const HfrSceneTechnique *t, char *out, size_t 
         snprintf(refine, sizeof refine, "%s:%d", refine_name(t->refine_kind), t->refine_steps);
     snprintf(out, size,
              "technique=%s steps=%d:%d refine=%s shadows=%s shadow_steps=%d shadow_softness=%g "
-             "silhouettes=%s reference_plane=%g parallax_min_cos=%g",
+             "silhouettes=%s reference_plane=%g parallax_min_cos=%g tess_level=%d tess_pixels=%g "
+             "tess_memory=%d",
              t->name, t->min_steps, t->max_steps, refine, shadow_name(t->shadows), t->shadow_steps,
              (double)t->shadow_softness, t->silhouettes ? "on" : "off", (double)t->reference_plane,
-             (double)t->parallax_min_cos);
+             (double)t->parallax_min_cos, t->tess_level, (double)t->tess_pixels, t->tess_memory_mib);
 }

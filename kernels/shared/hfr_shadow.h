@@ -16,6 +16,10 @@ HFR_INLINE int hfr_shadow_ray(const HfrSurfaceParams *surf, const HfrMaterialPar
 {
     float lx = hfr_dot(to_light, surf->tangent), ly = hfr_dot(to_light, surf->bitangent);
     float lz = hfr_dot(to_light, surf->normal);
+    r->u0 = u;
+    r->v0 = v;
+    r->du = r->dv = r->dist_per_depth = r->z_per_dist = r->z0 = 0.0f;
+    r->cos_view = lz;
     if (!(lz > 1e-6f))
         return 0;
     float k = mat->depth_scale / lz; /* world distance per unit of depth */
@@ -24,9 +28,6 @@ HFR_INLINE int hfr_shadow_ray(const HfrSurfaceParams *surf, const HfrMaterialPar
     r->u0 = u - d_hit * r->du;
     r->v0 = v - d_hit * r->dv;
     r->dist_per_depth = k;
-    r->cos_view = lz;
-    r->z_per_dist = 0.0f;
-    r->z0 = 0.0f;
     return 1;
 }
 

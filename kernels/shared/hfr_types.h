@@ -63,6 +63,7 @@ typedef struct HfrLightParams {
 #define HFR_TECHNIQUE_POM 5
 #define HFR_TECHNIQUE_RELIEF 6
 #define HFR_TECHNIQUE_EXACT 7
+#define HFR_TECHNIQUE_TESSELLATION 8 /* micro-triangles, rasterized: not a per-pixel march */
 
 #define HFR_SHADOWS_OFF 0
 #define HFR_SHADOWS_HARD 1
