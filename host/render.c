@@ -148,6 +148,9 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     HfrTextures tex;
     FrameDevice d;
     memset(&d, 0, sizeof d);
+    if (scene->technique.id == HFR_TECH_TESSELLATION)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique tessellation is not available in this build yet",
+                             scene->path);
     if (hfr_textures_load(scene, &tex, err) != HFR_OK)
         return err->status;
     HfrRenderParams params;
