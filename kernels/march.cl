@@ -1,6 +1,5 @@
 /* Per-pixel relief: turns each base-quad hit into the technique's hit on the height field. */
-#include "shared/hfr_primary.h"
-#include "shared/hfr_technique.h"
+#include "shared/hfr_pixel.h"
 
 __kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
                         HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
@@ -10,14 +9,13 @@ __kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialP
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     if (x >= cam.width || y >= cam.height)
         return;
+    HfrPixelScene s;
+    s.cam = cam;
+    s.surf = surf;
+    s.mat = mat;
+    s.tech = tech;
+    s.pyramid = pyramid_params;
+    HfrPixelMaps m = {height_map, 0, 0, pyramid};
     int idx = y * cam.width + x;
-    HfrHit base = hits[idx];
-    if (!(base.flags & HFR_HIT_FLAG_HIT))
-        return;
-    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address,
-                         mat.convention};
-    HfrReliefRay ray = hfr_relief_ray(&surf, &mat, &cam, hfr_primary_direction(&cam, x, y),
-                                      base.u, base.v, base.depth, tech.reference_plane);
-    HfrMarchResult res = hfr_technique_march(&hf, pyramid, &pyramid_params, &ray, &tech);
-    hits[idx] = hfr_technique_hit(&ray, &res, &surf, &tech);
+    hits[idx] = hfr_pixel_march(&s, &m, hits[idx], x, y);
 }

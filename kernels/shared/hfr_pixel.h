@@ -1,0 +1,101 @@
+/* One pixel's march and shade, written once for the OpenCL kernels (march.cl, shade.cl) and
+ * the native host renderer (host/native_render.c), so both run the very same code. */
+#ifndef HFR_PIXEL_H
+#define HFR_PIXEL_H
+
+#include "hfr_primary.h"
+#include "hfr_shading.h"
+#include "hfr_shadow.h"
+#include "hfr_technique.h"
+
+/* The frame's maps (float buffers) and the constants every pixel shares. */
+typedef struct HfrPixelMaps {
+    const HFR_GLOBAL float *height, *albedo, *normal, *pyramid;
+} HfrPixelMaps;
+
+typedef struct HfrPixelScene {
+    HfrCameraParams cam;
+    HfrSurfaceParams surf;
+    HfrMaterialParams mat;
+    HfrLightParams light;
+    HfrTechniqueParams tech;
+    HfrPyramidParams pyramid;
+    hfr_float4 background;
+} HfrPixelScene;
+
+HFR_INLINE HfrHeightField hfr_pixel_height_field(const HfrPixelScene *s, const HfrPixelMaps *m)
+{
+    HfrHeightField hf;
+    hf.texels = m->height;
+    hf.width = s->mat.height_width;
+    hf.height = s->mat.height_height;
+    hf.address = s->surf.address;
+    hf.convention = s->mat.convention;
+    return hf;
+}
+
+/* The technique's hit for pixel (x, y) from its base-quad hit. */
+HFR_INLINE HfrHit hfr_pixel_march(const HfrPixelScene *s, const HfrPixelMaps *m, HfrHit base, int x, int y)
+{
+    if (!(base.flags & HFR_HIT_FLAG_HIT))
+        return base;
+    HfrHeightField hf = hfr_pixel_height_field(s, m);
+    HfrReliefRay ray = hfr_relief_ray(&s->surf, &s->mat, &s->cam, hfr_primary_direction(&s->cam, x, y),
+                                      base.u, base.v, base.depth, s->tech.reference_plane);
+    HfrMarchResult res = hfr_technique_march(&hf, m->pyramid, &s->pyramid, &ray, &s->tech);
+    return hfr_technique_hit(&ray, &res, &s->surf, &s->tech);
+}
+
+/* Shading normal: the quad's for flat; otherwise the normal map, or the height map's central
+ * differences, at the (displaced) hit coordinates. */
+HFR_INLINE hfr_float4 hfr_pixel_normal(const HfrPixelScene *s, const HfrPixelMaps *m, float u, float v)
+{
+    if (s->tech.id == HFR_TECHNIQUE_FLAT)
+        return s->surf.normal;
+    if (s->mat.has_normal_map)
+        return hfr_tangent_to_world(&s->surf, hfr_normal_from_map(m->normal, &s->mat, &s->surf, u, v));
+    if (s->mat.has_height_map)
+        return hfr_tangent_to_world(&s->surf, hfr_normal_from_height(m->height, &s->mat, &s->surf, u, v));
+    return s->surf.normal;
+}
+
+/* Light visibility at the hit (self-shadowing), from the surface point under it. */
+HFR_INLINE float hfr_pixel_visibility(const HfrPixelScene *s, const HfrPixelMaps *m, HfrHit hit,
+                                      hfr_float4 p)
+{
+    if (s->tech.shadows == HFR_SHADOWS_OFF || !s->mat.has_height_map)
+        return 1.0f;
+    HfrHeightField hf = hfr_pixel_height_field(s, m);
+    HfrReliefRay r;
+    hfr_uint fetches = 0u; /* shadow fetches are not the technique's: not counted */
+    /* A linear search's hit lies up to a step below the surface and would shadow itself. */
+    float d_hit = hfr_relief_depth(&hf, hit.u, hit.v, &fetches);
+    if (!hfr_shadow_ray(&s->surf, &s->mat, hfr_to_light(&s->light, p), hit.u, hit.v, d_hit, &r))
+        return 0.0f;
+    if (s->tech.shadows == HFR_SHADOWS_SOFT)
+        return hfr_shadow_soft(&hf, &r, d_hit, s->tech.shadow_steps, s->tech.shadow_softness, &fetches);
+    if (s->tech.id == HFR_TECHNIQUE_EXACT)
+        return hfr_shadow_exact(&hf, m->pyramid, &s->pyramid, &r, d_hit, &fetches);
+    return hfr_shadow_hard(&hf, &r, d_hit, s->tech.shadow_steps, &fetches);
+}
+
+/* Linear RGBA of pixel (x, y): the background (alpha 0) on a miss. */
+HFR_INLINE hfr_float4 hfr_pixel_shade(const HfrPixelScene *s, const HfrPixelMaps *m, HfrHit hit, int x, int y)
+{
+    hfr_float4 c = s->background;
+    c.w = 0.0f;
+    if (!(hit.flags & HFR_HIT_FLAG_HIT))
+        return c;
+    hfr_float4 n = hfr_pixel_normal(s, m, hit.u, hit.v);
+    hfr_float4 albedo = s->mat.albedo_color;
+    if (s->mat.has_albedo_map)
+        albedo = hfr_sample4(m->albedo, s->mat.albedo_width, s->mat.albedo_height, hit.u, hit.v,
+                             s->surf.address);
+    hfr_float4 p = hfr_madd(s->cam.position, hfr_primary_direction(&s->cam, x, y), hit.depth);
+    float visibility = hfr_pixel_visibility(s, m, hit, p);
+    c = hfr_blinn_phong(&s->light, &s->mat, &s->surf, albedo, n, p, s->cam.position, visibility);
+    c.w = 1.0f;
+    return c;
+}
+
+#endif
