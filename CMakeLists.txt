@@ -28,6 +28,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 find_package(OpenCL REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(MATH_LIBRARY m)
 
 

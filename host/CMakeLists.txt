@@ -35,15 +35,18 @@ add_library(hfr_core STATIC
   cmd_render.c
   cmd_devices.c
   cmd_grid.c
+  native_render.c
 )
 target_include_directories(hfr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/kernels
   ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
-target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL)
+target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL OpenMP::OpenMP_C)
 
 include(gen.cmake)
+include(compare.cmake OPTIONAL)
+include(report.cmake OPTIONAL)
 include(exact.cmake OPTIONAL)
 
 add_executable(hfr main.c)

@@ -10,7 +10,7 @@
 
 #define NO_ICD_HINT \
     "no OpenCL platform found: install an OpenCL driver, e.g. `apt-get install pocl-opencl-icd` " \
-    "(CPU) and check /etc/OpenCL/vendors/"
+    "(CPU) and check /etc/OpenCL/vendors/, or render on the host with --device host"
 
 static void device_string(cl_device_id dev, cl_device_info what, char *out, size_t size)
 {

@@ -5,6 +5,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "file_util.h"
+#include "native_render.h"
 #include "render.h"
 #include "render_output.h"
 #include "scene.h"
@@ -12,7 +13,7 @@
 static const char *usage =
     "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
     "                  [--steps N|MIN:MAX] [--refine none|secant:N|binary:N]\n"
-    "                  [--width W --height H] [--device D] [--set key.path=value]...\n"
+    "                  [--width W --height H] [--device D|host] [--set key.path=value]...\n"
     "                  [--no-cache] [--progress] [--quiet|--verbose]\n";
 
 /* Output paths: the command line wins over the scene; with neither, the scene's name with
@@ -34,10 +35,10 @@ static void choose_outputs(const HfrRenderArgs *a, const HfrScene *scene, const 
     *exr = exr_buf;
 }
 
-static void print_verbose(const HfrScene *s, const HfrClContext *ctx, const HfrFrame *f)
+static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
 {
-    fprintf(stderr, "device: %s (%s, driver %s)\n", ctx->device.name, ctx->device.platform_name,
-            ctx->device.driver_version);
+    fprintf(stderr, "device: %s (%s, driver %s)\n", device->name, device->platform_name,
+            device->driver_version);
     char technique[512];
     hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
     fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
@@ -117,13 +118,18 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     if (png && exr && strcmp(png, exr) == 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
     HfrClContext ctx;
-    if (hfr_cl_runtime_open(args.device, &ctx, err) != HFR_OK)
-        return err->status;
-    HfrRenderOptions opt = {args.no_cache, args.quiet, args.progress, 0};
+    memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;
-    if (hfr_render_frame(&ctx, &scene, &opt, &frame, err) == HFR_OK) {
+    if (hfr_native_render_selected(args.device)) {
+        hfr_native_render_describe(&ctx.device);
+        hfr_native_render_frame(&scene, &frame, err);
+    } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
+        HfrRenderOptions opt = {args.no_cache, args.quiet, args.progress, 0};
+        hfr_render_frame(&ctx, &scene, &opt, &frame, err);
+    }
+    if (err->status == HFR_OK) {
         if (args.verbose)
-            print_verbose(&scene, &ctx, &frame);
+            print_verbose(&scene, &ctx.device, &frame);
         HfrOutputMeta meta = {command_line, &ctx.device};
         write_outputs(png, exr, &frame, &scene, &meta, err);
         hfr_render_frame_free(&frame);

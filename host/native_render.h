@@ -1,0 +1,18 @@
+/* The native renderer: the shared pixel code of kernels/shared/hfr_pixel.h compiled as host C
+ * and run on every core with OpenMP. It renders with `--device host` when no OpenCL device
+ * exists, and is the bench's same-algorithm reference. */
+#ifndef HFR_NATIVE_RENDER_H
+#define HFR_NATIVE_RENDER_H
+
+#include "cl_runtime.h"
+#include "render.h"
+#include "scene.h"
+
+/* The selector that picks this renderer: --device host / HFR_DEVICE=host. */
+int hfr_native_render_selected(const char *selector);
+/* A device record describing the host (for --verbose and the EXR header). */
+void hfr_native_render_describe(HfrClDevice *device);
+/* Same outputs as hfr_render_frame; primary_ms/march_ms/shade_ms are wall times of each loop. */
+HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrError *err);
+
+#endif
