@@ -45,6 +45,7 @@ target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL OpenMP::OpenMP_C)
 
 include(gen.cmake)
+include(tess.cmake OPTIONAL)
 include(compare.cmake OPTIONAL)
 include(report.cmake OPTIONAL)
 include(exact.cmake OPTIONAL)

@@ -9,5 +9,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
 HfrStatus hfr_cmd_devices(int argc, char **argv, HfrError *err);
 HfrStatus hfr_cmd_gen(int argc, char **argv, HfrError *err);
 HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err);
+HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err);
+HfrStatus hfr_cmd_report(int argc, char **argv, HfrError *err);
 
 #endif

@@ -16,7 +16,9 @@ static const char *usage =
     "commands:\n"
     "  render SCENE   render a scene to PNG and EXR (hfr render --help)\n"
     "  grid SCENE     every technique side by side, labelled (hfr grid --help)\n"
+    "  compare SCENE  measure techniques against the exact reference (hfr compare --help)\n"
     "  gen PATTERN    generate procedural height, albedo and normal maps (hfr gen --list)\n"
+    "  report DIR     the results of hfr compare as one offline HTML page (hfr report --help)\n"
     "  devices        list OpenCL platforms and devices\n"
     "  --version      print the version\n";
 
@@ -44,8 +46,12 @@ int main(int argc, char **argv)
         hfr_cmd_render(argc - 2, argv + 2, command_line ? command_line : "", &err);
     else if (strcmp(cmd, "grid") == 0)
         hfr_cmd_grid(argc - 2, argv + 2, &err);
+    else if (strcmp(cmd, "compare") == 0)
+        hfr_cmd_compare(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "gen") == 0)
         hfr_cmd_gen(argc - 2, argv + 2, &err);
+    else if (strcmp(cmd, "report") == 0)
+        hfr_cmd_report(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "devices") == 0)
         hfr_cmd_devices(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "--version") == 0)

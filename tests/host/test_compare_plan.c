@@ -1,0 +1,147 @@
+/* hfr compare's command line and plan: list parsing and its errors, the configurations a
+ * sweep expands to, their keys, and the camera orbit. */
+#include <stdlib.h>
+
+#include "compare_plan.h"
+#include "test_util.h"
+
+static HfrCompareArgs args;
+
+static HfrStatus parse(const char *line, HfrError *err)
+{
+    static char buf[4096];
+    static char *argv[64];
+    int argc = 0;
+    snprintf(buf, sizeof buf, "%s", line);
+    for (char *t = strtok(buf, " "); t && argc < 64; t = strtok(NULL, " "))
+        argv[argc++] = t;
+    hfr_error_clear(err);
+    return hfr_compare_args_parse(argc, argv, &args, err);
+}
+
+static void expect_error(const char *line, const char *text)
+{
+    HfrError err;
+    CHECK(parse(line, &err) == HFR_ERR_INPUT);
+    CHECK_STR_CONTAINS(err.message, text);
+    CHECK(!strchr(err.message, '\n'));
+}
+
+static void test_errors(void)
+{
+    expect_error("s.json -o d --angles 0", "--angles 0: an elevation in degrees in (0, 90]");
+    expect_error("s.json -o d --angles 90.5", "(0, 90]");
+    expect_error("s.json -o d --angles 30,abc", "--angles abc");
+    expect_error("s.json -o d --angles nan", "--angles nan");
+    expect_error("s.json -o d --steps 8,,16", "empty item");
+    expect_error("s.json -o d --steps 8,", "empty item");
+    expect_error("s.json -o d --steps 32:8", "--steps 32:8");
+    expect_error("s.json -o d --steps 0", "--steps 0");
+    expect_error("s.json -o d --steps 2000", "--steps 2000");
+    expect_error("s.json -o d --refine secant:0", "--refine secant:0");
+    expect_error("s.json -o d --refine bisect:2", "--refine bisect:2");
+    expect_error("s.json -o d --techniques pom,bogus", "unknown technique \"bogus\"");
+    expect_error("s.json -o d --maps no_such_map_xyz", "--maps no_such_map_xyz: unknown map");
+    expect_error("s.json -o d --width 0", "--width 0");
+    expect_error("s.json -o d --frobnicate", "unknown option --frobnicate");
+    expect_error("s.json", "-o RESULTS_DIR is required");
+    expect_error("-o d", "no scene file given");
+    expect_error("s.json -o", "-o needs a value");
+}
+
+static void test_defaults(void)
+{
+    HfrError err;
+    CHECK(parse("a.json b.json -o out", &err) == HFR_OK);
+    CHECK(args.scene_count == 2 && args.width == 320 && args.height == 240);
+    CHECK(args.technique_count == 5 && args.techniques[0] == HFR_TECH_PARALLAX &&
+          args.techniques[4] == HFR_TECH_RELIEF);
+    CHECK(args.steps_count == 4 && args.steps[3].min == 64 && args.steps[3].fixed);
+    CHECK(args.refine_count == 0 && args.angle_count == 0 && args.map_count == 0);
+    HfrCompareConfig c[HFR_COMPARE_MAX_CONFIGS];
+    int n;
+    CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
+    CHECK(n == 2 + 4 * 3); /* parallax, parallax-limited; steep, pom, relief x 4 steps */
+    CHECK(c[2].technique == HFR_TECH_STEEP && c[2].refine.kind == HFR_REFINE_KIND_NONE);
+    CHECK(c[6].technique == HFR_TECH_POM && c[6].refine.kind == HFR_REFINE_KIND_SECANT && c[6].refine.steps == 1);
+    CHECK(c[10].technique == HFR_TECH_RELIEF && c[10].refine.kind == HFR_REFINE_KIND_BINARY && c[10].refine.steps == 6);
+}
+
+static void test_configs(void)
+{
+    HfrError err;
+    HfrCompareConfig c[HFR_COMPARE_MAX_CONFIGS];
+    int n;
+    CHECK(parse("s.json -o d --techniques pom,relief,exact,pom --steps 8,4:16 "
+                "--refine secant:2,binary:3,secant:4,none,secant", &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
+    /* pom 2 steps x 3 secants (secant = secant:1), relief 2 x 1, exact, then steep for none
+     * (2 steps); the repeated pom adds nothing */
+    CHECK(n == 6 + 2 + 1 + 2);
+    CHECK(c[0].technique == HFR_TECH_POM && c[0].refine.steps == 2 && c[2].refine.steps == 1);
+    CHECK(c[3].steps.min == 4 && c[3].steps.max == 16 && !c[3].steps.fixed);
+    CHECK(c[6].technique == HFR_TECH_RELIEF && c[6].refine.steps == 3);
+    CHECK(c[8].technique == HFR_TECH_EXACT && !c[8].has_steps && !c[8].has_refine);
+    CHECK(c[9].technique == HFR_TECH_STEEP && c[10].technique == HFR_TECH_STEEP);
+
+    HfrCompareView v = {"scenes/a.json", "sine", 30.0};
+    char key[HFR_COMPARE_KEY_MAX];
+    hfr_compare_plan_key(&v, &c[3], 64, 48, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|30|pom|4:16|secant:2|64x48") == 0);
+    hfr_compare_plan_key(&v, &c[8], 64, 48, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|30|exact|||64x48") == 0);
+    v.angle_deg = 22.5;
+    hfr_compare_plan_key(&v, &c[9], 320, 240, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|22.5|steep|8|none|320x240") == 0);
+}
+
+static void test_maps(void)
+{
+    HfrCompareMap m;
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_compare_args_map("sine", &m, &err) == HFR_OK);
+    CHECK(strcmp(m.name, "sine") == 0);
+    CHECK_STR_CONTAINS(m.path, "/textures/sine_height.png");
+    CHECK(m.path[0] == '/');
+}
+
+static double len(const double *v) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+static void test_orbit(void)
+{
+    static HfrScene s;
+    memset(&s, 0, sizeof s);
+    float pos[3] = {0.0f, 1.5f, 2.598f}, up[3] = {0, 1, 0}, n[3] = {0, 1, 0}, t[3] = {1, 0, 0};
+    memcpy(s.camera.position, pos, sizeof pos);
+    memcpy(s.camera.up, up, sizeof up);
+    memcpy(s.surface.normal, n, sizeof n);
+    memcpy(s.surface.tangent, t, sizeof t);
+    CHECK_NEAR(hfr_compare_plan_elevation(&s), 30.0, 1e-3);
+    double p[3], u[3];
+    hfr_compare_plan_orbit(&s, 60.0, p, u);
+    CHECK_NEAR(len(p), 3.0, 1e-3); /* distance kept */
+    CHECK_NEAR(p[0], 0.0, 1e-9);   /* azimuth kept: +z */
+    CHECK_NEAR(p[1], 3.0 * sin(60.0 * 3.14159265358979 / 180.0), 1e-3);
+    CHECK(p[2] > 0.0);
+    CHECK(u[0] == 0.0 && u[1] == 1.0 && u[2] == 0.0); /* the scene's up */
+    hfr_compare_plan_orbit(&s, 90.0, p, u);
+    CHECK_NEAR(p[1], 3.0, 1e-3);
+    CHECK_NEAR(u[2], -1.0, 1e-9); /* straight down: image-up points away from the old azimuth */
+    /* the orbit from straight above keeps a consistent azimuth (opposite the image-up) */
+    s.camera.position[0] = 0, s.camera.position[1] = 3, s.camera.position[2] = 0;
+    s.camera.up[0] = 0, s.camera.up[1] = 0, s.camera.up[2] = -1;
+    hfr_compare_plan_orbit(&s, 45.0, p, u);
+    CHECK(p[2] > 0.0);
+    CHECK_NEAR(p[1], 3.0 * sqrt(0.5), 1e-3);
+}
+
+int main(void)
+{
+    test_errors();
+    test_defaults();
+    test_configs();
+    test_maps();
+    test_orbit();
+    return test_report("test_compare_plan");
+}
