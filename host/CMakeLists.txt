@@ -28,6 +28,7 @@ add_library(hfr_core STATIC
   render_output.c
   stage_primary.c
   stage_march.c
+  march_variant.c
   stage_shade.c
   textures.c
   progress.c
@@ -45,6 +46,7 @@ target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL OpenMP::OpenMP_C)
 
 include(gen.cmake)
+include(bench.cmake OPTIONAL)
 include(tess.cmake OPTIONAL)
 include(compare.cmake OPTIONAL)
 include(report.cmake OPTIONAL)

@@ -46,6 +46,14 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
             f->build_from_cache ? "from cache" : "compiled");
     fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
             f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
+    if (s->technique.id == HFR_TECH_TESSELLATION)
+        fprintf(stderr,
+                "tessellation: %d patches (%d culled), %llu vertices, %llu micro-triangles, %.1f MiB "
+                "held at once in %d chunk(s), %u pixels covered; tessellate %.3f ms, raster %.3f ms, "
+                "resolve %.3f ms\n",
+                f->tess.patches, f->tess.culled, f->tess.vertices, f->tess.triangles,
+                (double)f->tess.bytes / 1048576.0, f->tess.chunks, f->tess.covered, f->tess.tessellate_ms,
+                f->tess.raster_ms, f->tess.resolve_ms);
 }
 
 /* Output paths are checked before any work: the right extension, not a folder, a folder that

@@ -11,5 +11,6 @@ HfrStatus hfr_cmd_gen(int argc, char **argv, HfrError *err);
 HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err);
 HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err);
 HfrStatus hfr_cmd_report(int argc, char **argv, HfrError *err);
+HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err);
 
 #endif

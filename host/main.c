@@ -19,6 +19,7 @@ static const char *usage =
     "  compare SCENE  measure techniques against the exact reference (hfr compare --help)\n"
     "  gen PATTERN    generate procedural height, albedo and normal maps (hfr gen --list)\n"
     "  report DIR     the results of hfr compare as one offline HTML page (hfr report --help)\n"
+    "  bench          time every technique, scaling fits and speed targets (hfr bench --help)\n"
     "  devices        list OpenCL platforms and devices\n"
     "  --version      print the version\n";
 
@@ -52,6 +53,8 @@ int main(int argc, char **argv)
         hfr_cmd_gen(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "report") == 0)
         hfr_cmd_report(argc - 2, argv + 2, &err);
+    else if (strcmp(cmd, "bench") == 0)
+        hfr_cmd_bench(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "devices") == 0)
         hfr_cmd_devices(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "--version") == 0)

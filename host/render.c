@@ -8,9 +8,11 @@
 #include "cl_build.h"
 #include "cl_errors.h"
 #include "cl_launch.h"
+#include "march_variant.h"
 #include "progress.h"
 #include "render_params.h"
 #include "stages.h"
+#include "tess_render.h"
 #include "textures.h"
 
 typedef struct FrameDevice {
@@ -38,14 +40,14 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
-    static const char *const files[] = {"primary.cl", "march.cl", "shade.cl"};
+    static const char *const files[] = {"primary.cl", "march.cl", "march_simd.cl", "shade.cl"};
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 4, NULL, !opt->no_cache, &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
-        hfr_cl_build_kernel(d->program, "hfr_march", &d->march, err) ||
+        hfr_march_variant_kernel(d->program, ctx->device.type, &d->march, err) ||
         hfr_cl_build_kernel(d->program, "hfr_shade", &d->shade, err) ||
         upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
         upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
@@ -78,15 +80,35 @@ static void device_release(FrameDevice *d)
         clReleaseProgram(d->program);
 }
 
-static int has_relief(const HfrRenderParams *p) { return p->technique.id >= HFR_TECHNIQUE_PARALLAX; }
+/* Bytes of the frame's buffers as the driver sized them, for the bench's memory accounting. */
+static unsigned long long device_bytes(const FrameDevice *d)
+{
+    const cl_mem mems[] = {d->buffers.hits, d->buffers.rgba, d->buffers.height,
+                           d->buffers.albedo, d->buffers.normal, d->buffers.pyramid};
+    unsigned long long total = 0;
+    for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++) {
+        size_t size = 0;
+        if (mems[i] && clGetMemObjectInfo(mems[i], CL_MEM_SIZE, sizeof size, &size, NULL) == CL_SUCCESS)
+            total += size;
+    }
+    return total;
+}
 
-/* Runs the stages on one tile and waits, so progress reflects finished work. */
+static int is_tessellation(const HfrRenderParams *p) { return p->technique.id == HFR_TECHNIQUE_TESSELLATION; }
+static int has_relief(const HfrRenderParams *p)
+{
+    return p->technique.id >= HFR_TECHNIQUE_PARALLAX && !is_tessellation(p);
+}
+
+/* Runs the stages on one tile and waits, so progress reflects finished work. Tessellation has
+ * filled the whole hit buffer already: its tiles are only shaded. */
 static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
                              const size_t origin[2], const size_t size[2], HfrFrame *frame,
                              HfrError *err)
 {
     cl_event ev[3] = {NULL, NULL, NULL};
-    if (hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK &&
+    if ((is_tessellation(p) ||
+         hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK) &&
         (!has_relief(p) ||
          hfr_stage_march_enqueue(ctx->queue, d->march, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) &&
         hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[2], err) == HFR_OK) {
@@ -148,9 +170,6 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     HfrTextures tex;
     FrameDevice d;
     memset(&d, 0, sizeof d);
-    if (scene->technique.id == HFR_TECH_TESSELLATION)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique tessellation is not available in this build yet",
-                             scene->path);
     if (hfr_textures_load(scene, &tex, err) != HFR_OK)
         return err->status;
     HfrRenderParams params;
@@ -161,8 +180,11 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
                       frame->width, frame->height);
     else if (device_setup(ctx, &tex, pixels, opt, &d, frame, err) == HFR_OK &&
+             (!is_tessellation(&params) ||
+              hfr_tess_render_hits(ctx, scene, &params, &d.buffers, opt, frame, err) == HFR_OK) &&
              render_tiles(ctx, &d, &params, opt, frame, err) == HFR_OK)
         read_back(ctx, &d, pixels, frame, err);
+    frame->device_bytes = device_bytes(&d);
     device_release(&d);
     hfr_textures_free(&tex);
     if (err->status != HFR_OK)

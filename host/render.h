@@ -16,6 +16,15 @@ typedef struct HfrRenderOptions {
 
 #define HFR_RENDER_DEFAULT_TILE 256
 
+/* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
+typedef struct HfrTessStats {
+    int patches, culled, chunks;       /* patches kept, culled by the frustum; passes under the cap */
+    unsigned long long vertices, triangles; /* micro-geometry over the frame */
+    unsigned long long bytes;          /* the most vertex + index bytes held at once */
+    unsigned covered;                  /* pixels the surface covers */
+    double tessellate_ms, raster_ms, resolve_ms;
+} HfrTessStats;
+
 typedef struct HfrFrame {
     int width, height;
     float *rgba;  /* linear RGBA, 4 floats a pixel, rows top to bottom */
@@ -24,6 +33,8 @@ typedef struct HfrFrame {
     double build_seconds;
     int build_from_cache;
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
+    unsigned long long device_bytes; /* the frame's device buffers: textures, pyramid, hits, colour */
+    HfrTessStats tess;
 } HfrFrame;
 
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,

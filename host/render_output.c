@@ -63,6 +63,10 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
     localtime_r(&t, &tm);
     strftime(date, sizeof date, "%Y:%m:%d %H:%M:%S", &tm); /* EXR capDate format */
     hfr_scene_describe_technique(&scene->technique, params, sizeof params);
+    char tess[3][32]; /* decimal strings: counts beyond a float's 24 bits stay exact */
+    snprintf(tess[0], sizeof tess[0], "%d", frame->tess.patches);
+    snprintf(tess[1], sizeof tess[1], "%llu", frame->tess.triangles);
+    snprintf(tess[2], sizeof tess[2], "%llu", frame->tess.bytes);
     HfrExrAttr attrs[] = {
         {"software", HFR_EXR_ATTR_STRING, "hfr " HFR_VERSION, 0.0f},
         {"capDate", HFR_EXR_ATTR_STRING, date, 0.0f},
@@ -73,9 +77,14 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
         {"hfr.device", HFR_EXR_ATTR_STRING, meta->device->name, 0.0f},
         {"hfr.driverVersion", HFR_EXR_ATTR_STRING, meta->device->driver_version, 0.0f},
         {"hfr.renderTime", HFR_EXR_ATTR_FLOAT, NULL, (float)frame->seconds},
+        {"hfr.tess.patches", HFR_EXR_ATTR_STRING, tess[0], 0.0f},
+        {"hfr.tess.triangles", HFR_EXR_ATTR_STRING, tess[1], 0.0f},
+        {"hfr.tess.bytes", HFR_EXR_ATTR_STRING, tess[2], 0.0f},
     };
-    HfrStatus st = hfr_exr_write(path, frame->width, frame->height, channels, CH_COUNT, attrs,
-                                 (int)(sizeof attrs / sizeof attrs[0]), err);
+    int count = (int)(sizeof attrs / sizeof attrs[0]);
+    if (scene->technique.id != HFR_TECH_TESSELLATION)
+        count -= 3; /* the tessellation counts come last */
+    HfrStatus st = hfr_exr_write(path, frame->width, frame->height, channels, CH_COUNT, attrs, count, err);
     free(planes);
     return st;
 }

@@ -7,4 +7,22 @@
 #define HFR_MAX_REFINE_STEPS 32   /* secant / binary estimates */
 #define HFR_MAX_SHADOW_STEPS 1024 /* samples along a shadow ray */
 
+
+/* Tessellation (docs/tessellation.md). Factors and patch grids are small integers so that
+ * every vertex coordinate is a ratio of integers below 2^24: exact in float, so patches that
+ * share an edge compute its vertices bit for bit alike. */
+#define HFR_TESS_MAX_LEVEL 4096       /* technique.tess_level: micro-quads per side of the quad */
+#define HFR_TESS_PATCH_GRID 32        /* the quad is split into at most this many patches a side */
+#define HFR_TESS_MAX_EDGE_FACTOR 1024 /* adaptive dicing: segments per patch edge */
+#define HFR_TESS_SEARCH_STEPS 32      /* binary searches over patch and strip tables (2^32) */
+
+/* Compute rasterizer. */
+#define HFR_RASTER_SUBPIXEL_BITS 8    /* vertices snap to 1/256 pixel (fixed point) */
+#define HFR_RASTER_GUARD_BAND 2.0f    /* clip to |x|, |y| <= 2 x the screen: bounded coordinates */
+#define HFR_RASTER_NEAR 1e-4f         /* near plane, camera-space depth in world units */
+#define HFR_RASTER_MAX_CLIP_VERTS 8   /* a triangle clipped by 5 planes */
+#define HFR_RASTER_TILE 16            /* screen tiles of the binned path, pixels a side */
+#define HFR_RASTER_SMALL_PIXELS 256   /* bounding boxes up to this many pixels are scanned directly */
+#define HFR_RASTER_QUEUE_MAX (1 << 18) /* large triangles binned at once (48 bytes each) */
+
 #endif

@@ -1,0 +1,47 @@
+/* The bench's sweep: which technique, size, step count and dicing rate each case renders. */
+#ifndef HFR_BENCH_CASES_H
+#define HFR_BENCH_CASES_H
+
+#define HFR_BENCH_MAX_CASES 32
+#define HFR_BENCH_CASE_SETS 6 /* overrides a case puts on the scene */
+
+/* Sweeps a case belongs to (one case can serve several: pom 32 at the reference size is in
+ * the technique table, the pixel sweep and the step sweep). */
+enum {
+    HFR_BENCH_SWEEP_TECHNIQUE = 1, /* the per-technique table at the reference size */
+    HFR_BENCH_SWEEP_PIXELS = 2,    /* time against pixels */
+    HFR_BENCH_SWEEP_STEPS = 4,     /* march time against linear-search steps */
+    HFR_BENCH_SWEEP_DICING = 8     /* time against micro-triangles */
+};
+
+typedef struct HfrBenchCase {
+    char label[96];     /* "pom 32 secant:1 1920x1080" */
+    char technique[32]; /* a scene technique name */
+    int steps;          /* fixed linear-search steps; 0: none (parallax, exact, tessellation) */
+    char refine[16];    /* "secant:1", "binary:6"; "" for none */
+    int width, height;
+    float tess_pixels;  /* tessellation dicing rate, pixels per micro-edge; 0 otherwise */
+    int sweeps;         /* HFR_BENCH_SWEEP_* bits */
+    int native;         /* also time the native C renderer on the same scene */
+    char key[16];       /* the targets' name for this case ("pom32", "exact", "tess1"), or "" */
+} HfrBenchCase;
+
+typedef struct HfrBenchPlan {
+    int quick;
+    int runs;             /* measured runs per case, after one warm-up */
+    int ref_width, ref_height;
+    HfrBenchCase cases[HFR_BENCH_MAX_CASES];
+    int count;
+} HfrBenchPlan;
+
+/* The full sweep, or with quick the smoke-test one (tiny sizes, one technique a family). */
+void hfr_bench_cases_make(int quick, HfrBenchPlan *plan);
+/* The scene overrides of a case ("technique.name=\"pom\"", ...) into buf, pointers in sets;
+ * returns their count. */
+int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SETS][96],
+                              const char *sets[HFR_BENCH_CASE_SETS]);
+/* The case with this key, or NULL. */
+const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key);
+int hfr_bench_cases_is_tessellation(const HfrBenchCase *c);
+
+#endif

@@ -1,0 +1,82 @@
+#define _GNU_SOURCE /* wait4 */
+#include "bench_memory.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#define MAX_CHILD_ARGS 32
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* In the child: stdout (the paths render prints) goes to /dev/null, stderr stays so that a
+ * failing render's one-line error reaches the user. Only async-signal-safe calls here. */
+static void exec_child(char *const argv[])
+{
+    int devnull = open("/dev/null", O_WRONLY);
+    if (devnull >= 0)
+        dup2(devnull, STDOUT_FILENO);
+    execv("/proc/self/exe", argv);
+    _exit(127);
+}
+
+HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *child, HfrError *err)
+{
+    char *argv[MAX_CHILD_ARGS + 2];
+    int n = 0;
+    argv[n++] = "hfr";
+    for (int i = 0; args[i] && n <= MAX_CHILD_ARGS; i++)
+        argv[n++] = (char *)args[i]; /* execv takes char *const[]; it does not write them */
+    argv[n] = NULL;
+    memset(child, 0, sizeof *child);
+    fflush(NULL); /* or the child would inherit, and repeat, our buffered output */
+    double start = now_seconds();
+    pid_t pid = fork();
+    if (pid < 0)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: fork: %s", strerror(errno));
+    if (pid == 0)
+        exec_child(argv);
+    int status = 0;
+    struct rusage ru;
+    memset(&ru, 0, sizeof ru);
+    pid_t got;
+    while ((got = wait4(pid, &status, 0, &ru)) < 0 && errno == EINTR)
+        ;
+    child->wall_s = now_seconds() - start;
+    if (got < 0)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: wait4: %s", strerror(errno));
+    child->max_rss_kb = ru.ru_maxrss;
+    child->exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (child->exit_status != 0)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: `hfr %s %s ...` exited with status %d",
+                             args[0], args[1] ? args[1] : "", child->exit_status);
+    return HFR_OK;
+}
+
+long hfr_bench_memory_self_peak_kb(void)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    long kb = -1;
+    while (f && fgets(line, sizeof line, f))
+        if (sscanf(line, "VmHWM: %ld kB", &kb) == 1)
+            break;
+    if (f)
+        fclose(f);
+    if (kb >= 0)
+        return kb;
+    struct rusage ru;
+    return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_maxrss : -1;
+}

@@ -1,0 +1,33 @@
+/* Memory and whole-process measurements: a child `hfr` run's wall time and peak resident set
+ * (wait4's rusage), and this process's own peak. */
+#ifndef HFR_BENCH_MEMORY_H
+#define HFR_BENCH_MEMORY_H
+
+#include "error.h"
+
+typedef struct HfrBenchChild {
+    double wall_s;   /* fork to exit */
+    long max_rss_kb; /* the child's peak resident set (ru_maxrss, KiB on Linux) */
+    int exit_status;
+} HfrBenchChild;
+
+#define HFR_BENCH_MAX_CHILD_RUNS 16
+
+/* The whole-process measurements of a bench: `hfr render` end to end and its peak memory. */
+typedef struct HfrBenchProcess {
+    int render_runs;                            /* measured, after one warm-up */
+    double render_wall_s[HFR_BENCH_MAX_CHILD_RUNS];
+    double render_median_s;
+    int render_width, render_height;            /* 0: the scene's own size */
+    long peak_rss_kb;                           /* the render at peak_width x peak_height */
+    int peak_width, peak_height;
+    long self_peak_kb;                          /* the bench process itself */
+} HfrBenchProcess;
+
+/* Runs this same executable (/proc/self/exe) with args (NULL-terminated, args[0] the command
+ * name such as "render"), stdout to /dev/null; fails when it cannot start or exits non-zero. */
+HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *child, HfrError *err);
+/* This process's peak resident set in KiB: VmHWM from /proc/self/status, else getrusage. */
+long hfr_bench_memory_self_peak_kb(void);
+
+#endif

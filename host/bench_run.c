@@ -1,0 +1,150 @@
+#include "bench_run.h"
+
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "native_render.h"
+#include "render.h"
+
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+double hfr_bench_run_median(const double *v, int n)
+{
+    double sorted[HFR_BENCH_MAX_RUNS];
+    if (n < 1)
+        return 0.0;
+    if (n > HFR_BENCH_MAX_RUNS)
+        n = HFR_BENCH_MAX_RUNS;
+    memcpy(sorted, v, (size_t)n * sizeof *v);
+    qsort(sorted, (size_t)n, sizeof *sorted, compare_doubles);
+    return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+}
+
+static HfrBenchSample sample_of(const HfrFrame *f)
+{
+    HfrBenchSample s;
+    memset(&s, 0, sizeof s);
+    s.primary_ms = f->primary_ms;
+    s.march_ms = f->march_ms;
+    s.shade_ms = f->shade_ms;
+    s.tessellate_ms = f->tess.tessellate_ms;
+    s.raster_ms = f->tess.raster_ms;
+    s.resolve_ms = f->tess.resolve_ms;
+    s.kernels_ms = s.primary_ms + s.march_ms + s.shade_ms + s.tessellate_ms + s.raster_ms + s.resolve_ms;
+    s.build_ms = 1e3 * f->build_seconds;
+    s.wall_ms = 1e3 * f->seconds;
+    s.host_ms = s.wall_ms - s.kernels_ms - s.build_ms;
+    s.build_from_cache = f->build_from_cache;
+    return s;
+}
+
+/* The fields of HfrBenchSample that are medians (every double in it). */
+static const size_t sample_fields[] = {
+    offsetof(HfrBenchSample, primary_ms),    offsetof(HfrBenchSample, march_ms),
+    offsetof(HfrBenchSample, shade_ms),      offsetof(HfrBenchSample, tessellate_ms),
+    offsetof(HfrBenchSample, raster_ms),     offsetof(HfrBenchSample, resolve_ms),
+    offsetof(HfrBenchSample, kernels_ms),    offsetof(HfrBenchSample, build_ms),
+    offsetof(HfrBenchSample, host_ms),       offsetof(HfrBenchSample, wall_ms)};
+
+static double *field(HfrBenchSample *s, size_t offset) { return (double *)((char *)s + offset); }
+
+static void take_medians(HfrBenchMeasure *m)
+{
+    double v[HFR_BENCH_MAX_RUNS];
+    for (size_t f = 0; f < sizeof sample_fields / sizeof sample_fields[0]; f++) {
+        for (int i = 0; i < m->runs; i++)
+            v[i] = *field(&m->samples[i], sample_fields[f]);
+        *field(&m->median, sample_fields[f]) = hfr_bench_run_median(v, m->runs);
+    }
+    m->median.build_from_cache = 1;
+    for (int i = 0; i < m->runs; i++)
+        m->median.build_from_cache &= m->samples[i].build_from_cache;
+}
+
+static double fetch_sum(const HfrFrame *f)
+{
+    double sum = 0.0;
+    for (size_t i = 0, n = (size_t)f->width * (size_t)f->height; i < n; i++)
+        sum += f->hits[i].fetches;
+    return sum;
+}
+
+/* What every run gives alike: fetches, micro-triangles, device memory. */
+static void take_counts(HfrBenchMeasure *m, const HfrFrame *f)
+{
+    m->fetches = fetch_sum(f);
+    m->micro_triangles = (double)f->tess.triangles;
+    m->device_bytes = (double)f->device_bytes + (double)f->tess.bytes;
+}
+
+static int clamp_runs(int runs) { return runs < 1 ? 1 : runs > HFR_BENCH_MAX_RUNS ? HFR_BENCH_MAX_RUNS : runs; }
+
+static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, HfrFrame *f, HfrError *err)
+{
+    HfrRenderOptions opt = {0, 1, 0, 0}; /* the cache on, as users run it; quiet */
+    return hfr_render_frame(ctx, scene, &opt, f, err);
+}
+
+/* A tessellation frame that fails leaves its row "not available" instead of ending the bench:
+ * the path is younger than the per-pixel ones and may be missing from a build. */
+static HfrStatus not_available(HfrBenchMeasure *m, const HfrScene *scene, HfrError *err)
+{
+    if (scene->technique.id != HFR_TECH_TESSELLATION)
+        return err->status;
+    m->available = 0;
+    snprintf(m->note, sizeof m->note, "not available: %.200s", err->message);
+    hfr_error_clear(err);
+    return HFR_OK;
+}
+
+HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
+                               HfrBenchMeasure *m, HfrError *err)
+{
+    memset(m, 0, sizeof *m);
+    m->runs = clamp_runs(runs);
+    HfrFrame f;
+    /* The warm-up absorbs the program build (cache miss) and the driver's compilation at the
+     * first enqueue of each kernel and work size. */
+    if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
+        return not_available(m, scene, err);
+    hfr_render_frame_free(&f);
+    for (int i = 0; i < m->runs; i++) {
+        if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
+            return not_available(m, scene, err);
+        m->samples[i] = sample_of(&f);
+        if (i == 0)
+            take_counts(m, &f);
+        hfr_render_frame_free(&f);
+    }
+    m->available = 1;
+    take_medians(m);
+    return HFR_OK;
+}
+
+HfrStatus hfr_bench_run_native(const HfrScene *scene, int runs, HfrBenchMeasure *m, HfrError *err)
+{
+    memset(m, 0, sizeof *m);
+    m->runs = clamp_runs(runs);
+    HfrFrame f;
+    /* Warm-up: OpenMP's thread pool and the page cache of the textures. */
+    if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
+        return err->status;
+    hfr_render_frame_free(&f);
+    for (int i = 0; i < m->runs; i++) {
+        if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
+            return err->status;
+        m->samples[i] = sample_of(&f);
+        if (i == 0)
+            m->fetches = fetch_sum(&f);
+        hfr_render_frame_free(&f);
+    }
+    m->available = 1;
+    take_medians(m);
+    return HFR_OK;
+}

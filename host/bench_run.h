@@ -1,0 +1,47 @@
+/* Timing one bench case: a warm-up frame, then N measured frames, and the median of each
+ * measurement; the same for the native C renderer of the same shared code. */
+#ifndef HFR_BENCH_RUN_H
+#define HFR_BENCH_RUN_H
+
+#include "bench_cases.h"
+#include "cl_runtime.h"
+#include "error.h"
+#include "scene.h"
+
+#define HFR_BENCH_MAX_RUNS 32
+
+/* One frame. Stage times are kernel times from profiling events (native: wall time of each
+ * loop); a stage that did not run is 0. host_ms = wall - kernels - build: texture loading,
+ * uploads, enqueue and read-back. */
+typedef struct HfrBenchSample {
+    double primary_ms, march_ms, shade_ms;
+    double tessellate_ms, raster_ms, resolve_ms;
+    double kernels_ms, build_ms, host_ms, wall_ms;
+    int build_from_cache;
+} HfrBenchSample;
+
+typedef struct HfrBenchMeasure {
+    int available;     /* 0: the case could not run (note says why) */
+    char note[256];
+    int runs;
+    HfrBenchSample samples[HFR_BENCH_MAX_RUNS];
+    HfrBenchSample median; /* each field the median of its own samples */
+    double fetches;        /* height fetches summed over the hit buffer (the same every run) */
+    double micro_triangles; /* tessellation: micro-triangles in the frame; 0 otherwise */
+    double device_bytes;   /* frame buffers + the most micro-geometry held at once; 0 native */
+} HfrBenchMeasure;
+
+typedef struct HfrBenchResult {
+    HfrBenchCase c;
+    HfrBenchMeasure cl, native; /* native.available = 0 when the case has no native run */
+} HfrBenchResult;
+
+/* Tessellation failures are recorded as "not available" (available = 0) and return HFR_OK;
+ * any other failure is returned. */
+HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
+                               HfrBenchMeasure *m, HfrError *err);
+HfrStatus hfr_bench_run_native(const HfrScene *scene, int runs, HfrBenchMeasure *m, HfrError *err);
+/* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
+double hfr_bench_run_median(const double *v, int n);
+
+#endif

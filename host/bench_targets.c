@@ -1,0 +1,88 @@
+#include "bench_targets.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const HfrBenchResult *by_key(const HfrBenchPlan *plan, const HfrBenchResult *results,
+                                    int count, const char *key)
+{
+    const HfrBenchCase *c = hfr_bench_cases_find(plan, key);
+    for (int i = 0; c && i < count; i++)
+        if (strcmp(results[i].c.label, c->label) == 0)
+            return results[i].cl.available ? &results[i] : NULL;
+    return NULL;
+}
+
+/* at_most: the goal is value <= limit, else value >= limit. */
+static HfrBenchTarget *target(HfrBenchTarget *t, const char *name, double limit, int at_most,
+                              const char *unit, const char *note)
+{
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "%s", name);
+    snprintf(t->goal, sizeof t->goal, "%s %g%s%s", at_most ? "<=" : ">=", limit,
+             unit[0] == 'x' ? "" : " ", unit);
+    snprintf(t->unit, sizeof t->unit, "%s", unit);
+    snprintf(t->note, sizeof t->note, "%s", note);
+    t->value = limit; /* replaced by measure() */
+    return t;
+}
+
+static void measure(HfrBenchTarget *t, int available, double value, double limit, int at_most)
+{
+    t->available = available;
+    t->value = available ? value : 0.0;
+    t->pass = available && (at_most ? value <= limit : value >= limit);
+}
+
+static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                              HfrBenchTarget *out, int *n)
+{
+    const HfrBenchResult *pom = by_key(plan, results, count, "pom32");
+    const HfrBenchResult *exact = by_key(plan, results, count, "exact");
+    const HfrBenchResult *tess = by_key(plan, results, count, "tess1");
+    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (march stage)",
+                               4.0, 0, "x", "native march loop ms / OpenCL march kernel ms");
+    measure(t, pom && pom->native.available && pom->cl.median.march_ms > 0.0,
+            pom ? pom->native.median.march_ms / pom->cl.median.march_ms : 0.0, 4.0, 0);
+    t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x",
+               "sum of stage kernel times, same scene and size");
+    measure(t, pom && exact && pom->cl.median.kernels_ms > 0.0,
+            exact && pom ? exact->cl.median.kernels_ms / pom->cl.median.kernels_ms : 0.0, 2.0, 1);
+    t = target(&out[(*n)++], "tessellation, 1 px dicing: whole frame", 0.3, 1, "s",
+               "HfrFrame wall time, texture load to read-back");
+    measure(t, tess != NULL, tess ? tess->cl.median.wall_ms / 1e3 : 0.0, 0.3, 1);
+    if (!tess)
+        snprintf(t->note, sizeof t->note, "tessellation path not available in this build");
+    t = target(&out[(*n)++], "program build with a warm cache", 50.0, 1, "ms",
+               "HfrFrame.build_seconds of pom 32 after the warm-up");
+    measure(t, pom && pom->cl.median.build_from_cache, pom ? pom->cl.median.build_ms : 0.0, 50.0, 1);
+    if (pom && !pom->cl.median.build_from_cache)
+        snprintf(t->note, sizeof t->note, "the measured builds did not all come from the cache");
+}
+
+static void process_targets(const HfrBenchProcess *proc, HfrBenchTarget *out, int *n)
+{
+    HfrBenchTarget *t = target(&out[(*n)++], "`hfr render` of the default scene, end to end, warm cache",
+                               1.0, 1, "s", "median wall time of the child process");
+    measure(t, proc->render_runs > 0, proc->render_median_s, 1.0, 1);
+    char name[64];
+    snprintf(name, sizeof name, "peak host memory of a %dx%d render", proc->peak_width, proc->peak_height);
+    t = target(&out[(*n)++], name, 300.0, 1, "MB",
+               "ru_maxrss of the child `hfr render` (1 MB = 10^6 bytes)");
+    measure(t, proc->peak_rss_kb > 0, (double)proc->peak_rss_kb * 1024.0 / 1e6, 300.0, 1);
+}
+
+int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                            const HfrBenchProcess *proc, HfrBenchTarget *out)
+{
+    int n = 0;
+    per_pixel_targets(plan, results, count, out, &n);
+    process_targets(proc, out, &n);
+    /* The targets are stated for 1920x1080; a quick run measures them at its tiny sizes. */
+    for (int i = 0; plan->quick && i < n; i++) {
+        char note[sizeof out[i].note];
+        snprintf(note, sizeof note, "%s", out[i].note);
+        snprintf(out[i].note, sizeof out[i].note, "quick run, not the reference size; %.120s", note);
+    }
+    return n;
+}

@@ -1,0 +1,25 @@
+/* The speed issue's targets, each with its measured value and PASS/MISS (never an assert). */
+#ifndef HFR_BENCH_TARGETS_H
+#define HFR_BENCH_TARGETS_H
+
+#include "bench_cases.h"
+#include "bench_memory.h"
+#include "bench_run.h"
+
+#define HFR_BENCH_MAX_TARGETS 8
+
+typedef struct HfrBenchTarget {
+    char name[80];
+    char goal[24];      /* ">= 4x", "<= 0.3 s" */
+    double value;       /* in the goal's unit */
+    char unit[8];
+    int available;      /* 0: not measured (note says why) */
+    int pass;
+    char note[160];
+} HfrBenchTarget;
+
+/* Returns the number of targets written to out. */
+int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                            const HfrBenchProcess *proc, HfrBenchTarget *out);
+
+#endif

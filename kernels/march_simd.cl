@@ -1,0 +1,135 @@
+/* The march for CPU devices: each work-item marches a block of HFR_SIMD_COLUMNS x
+ * HFR_SIMD_ROWS pixels in vector lanes (hfr_march_simd.h), since PoCL runs the per-pixel kernel
+ * (march.cl) one pixel at a time. Same arguments as hfr_march, plus the pixels
+ * [x_begin, x_end) x [y_begin, y_end) of the launch: work-item (i, j) takes the block at
+ * (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
+ * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
+ * The hits equal hfr_march's (tests/opencl/test_march_simd.c). */
+#include "shared/hfr_march_simd_ray.h"
+#include "shared/hfr_pixel.h"
+
+/* The kernel's parameters by reference: copying them into an HfrPixelScene per work-item
+ * costs PoCL a 600-byte copy per packet, a large part of a packet that misses the quad. */
+typedef struct SimdScene {
+    const HfrCameraParams *cam;
+    const HfrSurfaceParams *surf;
+    const HfrMaterialParams *mat;
+    const HfrTechniqueParams *tech;
+} SimdScene;
+
+/* The packet's base-quad hits (lanes past the launch's edge get none) and its rays; inactive
+ * lanes get a harmless ray (uv 0), so their taps stay inside the map. 0: no lane is active. */
+typedef struct SimdPacket {
+    HfrSimdRays rays;
+    hfr_vi active;
+    int index[HFR_SIMD_LANES]; /* the lane's pixel, -1 past the launch's edge */
+} SimdPacket;
+
+/* The packet's block [x0, x0 + columns) x [y0, y0 + rows), clipped to [.., x_end) x [.., y_end). */
+typedef struct SimdBlock {
+    int x0, y0, x_end, y_end;
+} SimdBlock;
+
+static int packet_load(const SimdScene *s, __global const HfrHit *hits, const SimdBlock *b,
+                       SimdPacket *p)
+{
+    float u[HFR_SIMD_LANES], v[HFR_SIMD_LANES], depth[HFR_SIMD_LANES];
+    int act[HFR_SIMD_LANES], x[HFR_SIMD_LANES], y[HFR_SIMD_LANES];
+    for (int k = 0; k < HFR_SIMD_LANES; k++) {
+        x[k] = b->x0 + k % HFR_SIMD_COLUMNS;
+        y[k] = b->y0 + k / HFR_SIMD_COLUMNS;
+        p->index[k] = x[k] < b->x_end && y[k] < b->y_end ? y[k] * s->cam->width + x[k] : -1;
+        act[k] = p->index[k] >= 0 && (hits[p->index[k]].flags & HFR_HIT_FLAG_HIT) ? -1 : 0;
+    }
+    p->active = hfr_vload(0, act);
+    if (!any(p->active))
+        return 0; /* the packet misses the quad: nothing to march (most of a frame's sky) */
+    for (int k = 0; k < HFR_SIMD_LANES; k++) {
+        HfrHit base = act[k] ? hits[p->index[k]] : (HfrHit){0};
+        u[k] = base.u, v[k] = base.v, depth[k] = base.depth;
+    }
+    hfr_vf zero = (hfr_vf)0.0f;
+    p->rays = hfr_simd_relief_ray(s->surf, s->mat, s->cam,
+                                  hfr_simd_primary_direction(s->cam, hfr_vload(0, x), hfr_vload(0, y)),
+                                  hfr_vload(0, u), hfr_vload(0, v), hfr_vload(0, depth),
+                                  s->tech->reference_plane);
+    p->rays.r.u0 = select(zero, p->rays.r.u0, p->active);
+    p->rays.r.v0 = select(zero, p->rays.r.v0, p->active);
+    p->rays.r.du = select(zero, p->rays.r.du, p->active);
+    p->rays.r.dv = select(zero, p->rays.r.dv, p->active);
+    return 1;
+}
+
+/* Writes the active lanes' hits as hfr_march would; the others stay as they are. */
+static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimdSearch *search,
+                         __global HfrHit *hits)
+{
+    float u[HFR_SIMD_LANES], v[HFR_SIMD_LANES], height[HFR_SIMD_LANES], depth[HFR_SIMD_LANES];
+    int fetches[HFR_SIMD_LANES], steps[HFR_SIMD_LANES], hit[HFR_SIMD_LANES], act[HFR_SIMD_LANES];
+    hfr_vstore(h->u, 0, u);
+    hfr_vstore(h->v, 0, v);
+    hfr_vstore(h->height, 0, height);
+    hfr_vstore(h->depth, 0, depth);
+    hfr_vstore(search->fetches, 0, fetches);
+    hfr_vstore(search->steps, 0, steps);
+    hfr_vstore(h->hit, 0, hit);
+    hfr_vstore(p->active, 0, act);
+    for (int k = 0; k < HFR_SIMD_LANES; k++) {
+        if (!act[k])
+            continue;
+        HfrHit o = {u[k], v[k], height[k], depth[k], (hfr_uint)fetches[k],
+                    hit[k] ? HFR_HIT_FLAG_HIT : 0u, (hfr_uint)steps[k], 0u};
+        hits[p->index[k]] = o;
+    }
+}
+
+/* steep, pom, relief: the search in lanes. */
+static void packet_search(const SimdScene *s, const HfrHeightField *hf, const SimdBlock *b,
+                          __global HfrHit *hits)
+{
+    const HfrTechniqueParams *t = s->tech;
+    SimdPacket p;
+    if (!packet_load(s, hits, b, &p))
+        return;
+    hfr_vi n = hfr_simd_step_count(t->min_steps, t->max_steps, p.rays.r.cos_view);
+    HfrSimdSearch search = hfr_simd_linear(hf, &p.rays.r, n, p.active);
+    hfr_vf d = hfr_simd_refine(hf, &p.rays.r, &search, t->refine_kind, t->refine_steps, p.active);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d, s->surf, t);
+    packet_store(&p, &h, &search, hits);
+}
+
+/* parallax variants (one fetch) and exact (an irregular walk): pixel by pixel. */
+static void packet_scalar(const HfrPixelScene *s, const HfrPixelMaps *m, const SimdBlock *b,
+                          __global HfrHit *hits)
+{
+    for (int y = b->y0; y < b->y0 + HFR_SIMD_ROWS && y < b->y_end; y++)
+        for (int x = b->x0; x < b->x0 + HFR_SIMD_COLUMNS && x < b->x_end; x++)
+            hits[y * s->cam.width + x] = hfr_pixel_march(s, m, hits[y * s->cam.width + x], x, y);
+}
+
+__kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
+                             HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
+                             __global HfrHit *hits, __global const float *height_map,
+                             __global const float *pyramid, int x_begin, int x_end, int y_begin,
+                             int y_end)
+{
+    SimdBlock b = {x_begin + (int)get_global_id(0) * HFR_SIMD_COLUMNS,
+                   y_begin + (int)get_global_id(1) * HFR_SIMD_ROWS, min(x_end, cam.width),
+                   min(y_end, cam.height)};
+    if (b.x0 >= b.x_end || b.y0 >= b.y_end)
+        return;
+    if (tech.id != HFR_TECHNIQUE_STEEP && tech.id != HFR_TECHNIQUE_POM && tech.id != HFR_TECHNIQUE_RELIEF) {
+        HfrPixelScene s;
+        s.cam = cam;
+        s.surf = surf;
+        s.mat = mat;
+        s.tech = tech;
+        s.pyramid = pyramid_params;
+        HfrPixelMaps m = {height_map, 0, 0, pyramid};
+        packet_scalar(&s, &m, &b, hits);
+        return;
+    }
+    SimdScene s = {&cam, &surf, &mat, &tech};
+    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
+    packet_search(&s, &hf, &b, hits);
+}

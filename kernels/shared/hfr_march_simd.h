@@ -1,0 +1,194 @@
+/* The linear search and its refinement (hfr_march.h) on a packet of HFR_SIMD_LANES pixels at
+ * once, in OpenCL vector types with lane masks: the CPU variant of the march (march_simd.cl).
+ *
+ * Why: on CPU devices PoCL does not vectorise the per-pixel kernel across work-items (its
+ * search loop has a data-dependent trip count and an early exit), so each core marches one
+ * pixel at a time. Here every work-item marches a block of pixels in vector lanes;
+ * the loop runs until the packet's last lane has found its bracket, and lanes that are done
+ * are masked off (they neither count fetches nor change their bracket).
+ *
+ * The algorithm is the scalar one, operation for operation: the same depths d = i / n, the
+ * same bilinear taps, the same bracket updates and estimates, so every hit and fetch count
+ * equals hfr_march_search's (tests/opencl/test_march_simd.c). Texel indices are computed
+ * without integer division (x86 has no vector divide), by exact integer arithmetic giving
+ * the same index as hfr_texel_index.
+ *
+ * OpenCL C only (vector types and select): the host build keeps the scalar reference. */
+#ifndef HFR_MARCH_SIMD_H
+#define HFR_MARCH_SIMD_H
+
+#include "hfr_march.h"
+#include "hfr_march_simd_lanes.h"
+
+/* Inlined into the kernel: PoCL's LLVM leaves these large helpers as calls otherwise, and a
+ * call passes its 16-wide vectors through memory. */
+#define HFR_SIMD_INLINE inline __attribute__((always_inline))
+
+#if HFR_SIMD_LANES == 16
+typedef float16 hfr_vf;
+typedef int16 hfr_vi;
+#define hfr_vi_from_f convert_int16
+#define hfr_vf_from_i convert_float16
+#define hfr_vload vload16
+#define hfr_vstore vstore16
+/* Per-lane scalar loads assembled into a vector (LLVM turns them into a gather). */
+#define HFR_SIMD_GATHER(t, i)                                                                   \
+    ((hfr_vf)(t[i.s0], t[i.s1], t[i.s2], t[i.s3], t[i.s4], t[i.s5], t[i.s6], t[i.s7], t[i.s8], \
+              t[i.s9], t[i.sa], t[i.sb], t[i.sc], t[i.sd], t[i.se], t[i.sf]))
+#elif HFR_SIMD_LANES == 8
+typedef float8 hfr_vf;
+typedef int8 hfr_vi;
+#define hfr_vi_from_f convert_int8
+#define hfr_vf_from_i convert_float8
+#define hfr_vload vload8
+#define hfr_vstore vstore8
+#define HFR_SIMD_GATHER(t, i) \
+    ((hfr_vf)(t[i.s0], t[i.s1], t[i.s2], t[i.s3], t[i.s4], t[i.s5], t[i.s6], t[i.s7]))
+#else
+#error "HFR_SIMD_LANES must be 8 or 16"
+#endif
+
+/* A packet of relief rays (hfr_relief.h), one per lane. */
+typedef struct HfrSimdRay {
+    hfr_vf u0, v0, du, dv, cos_view;
+} HfrSimdRay;
+
+/* Per-lane search state; masks are -1 (true) or 0 per lane, as vector compares give. */
+typedef struct HfrSimdSearch {
+    hfr_vf d_above, gap_above, d_below, gap_below;
+    hfr_vi fetches, steps;
+} HfrSimdSearch;
+
+/* i mod n in [0, n) for a wrapped axis, equal to hfr_texel_index's i % n (+ n): for a power
+ * of two the low bits; otherwise a float estimate of the quotient, corrected exactly in
+ * integers (two rounds bring any int32 to within one period, the last selects fix it). */
+HFR_SIMD_INLINE hfr_vi hfr_simd_wrap(hfr_vi i, int n)
+{
+    if ((n & (n - 1)) == 0)
+        return i & (n - 1);
+    float inv = 1.0f / (float)n;
+    hfr_vi r = i - hfr_vi_from_f(floor(hfr_vf_from_i(i) * inv)) * n;
+    r = r - hfr_vi_from_f(floor(hfr_vf_from_i(r) * inv)) * n;
+    r = select(r, r + n, r < 0);
+    return select(r, r - n, r >= n);
+}
+
+/* Texel indices i and i + 1 on an axis of n texels, as hfr_texel_index gives them. */
+HFR_SIMD_INLINE void hfr_simd_axis(hfr_vi i, int n, int address, hfr_vi *i0, hfr_vi *i1)
+{
+    if (address == HFR_ADDRESS_CLAMP_MODE) {
+        *i0 = clamp(i, 0, n - 1);
+        *i1 = clamp(i + 1, 0, n - 1);
+        return;
+    }
+    *i0 = hfr_simd_wrap(i, n);
+    *i1 = select(*i0 + 1, (hfr_vi)0, *i0 + 1 == n); /* (i + 1) mod n */
+}
+
+/* hfr_sample1 per lane: the same setup and the same three lerps. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_sample1(const HfrHeightField *hf, hfr_vf u, hfr_vf v)
+{
+    int w = hf->width, h = hf->height;
+    hfr_vf x = u * (float)w - 0.5f, y = v * (float)h - 0.5f;
+    hfr_vf x0 = floor(x), y0 = floor(y);
+    hfr_vf fx = x - x0, fy = y - y0;
+    hfr_vi i0, i1, j0, j1;
+    hfr_simd_axis(hfr_vi_from_f(x0), w, hf->address, &i0, &i1);
+    hfr_simd_axis(hfr_vi_from_f(y0), h, hf->address, &j0, &j1);
+    /* j1 * w without a second vector multiply (slow on x86): j1 is j0 (clamped at an edge),
+     * 0 (wrapped) or j0 + 1 */
+    hfr_vi r0 = j0 * w;
+    hfr_vi r1 = select(select(r0 + w, (hfr_vi)0, j1 == 0), r0, j1 == j0);
+    hfr_vi a = r0 + i0, b = r0 + i1, c = r1 + i0, e = r1 + i1;
+    const HFR_GLOBAL float *t = hf->texels;
+    hfr_vf top = mix(HFR_SIMD_GATHER(t, a), HFR_SIMD_GATHER(t, b), fx);
+    hfr_vf bottom = mix(HFR_SIMD_GATHER(t, c), HFR_SIMD_GATHER(t, e), fx);
+    return mix(top, bottom, fy);
+}
+
+/* hfr_relief_gap per lane; `live` lanes count the fetch. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_gap(const HfrHeightField *hf, const HfrSimdRay *r, hfr_vf d, hfr_vi live,
+                               hfr_vi *fetches)
+{
+    hfr_vf s = hfr_simd_sample1(hf, r->u0 + d * r->du, r->v0 + d * r->dv);
+    hfr_vf elevation = hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - s : s;
+    *fetches -= live; /* live is -1 per counting lane */
+    return d - (1.0f - elevation);
+}
+
+/* hfr_march_step_count per lane. */
+HFR_SIMD_INLINE hfr_vi hfr_simd_step_count(int min_steps, int max_steps, hfr_vf cos_view)
+{
+    hfr_vf n = mix((hfr_vf)((float)max_steps), (hfr_vf)((float)min_steps), clamp(cos_view, 0.0f, 1.0f));
+    hfr_vi steps = hfr_vi_from_f(n + 0.5f);
+    return clamp(steps, 1, HFR_MAX_LINEAR_STEPS);
+}
+
+/* hfr_march_linear for the lanes in `active`: sample i of a lane is at d = i / n (d = 1 for
+ * i = n); a lane leaves the loop at its first sample at or below the surface. */
+HFR_SIMD_INLINE HfrSimdSearch hfr_simd_linear(const HfrHeightField *hf, const HfrSimdRay *r, hfr_vi n,
+                                         hfr_vi active)
+{
+    HfrSimdSearch s;
+    s.fetches = s.steps = (hfr_vi)0;
+    s.d_above = s.d_below = (hfr_vf)0.0f;
+    s.gap_above = s.gap_below = hfr_simd_gap(hf, r, s.d_above, active, &s.fetches);
+    s.steps -= active;
+    hfr_vi searching = active & ~(s.gap_above >= 0.0f); /* else: entered at a peak */
+    hfr_vf step = 1.0f / hfr_vf_from_i(n);
+    for (int i = 1; any(searching); i++) {
+        hfr_vi last = (hfr_vi)i == n;
+        hfr_vf d = select((hfr_vf)(float)i * step, (hfr_vf)1.0f, last);
+        hfr_vf gap = hfr_simd_gap(hf, r, d, searching, &s.fetches);
+        s.steps -= searching;
+        hfr_vi below = searching & (gap >= 0.0f), above = searching & ~below;
+        s.d_below = select(s.d_below, d, below);
+        s.gap_below = select(s.gap_below, gap, below);
+        s.d_above = select(s.d_above, d, above);
+        s.gap_above = select(s.gap_above, gap, above);
+        hfr_vi unreached = above & last; /* not reached: gap(1) >= 0 (as the scalar code) */
+        s.d_below = select(s.d_below, (hfr_vf)1.0f, unreached);
+        s.gap_below = select(s.gap_below, (hfr_vf)0.0f, unreached);
+        searching &= ~(below | last);
+    }
+    return s;
+}
+
+/* hfr_march_secant_point per lane. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_secant_point(const HfrSimdSearch *s)
+{
+    hfr_vf denom = s->gap_below - s->gap_above;
+    hfr_vf d = s->d_above + (s->d_below - s->d_above) * (-s->gap_above / denom);
+    return select(s->d_below, d, denom > 0.0f);
+}
+
+/* hfr_march_refine per lane: lanes whose bracket needs no refinement, or whose estimate fell
+ * on the surface, keep their depth and stop counting. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_refine(const HfrHeightField *hf, const HfrSimdRay *r, HfrSimdSearch *s,
+                                  int kind, int estimates, hfr_vi active)
+{
+    hfr_vf d = s->d_below;
+    if (kind == HFR_REFINE_NONE)
+        return d;
+    /* the scalar test's exact negation (NaNs go the same way) */
+    hfr_vi refining = active & ~(s->d_below <= s->d_above) & ~(s->gap_below == 0.0f);
+    int n = estimates < 1 ? 1 : (estimates > HFR_MAX_REFINE_STEPS ? HFR_MAX_REFINE_STEPS : estimates);
+    for (int k = 0; k < n && any(refining); k++) {
+        hfr_vf est = kind == HFR_REFINE_SECANT ? hfr_simd_secant_point(s)
+                                               : 0.5f * (s->d_above + s->d_below);
+        d = select(d, est, refining);
+        s->steps -= refining;
+        if (k == n - 1)
+            break;
+        hfr_vf gap = hfr_simd_gap(hf, r, d, refining, &s->fetches);
+        refining &= gap != 0.0f;
+        hfr_vi below = refining & (gap > 0.0f), above = refining & ~below;
+        s->d_below = select(s->d_below, d, below);
+        s->gap_below = select(s->gap_below, gap, below);
+        s->d_above = select(s->d_above, d, above);
+        s->gap_above = select(s->gap_above, gap, above);
+    }
+    return d;
+}
+
+#endif

@@ -1,0 +1,184 @@
+/* The compute rasterizer's per-triangle math, compiled by the host (tests) and OpenCL C:
+ * camera-space clipping, fixed-point snapping, edge functions with the top-left fill rule
+ * (Pineda 1988) and perspective-correct depth.
+ *
+ * Clip coordinates of a world point p, with d = p - eye: a = d.right / |right|^2,
+ * b = d.up / |up|^2, z = d.forward; the camera model of hfr_primary.h then puts p at
+ * screen (a / z, b / z) in [-1, 1]^2 and at raster x = (a / z + 1) W / 2, y = (1 - b / z) H / 2,
+ * whose pixel centres (x + 1/2, y + 1/2) are hfr_primary_direction's. Triangles are clipped to
+ * z >= HFR_RASTER_NEAR and to a guard band |a|, |b| <= HFR_RASTER_GUARD_BAND z (Sutherland &
+ * Hodgman 1974), so every snapped coordinate stays well inside 32 bits and every edge
+ * function inside 64 (`long`, 64-bit in OpenCL C and on LP64 hosts). */
+#ifndef HFR_RASTER_H
+#define HFR_RASTER_H
+
+#include "hfr_limits.h"
+#include "hfr_tess_types.h"
+#include "hfr_vec.h"
+
+HFR_INLINE int hfr_raster_imin(int a, int b) { return a < b ? a : b; }
+HFR_INLINE int hfr_raster_imax(int a, int b) { return a > b ? a : b; }
+
+HFR_STATIC_ASSERT(sizeof(long) == 8, "edge functions need a 64-bit long");
+
+#define HFR_RASTER_ONE (1 << HFR_RASTER_SUBPIXEL_BITS)
+
+HFR_INLINE hfr_float4 hfr_raster_clip_coords(const HfrCameraParams *cam, hfr_float4 p)
+{
+    hfr_float4 d = hfr_sub(p, cam->position);
+    return hfr_vec3(hfr_dot(d, cam->right) / hfr_dot(cam->right, cam->right),
+                    hfr_dot(d, cam->up) / hfr_dot(cam->up, cam->up), hfr_dot(d, cam->forward));
+}
+
+/* Signed distance (scaled) of clip point c to clip plane k: >= 0 inside. */
+HFR_INLINE float hfr_raster_plane(hfr_float4 c, int k)
+{
+    float g = HFR_RASTER_GUARD_BAND * c.z;
+    switch (k) {
+    case 0: return c.z - HFR_RASTER_NEAR;
+    case 1: return g - c.x;
+    case 2: return g + c.x;
+    case 3: return g - c.y;
+    default: return g + c.y;
+    }
+}
+
+HFR_INLINE int hfr_raster_inside_all(hfr_float4 c)
+{
+    for (int k = 0; k < 5; k++)
+        if (hfr_raster_plane(c, k) < 0.0f)
+            return 0;
+    return 1;
+}
+
+/* The crossing of edge (in, out) with plane k, always computed from the inside end, so two
+ * triangles sharing the edge get the same point. */
+HFR_INLINE hfr_float4 hfr_raster_crossing(hfr_float4 in, hfr_float4 out, int k)
+{
+    float di = hfr_raster_plane(in, k), dout = hfr_raster_plane(out, k);
+    float t = di / (di - dout);
+    return hfr_vec3(in.x + (out.x - in.x) * t, in.y + (out.y - in.y) * t, in.z + (out.z - in.z) * t);
+}
+
+/* Sutherland-Hodgman against plane k: poly (n vertices) into out; returns the new count. */
+HFR_INLINE int hfr_raster_clip_plane(const hfr_float4 *poly, int n, int k, hfr_float4 *out)
+{
+    int m = 0;
+    for (int i = 0; i < n && i < HFR_RASTER_MAX_CLIP_VERTS; i++) {
+        hfr_float4 cur = poly[i], next = poly[(i + 1) % n];
+        int cur_in = hfr_raster_plane(cur, k) >= 0.0f, next_in = hfr_raster_plane(next, k) >= 0.0f;
+        if (cur_in && m < HFR_RASTER_MAX_CLIP_VERTS)
+            out[m++] = cur;
+        if (cur_in != next_in && m < HFR_RASTER_MAX_CLIP_VERTS)
+            out[m++] = cur_in ? hfr_raster_crossing(cur, next, k) : hfr_raster_crossing(next, cur, k);
+    }
+    return m;
+}
+
+/* Clips triangle (c0, c1, c2) to the view volume; poly receives the convex result (up to
+ * HFR_RASTER_MAX_CLIP_VERTS vertices, 0 when nothing is left). */
+HFR_INLINE int hfr_raster_clip(hfr_float4 c0, hfr_float4 c1, hfr_float4 c2, hfr_float4 *poly)
+{
+    hfr_float4 tmp[HFR_RASTER_MAX_CLIP_VERTS];
+    poly[0] = c0;
+    poly[1] = c1;
+    poly[2] = c2;
+    if (hfr_raster_inside_all(c0) && hfr_raster_inside_all(c1) && hfr_raster_inside_all(c2))
+        return 3;
+    int n = 3;
+    for (int k = 0; k < 5 && n > 0; k++) {
+        n = hfr_raster_clip_plane(poly, n, k, tmp);
+        for (int i = 0; i < n; i++)
+            poly[i] = tmp[i];
+    }
+    return n;
+}
+
+/* Raster position of a clip point in fixed point, rounded to the nearest 1/2^bits pixel. */
+HFR_INLINE int hfr_raster_snap(float screen, float half_extent)
+{
+    return (int)hfr_floor((screen + 1.0f) * half_extent * (float)HFR_RASTER_ONE + 0.5f);
+}
+
+/* Edge function of the directed edge a -> b at p (Pineda 1988): twice the signed area of
+ * (a, b, p), > 0 on the interior side of a counter-clockwise (positive-area) triangle. */
+HFR_INLINE long hfr_raster_edge(int ax, int ay, int bx, int by, long px, long py)
+{
+    return (long)(bx - ax) * (py - (long)ay) - (long)(by - ay) * (px - (long)ax);
+}
+
+/* Top-left rule: a sample exactly on an edge belongs to the triangle only when the edge is a
+ * top edge (horizontal, interior below it) or a left edge. In raster coordinates (y down) and
+ * positive-area winding those are the edges with dy < 0, or dy == 0 and dx > 0: of the two
+ * directions of any edge exactly one qualifies, so the two triangles sharing an edge never
+ * both, nor neither, take a sample on it. */
+HFR_INLINE int hfr_raster_owns(int ax, int ay, int bx, int by)
+{
+    return by < ay || (by == ay && bx > ax);
+}
+
+/* Screen triangle from three clip points: snapped, oriented to positive area. Returns 0 for a
+ * back-facing or degenerate triangle (the quad and its relief are one-sided: a front face is
+ * counter-clockwise seen from the normal's side, which on a y-down raster is negative area). */
+HFR_INLINE int hfr_raster_setup(const HfrCameraParams *cam, hfr_float4 c0, hfr_float4 c1,
+                                hfr_float4 c2, hfr_uint id, HfrRasterTri *t)
+{
+    float hw = 0.5f * (float)cam->width, hh = 0.5f * (float)cam->height;
+    t->x0 = hfr_raster_snap(c0.x / c0.z, hw);
+    t->y0 = hfr_raster_snap(-c0.y / c0.z, hh);
+    t->x1 = hfr_raster_snap(c1.x / c1.z, hw);
+    t->y1 = hfr_raster_snap(-c1.y / c1.z, hh);
+    t->x2 = hfr_raster_snap(c2.x / c2.z, hw);
+    t->y2 = hfr_raster_snap(-c2.y / c2.z, hh);
+    t->z0 = c0.z;
+    t->z1 = c1.z;
+    t->z2 = c2.z;
+    t->id = id;
+    t->pad0 = 0u;
+    t->pad1 = 0.0f;
+    long area = hfr_raster_edge(t->x0, t->y0, t->x1, t->y1, t->x2, t->y2);
+    if (area >= 0)
+        return 0;
+    int x = t->x1, y = t->y1; /* swap 1 and 2: positive area from here on */
+    float z = t->z1;
+    t->x1 = t->x2, t->y1 = t->y2, t->z1 = t->z2;
+    t->x2 = x, t->y2 = y, t->z2 = z;
+    return 1;
+}
+
+HFR_INLINE int hfr_raster_floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+/* Pixels whose centres (x + 1/2) the triangle's bounding box may cover, clamped to the frame:
+ * box = {x_lo, y_lo, x_hi, y_hi}, empty when x_lo > x_hi or y_lo > y_hi. */
+HFR_INLINE void hfr_raster_bounds(const HfrRasterTri *t, int width, int height, int box[4])
+{
+    int mid = HFR_RASTER_ONE / 2;
+    int minx = hfr_raster_imin(t->x0, hfr_raster_imin(t->x1, t->x2)), maxx = hfr_raster_imax(t->x0, hfr_raster_imax(t->x1, t->x2));
+    int miny = hfr_raster_imin(t->y0, hfr_raster_imin(t->y1, t->y2)), maxy = hfr_raster_imax(t->y0, hfr_raster_imax(t->y1, t->y2));
+    box[0] = hfr_raster_imax(0, hfr_raster_floor_div(minx - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
+    box[1] = hfr_raster_imax(0, hfr_raster_floor_div(miny - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
+    box[2] = hfr_raster_imin(width - 1, hfr_raster_floor_div(maxx - mid, HFR_RASTER_ONE));
+    box[3] = hfr_raster_imin(height - 1, hfr_raster_floor_div(maxy - mid, HFR_RASTER_ONE));
+}
+
+/* Tests the centre of pixel (x, y); on coverage writes the camera depth there, interpolated
+ * perspective-correctly: 1/z is affine in screen space, so 1/z = sum_i (w_i / area) / z_i with
+ * the edge functions w_i as barycentric weights (Heckbert & Moreton 1991). */
+HFR_INLINE int hfr_raster_sample(const HfrRasterTri *t, int x, int y, float *z)
+{
+    long px = (long)x * HFR_RASTER_ONE + HFR_RASTER_ONE / 2;
+    long py = (long)y * HFR_RASTER_ONE + HFR_RASTER_ONE / 2;
+    long w0 = hfr_raster_edge(t->x1, t->y1, t->x2, t->y2, px, py);
+    long w1 = hfr_raster_edge(t->x2, t->y2, t->x0, t->y0, px, py);
+    long w2 = hfr_raster_edge(t->x0, t->y0, t->x1, t->y1, px, py);
+    if (w0 < 0 || w1 < 0 || w2 < 0 || (w0 == 0 && !hfr_raster_owns(t->x1, t->y1, t->x2, t->y2)) ||
+        (w1 == 0 && !hfr_raster_owns(t->x2, t->y2, t->x0, t->y0)) ||
+        (w2 == 0 && !hfr_raster_owns(t->x0, t->y0, t->x1, t->y1)))
+        return 0;
+    float area = (float)(w0 + w1 + w2);
+    float inv = ((float)w0 / area) / t->z0 + ((float)w1 / area) / t->z1 + ((float)w2 / area) / t->z2;
+    *z = 1.0f / inv;
+    return 1;
+}
+
+#endif

@@ -1,0 +1,89 @@
+# hfr bench --quick: a smoke test that the bench runs end to end and writes what it promises
+# (results.json with its keys, results.md beside it, the markdown on stdout). No timing is
+# asserted: the CI machine's speed is nobody's business here.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+cli_init "$@"
+# The frozen default scene with small textures keeps the smoke test to a few seconds.
+SCENE=$(default_scene)
+
+check "hfr bench --quick writes results.json and results.md"
+run "$HFR" bench --quick --scene "$SCENE" -o "$SCRATCH/r.json"
+expect_rc 0
+expect_file "$SCRATCH/r.json"
+expect_file "$SCRATCH/r.md"
+expect_no_temps "$SCRATCH"
+cmp -s "$OUT_FILE" "$SCRATCH/r.md" || fail "stdout is not the markdown written to r.md"
+expect_stderr_contains "bench: wrote $SCRATCH/r.json"
+
+check "the JSON parses and has the expected keys"
+python3 - "$SCRATCH/r.json" <<'PY' || fail "results.json is not what bench/README.md describes"
+import json, sys
+d = json.load(open(sys.argv[1]))
+def need(obj, keys, where):
+    missing = [k for k in keys if k not in obj]
+    if missing:
+        sys.exit(f"{where}: missing {missing}")
+need(d, ["schema", "quick", "runs", "warmup_runs", "reference", "scene", "environment", "cases",
+         "scaling", "targets", "process", "total_seconds"], "top level")
+assert d["schema"] == "hfr-bench/1" and d["quick"] is True and d["runs"] == 2
+need(d["environment"], ["date", "cpu", "cores", "os", "device", "build", "git_commit"], "environment")
+need(d["environment"]["device"], ["name", "driver", "version", "platform_version"], "device")
+need(d["environment"]["build"], ["type", "compiler", "c_flags", "kernel_options"], "build")
+techniques = {c["technique"] for c in d["cases"]}
+for t in ["parallax", "steep", "pom", "exact", "tessellation"]:
+    assert t in techniques, f"no {t} case"
+for c in d["cases"]:
+    need(c, ["label", "technique", "width", "height", "pixels", "sweeps", "opencl", "native"], c.get("label"))
+    cl = c["opencl"]
+    if not cl["available"]:
+        assert c["technique"] == "tessellation" and cl["note"].startswith("not available"), c["label"]
+        continue
+    need(cl, ["runs", "median", "samples", "mpixels_per_s", "fetches", "fetches_per_s",
+              "micro_triangles", "micro_triangles_per_s", "device_bytes"], c["label"])
+    need(cl["median"], ["primary_ms", "march_ms", "shade_ms", "tessellate_ms", "raster_ms",
+                        "resolve_ms", "kernels_ms", "build_ms", "host_ms", "wall_ms"], c["label"])
+    assert len(cl["samples"]) == cl["runs"] == 2, c["label"]
+    if c["native"] is not None:
+        need(c["native"], ["available", "median"], c["label"] + " native")
+        need(c["speedup"], ["march", "frame"], c["label"] + " speedup")
+pom = [c for c in d["cases"] if c["technique"] == "pom" and c["native"]]
+assert pom and pom[0]["opencl"]["fetches"] > 0, "pom counts no fetches"
+for s in d["scaling"]:
+    need(s, ["name", "x", "y", "points", "fitted"], "scaling")
+    if s["fitted"]:
+        need(s, ["slope", "intercept", "r2", "linear"], s["name"])
+assert {s["x"] for s in d["scaling"]} >= {"pixels", "steps", "fetches", "micro_triangles"}
+assert len(d["targets"]) == 6
+for t in d["targets"]:
+    need(t, ["name", "goal", "value", "unit", "result", "note"], "target")
+    assert t["result"] in ("PASS", "MISS", "not measured"), t
+p = d["process"]
+assert p["render"]["runs"] == 2 and len(p["render"]["wall_s"]) == 2
+assert p["peak_host_memory"]["max_rss_kib"] > 0
+PY
+
+check "the markdown has the cases, scaling, targets and environment"
+for heading in "## Cases" "## Scaling" "## Targets" "## Whole process" "## Environment"; do
+    grep -qF "$heading" "$SCRATCH/r.md" || fail "r.md has no '$heading'"
+done
+grep -qE '\| (PASS|MISS|not measured) \|' "$SCRATCH/r.md" || fail "r.md has no target verdicts"
+
+check "bad options are one-line errors and write nothing"
+run "$HFR" bench --quick --runs 0 -o "$SCRATCH/bad.json"
+expect_rc 2
+expect_one_line_stderr "--runs 0"
+run "$HFR" bench --quick -o "$SCRATCH/bad.txt"
+expect_rc 2
+expect_one_line_stderr "must end in .json"
+run "$HFR" bench --bogus
+expect_rc 2
+expect_one_line_stderr "unknown option --bogus"
+run "$HFR" bench --quick -o "$SCRATCH/missing/r.json"
+expect_rc_nonzero
+expect_no_file "$SCRATCH/bad.json"
+expect_no_file "$SCRATCH/bad.md"
+run "$HFR" bench --help
+expect_rc 0
+grep -qF "usage: hfr bench" "$OUT_FILE" || fail "no usage on stdout"
+pass

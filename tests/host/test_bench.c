@@ -1,0 +1,244 @@
+/* hfr bench's pieces without a device: the least-squares fit on data with a known slope and
+ * R², the median, the sweep and its scene overrides, the scaling series and the targets'
+ * PASS/MISS logic on made-up results. No timing is asserted anywhere. */
+#include <stdio.h>
+#include <string.h>
+
+#include "bench_cases.h"
+#include "bench_fit.h"
+#include "bench_report.h"
+#include "bench_run.h"
+#include "bench_scaling.h"
+#include "bench_targets.h"
+#include "test_util.h"
+
+static void test_fit_exact_line(void)
+{
+    const double x[] = {1, 2, 3, 4}, y[] = {5, 8, 11, 14}; /* y = 3x + 2 */
+    HfrBenchFit f;
+    CHECK(hfr_bench_fit_linear(x, y, 4, &f));
+    CHECK_NEAR(f.slope, 3.0, 1e-12);
+    CHECK_NEAR(f.intercept, 2.0, 1e-12);
+    CHECK_NEAR(f.r2, 1.0, 1e-12);
+    CHECK(f.linear && f.n == 4);
+}
+
+/* Worked by hand: slope 0.6, intercept 2.2, SS_res 2.4, SS_tot 6, so R² = 0.6. */
+static void test_fit_known_r2(void)
+{
+    const double x[] = {1, 2, 3, 4, 5}, y[] = {2, 4, 5, 4, 5};
+    HfrBenchFit f;
+    CHECK(hfr_bench_fit_linear(x, y, 5, &f));
+    CHECK_NEAR(f.slope, 0.6, 1e-12);
+    CHECK_NEAR(f.intercept, 2.2, 1e-12);
+    CHECK_NEAR(f.r2, 0.6, 1e-12);
+    CHECK(!f.linear);
+}
+
+/* y = x² on 1..5: slope 6, R² = 360/374 — a curve that a straight line still half fits must
+ * not be called linear. */
+static void test_fit_curve_not_linear(void)
+{
+    const double x[] = {1, 2, 3, 4, 5}, y[] = {1, 4, 9, 16, 25};
+    HfrBenchFit f;
+    CHECK(hfr_bench_fit_linear(x, y, 5, &f));
+    CHECK_NEAR(f.slope, 6.0, 1e-12);
+    CHECK_NEAR(f.r2, 360.0 / 374.0, 1e-12);
+    CHECK(!f.linear);
+}
+
+/* Pixel counts of the real sweep with a small slope: centred sums keep the digits. */
+static void test_fit_large_x(void)
+{
+    const double x[] = {512.0 * 512, 1920.0 * 1080, 3840.0 * 2160};
+    double y[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = 1.25e-4 * x[i] + 40.0;
+    HfrBenchFit f;
+    CHECK(hfr_bench_fit_linear(x, y, 3, &f));
+    CHECK_NEAR(f.slope, 1.25e-4, 1e-15);
+    CHECK_NEAR(f.intercept, 40.0, 1e-6);
+    CHECK_NEAR(f.r2, 1.0, 1e-12);
+}
+
+static void test_fit_degenerate(void)
+{
+    const double x[] = {2, 2, 2}, y[] = {1, 2, 3};
+    HfrBenchFit f;
+    CHECK(!hfr_bench_fit_linear(x, y, 3, &f));
+    CHECK(!hfr_bench_fit_linear(x, y, 1, &f));
+    CHECK(f.n == 0 && !f.linear);
+    const double flat[] = {7, 7, 7}, xs[] = {1, 2, 3};
+    CHECK(hfr_bench_fit_linear(xs, flat, 3, &f)); /* constant y: on the line, R² = 1 */
+    CHECK_NEAR(f.slope, 0.0, 0);
+    CHECK_NEAR(f.r2, 1.0, 0);
+}
+
+static void test_median(void)
+{
+    const double odd[] = {5, 1, 4, 2, 3}, even[] = {10, 1, 3, 2};
+    CHECK_NEAR(hfr_bench_run_median(odd, 5), 3.0, 0);
+    CHECK_NEAR(hfr_bench_run_median(even, 4), 2.5, 0);
+    CHECK_NEAR(hfr_bench_run_median(odd, 1), 5.0, 0);
+    CHECK(odd[0] == 5 && odd[1] == 1); /* not sorted in place */
+}
+
+static int has_case(const HfrBenchPlan *p, const char *technique, int steps, int w, int h, float tess)
+{
+    for (int i = 0; i < p->count; i++) {
+        const HfrBenchCase *c = &p->cases[i];
+        if (strcmp(c->technique, technique) == 0 && c->steps == steps && c->width == w &&
+            c->height == h && c->tess_pixels == tess)
+            return 1;
+    }
+    return 0;
+}
+
+/* The sweep: resolutions, steps 8/32/128, dicing 4/2/1/0.5 px at 1080p. */
+static void test_full_plan(void)
+{
+    static HfrBenchPlan p;
+    hfr_bench_cases_make(0, &p);
+    CHECK(p.runs >= 5 && p.ref_width == 1920 && p.ref_height == 1080);
+    CHECK(has_case(&p, "pom", 32, 512, 512, 0) && has_case(&p, "pom", 32, 1920, 1080, 0) &&
+          has_case(&p, "pom", 32, 3840, 2160, 0));
+    const char *searches[] = {"steep", "pom", "relief"};
+    for (int t = 0; t < 3; t++)
+        CHECK(has_case(&p, searches[t], 8, 1920, 1080, 0) && has_case(&p, searches[t], 32, 1920, 1080, 0) &&
+              has_case(&p, searches[t], 128, 1920, 1080, 0));
+    const float rates[] = {4, 2, 1, 0.5f};
+    for (int i = 0; i < 4; i++)
+        CHECK(has_case(&p, "tessellation", 0, 1920, 1080, rates[i]));
+    CHECK(has_case(&p, "parallax", 0, 1920, 1080, 0) && has_case(&p, "parallax-limited", 0, 1920, 1080, 0) &&
+          has_case(&p, "exact", 0, 1920, 1080, 0));
+    const HfrBenchCase *pom = hfr_bench_cases_find(&p, "pom32");
+    CHECK(pom && pom->native && strcmp(pom->refine, "secant:1") == 0);
+    CHECK(hfr_bench_cases_find(&p, "exact") && hfr_bench_cases_find(&p, "tess1"));
+    for (int i = 0; i < p.count; i++)
+        for (int j = 0; j < i; j++)
+            CHECK(strcmp(p.cases[i].label, p.cases[j].label) != 0); /* labels identify cases */
+}
+
+static void test_overrides(void)
+{
+    static HfrBenchPlan p;
+    hfr_bench_cases_make(1, &p);
+    CHECK(p.quick && p.runs == 2 && p.ref_width <= 128);
+    const HfrBenchCase *pom = hfr_bench_cases_find(&p, "pom32");
+    char buf[HFR_BENCH_CASE_SETS][96];
+    const char *sets[HFR_BENCH_CASE_SETS];
+    int n = pom ? hfr_bench_cases_overrides(pom, buf, sets) : 0;
+    CHECK(n == 5);
+    if (n == 5) {
+        CHECK(strcmp(sets[0], "technique.name=\"pom\"") == 0);
+        CHECK(strcmp(sets[3], "technique.steps=32") == 0);
+        CHECK(strcmp(sets[4], "technique.refine=\"secant:1\"") == 0);
+    }
+    const HfrBenchCase *tess = hfr_bench_cases_find(&p, "tess1");
+    n = tess ? hfr_bench_cases_overrides(tess, buf, sets) : 0;
+    CHECK(n == 4 && strcmp(sets[n - 1], "technique.tess_pixels=1") == 0);
+}
+
+/* A made-up result: time = a * pixels + b for the pixel sweep. */
+static HfrBenchResult fake(const HfrBenchCase *c, double kernels_ms, double march_ms)
+{
+    HfrBenchResult r;
+    memset(&r, 0, sizeof r);
+    r.c = *c;
+    r.cl.available = 1;
+    r.cl.runs = 1;
+    r.cl.median.kernels_ms = kernels_ms;
+    r.cl.median.march_ms = march_ms;
+    r.cl.median.wall_ms = kernels_ms + 10.0;
+    r.cl.median.build_ms = 5.0;
+    r.cl.median.build_from_cache = 1;
+    r.cl.fetches = 1000.0 * c->steps;
+    return r;
+}
+
+static void test_scaling_and_targets(void)
+{
+    static HfrBenchPlan p;
+    static HfrBenchResult results[HFR_BENCH_MAX_CASES];
+    hfr_bench_cases_make(0, &p);
+    for (int i = 0; i < p.count; i++) {
+        const HfrBenchCase *c = &p.cases[i];
+        double px = (double)c->width * c->height;
+        results[i] = fake(c, 2e-5 * px + 3.0, 0.5 * c->steps + 1.0);
+        if (hfr_bench_cases_is_tessellation(c)) {
+            results[i].cl.available = 0; /* a build without the tessellation path */
+            snprintf(results[i].cl.note, sizeof results[i].cl.note, "not available: test");
+        }
+        if (strcmp(c->key, "exact") == 0) /* 3x pom 32's kernel time (same size) */
+            results[i].cl.median.kernels_ms = 3.0 * (2e-5 * px + 3.0);
+        if (c->native) {
+            results[i].native = results[i].cl;
+            results[i].native.median.march_ms = 5.0 * results[i].cl.median.march_ms;
+        }
+    }
+    HfrBenchSeries s[HFR_BENCH_MAX_SERIES];
+    int n = hfr_bench_scaling_make(results, p.count, s, HFR_BENCH_MAX_SERIES);
+    int pixel_fits = 0, step_fits = 0, fetch_fits = 0, dicing = 0;
+    for (int i = 0; i < n; i++) {
+        if (strcmp(s[i].x_name, "pixels") == 0 && strstr(s[i].name, "pom")) {
+            pixel_fits++;
+            CHECK(s[i].n == 3 && s[i].fitted && s[i].fit.linear);
+            CHECK_NEAR(s[i].fit.slope, 2e-5, 1e-12);
+        }
+        if (strcmp(s[i].x_name, "steps") == 0) {
+            step_fits++;
+            CHECK(s[i].n == 3 && s[i].fitted);
+            CHECK_NEAR(s[i].fit.slope, 0.5, 1e-9);
+        }
+        if (strcmp(s[i].x_name, "fetches") == 0) {
+            fetch_fits++;
+            CHECK(s[i].fitted && s[i].fit.linear);
+            CHECK_NEAR(s[i].fit.slope, 0.5 / 1000.0, 1e-12);
+        }
+        if (strcmp(s[i].x_name, "micro_triangles") == 0) {
+            dicing++;
+            CHECK(!s[i].fitted); /* nothing available to fit */
+        }
+    }
+    CHECK(pixel_fits == 1 && step_fits == 3 && fetch_fits == 3 && dicing == 1);
+
+    HfrBenchProcess proc;
+    memset(&proc, 0, sizeof proc);
+    proc.render_runs = 3;
+    proc.render_median_s = 1.5;     /* MISS: <= 1 s */
+    proc.peak_rss_kb = 200 * 1000;  /* 204.8 MB: PASS */
+    proc.peak_width = 1920, proc.peak_height = 1080;
+    HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
+    int count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(count == 6);
+    CHECK(t[0].available && t[0].pass && fabs(t[0].value - 5.0) < 1e-9); /* native 5x slower */
+    CHECK(t[1].available && !t[1].pass && fabs(t[1].value - 3.0) < 1e-9); /* exact 3x pom */
+    CHECK(!t[2].available);                                               /* no tessellation */
+    CHECK(t[3].available && t[3].pass);                                   /* 5 ms build */
+    CHECK(t[4].available && !t[4].pass);
+    CHECK(t[5].available && t[5].pass && fabs(t[5].value - 204.8) < 1e-9);
+}
+
+static void test_markdown_path(void)
+{
+    char out[256];
+    hfr_bench_report_markdown_path("dir/results.json", out, sizeof out);
+    CHECK(strcmp(out, "dir/results.md") == 0);
+    hfr_bench_report_markdown_path("a.b/results", out, sizeof out);
+    CHECK(strcmp(out, "a.b/results.md") == 0);
+}
+
+int main(void)
+{
+    test_fit_exact_line();
+    test_fit_known_r2();
+    test_fit_curve_not_linear();
+    test_fit_large_x();
+    test_fit_degenerate();
+    test_median();
+    test_full_plan();
+    test_overrides();
+    test_scaling_and_targets();
+    test_markdown_path();
+    return test_report("test_bench");
+}

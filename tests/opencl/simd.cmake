@@ -1,0 +1,7 @@
+# The SIMD (packet) march for CPU devices: parity with the per-pixel kernel, and its bench.
+hfr_add_c_test(test_march_simd opencl hfr_core opencl/test_march_simd.c)
+# Not a test: timings (bench/simd_notes.md). Run it from the build folder with
+# HFR_TEST_SOURCE=<repo>/tests tests/test_march_simd_bench pom 7
+add_executable(test_march_simd_bench opencl/test_march_simd_bench.c)
+target_link_libraries(test_march_simd_bench PRIVATE hfr_core)
+target_include_directories(test_march_simd_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

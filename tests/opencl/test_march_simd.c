@@ -1,0 +1,195 @@
+/* The SIMD march (hfr_march_simd, march_simd.cl) against the per-pixel kernel (hfr_march) on
+ * the same device: for every technique, over scenes with odd image sizes and odd tiles (so
+ * packets have partial tails and start at any column), wrapped and clamped maps, power-of-two
+ * and other map sizes, height and depth conventions, silhouettes on and off, the hits must
+ * agree in flags and fetch counts and to 1e-5 texel in uv (they are in fact bit-identical:
+ * the worst difference is printed). Also checks the variant choice and its override. */
+#define _DEFAULT_SOURCE
+#include <stdlib.h>
+
+#include "cl_build.h"
+#include "cl_fixture.h"
+#include "height_pyramid.h"
+#include "march_variant.h"
+#include "render_params.h"
+#include "stages.h"
+#include "test_util.h"
+
+typedef struct Case {
+    int width, height; /* image */
+    int tex_w, tex_h;  /* height map */
+    int tile_w, tile_h;
+    int address, convention, silhouettes;
+    float cam_y, cam_z;
+} Case;
+
+static const Case cases[] = {
+    {97, 61, 64, 64, 40, 24, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT, 1, 0.8f, 1.9f},
+    {97, 61, 64, 64, 97, 61, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT, 0, 0.8f, 1.9f},
+    {83, 45, 60, 44, 33, 45, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_DEPTH, 1, 0.5f, 1.6f},
+    {71, 53, 60, 44, 256, 256, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_HEIGHT, 0, 0.4f, 1.5f},
+    {129, 37, 32, 48, 17, 19, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_DEPTH, 1, 1.6f, 0.9f},
+};
+
+typedef struct Maps {
+    int w, h;
+    float *height;
+    HfrHeightPyramid pyramid;
+} Maps;
+
+/* Smooth waves plus a step: both the refinements' easy and hard cases. */
+static void make_maps(Maps *m, int w, int h, int address, int convention)
+{
+    m->w = w;
+    m->h = h;
+    m->height = malloc(sizeof(float) * (size_t)(w * h));
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            m->height[j * w + i] = (float)(0.45 + 0.2 * sin(2 * M_PI * i / w) * cos(4 * M_PI * j / h) +
+                                           ((i / 8 + j / 8) % 2 ? 0.3 : 0.0));
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_height_pyramid_build(m->height, w, h, address, convention, &m->pyramid, &err) == HFR_OK);
+}
+
+static void make_scene(HfrScene *s, const Case *c, int technique)
+{
+    memset(s, 0, sizeof *s);
+    float pos[3] = {0.3f, c->cam_y, c->cam_z}, up[3] = {0, 1, 0};
+    memcpy(s->camera.position, pos, sizeof pos);
+    memcpy(s->camera.up, up, sizeof up);
+    s->camera.fov_y_deg = 50.0f;
+    s->camera.width = c->width;
+    s->camera.height = c->height;
+    s->surface.size[0] = s->surface.size[1] = 2.0f;
+    s->surface.normal[1] = 1.0f;
+    s->surface.tangent[0] = 1.0f;
+    s->surface.uv_tiling[0] = s->surface.uv_tiling[1] = 2.0f;
+    s->surface.address = c->address;
+    s->material.depth_scale = 0.15f;
+    s->material.convention = c->convention;
+    s->technique.id = (HfrTechniqueId)technique;
+    s->technique.min_steps = 8;
+    s->technique.max_steps = 32;
+    s->technique.refine_kind = technique == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT
+                             : technique == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
+    s->technique.refine_steps = technique == HFR_TECH_RELIEF ? 6 : (technique == HFR_TECH_POM ? 3 : 1);
+    s->technique.reference_plane = 0.9f;
+    s->technique.parallax_min_cos = 0.1f;
+    s->technique.silhouettes = c->silhouettes;
+}
+
+/* Runs primary + one march kernel over the image in tiles; reads the hits into out. */
+static void run(ClFixture *fx, cl_kernel primary, cl_kernel march, const HfrRenderParams *p,
+                const HfrFrameBuffers *b, const Case *c, HfrHit *out)
+{
+    for (int ty = 0; ty < c->height; ty += c->tile_h)
+        for (int tx = 0; tx < c->width; tx += c->tile_w) {
+            size_t origin[2] = {(size_t)tx, (size_t)ty};
+            size_t size[2] = {(size_t)(c->width - tx < c->tile_w ? c->width - tx : c->tile_w),
+                              (size_t)(c->height - ty < c->tile_h ? c->height - ty : c->tile_h)};
+            CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
+            CHECK(hfr_stage_march_enqueue(fx->ctx.queue, march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
+        }
+    CHECK(cl_fixture_read(fx, b->hits, sizeof(HfrHit) * (size_t)(c->width * c->height), out));
+}
+
+static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel simd,
+                    const Case *c, const Maps *m, int technique)
+{
+    HfrScene s;
+    make_scene(&s, c, technique);
+    HfrTextures tex;
+    memset(&tex, 0, sizeof tex);
+    tex.height = (HfrImage){m->w, m->h, 1, m->height};
+    tex.has_height = 1;
+    tex.albedo = tex.normal = (HfrImage){1, 1, 4, NULL};
+    tex.pyramid = m->pyramid;
+    HfrRenderParams p;
+    hfr_render_params_make(&s, &tex, &p);
+    HfrFrameBuffers b;
+    memset(&b, 0, sizeof b);
+    size_t n = (size_t)(c->width * c->height);
+    b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * n, NULL);
+    b.height = cl_fixture_buffer(fx, sizeof(float) * (size_t)(m->w * m->h), m->height);
+    b.pyramid = cl_fixture_buffer(fx, (size_t)m->pyramid.params.total * sizeof(float), m->pyramid.values);
+    HfrHit *a = malloc(sizeof(HfrHit) * n), *v = malloc(sizeof(HfrHit) * n);
+    run(fx, primary, plain, &p, &b, c, a);
+    run(fx, primary, simd, &p, &b, c, v);
+    int hits = 0, bad = 0, identical = 0;
+    double worst = 0;
+    for (size_t i = 0; i < n; i++) {
+        identical += memcmp(&a[i], &v[i], sizeof(HfrHit)) == 0;
+        if (a[i].flags != v[i].flags || a[i].fetches != v[i].fetches || a[i].iterations != v[i].iterations) {
+            bad++;
+            continue;
+        }
+        if (!(a[i].flags & HFR_HIT_FLAG_HIT))
+            continue;
+        hits++;
+        double e = fmax(fabs(a[i].u - v[i].u) * m->w, fabs(a[i].v - v[i].v) * m->h);
+        worst = fmax(worst, e);
+        bad += e > 1e-5;
+    }
+    fprintf(stderr, "%dx%d map %dx%d tiles %dx%d technique %d: %d hits, %d disagree, %zu of %zu bit-identical, worst %.3g texel\n",
+            c->width, c->height, m->w, m->h, c->tile_w, c->tile_h, technique, hits, bad, (size_t)identical, n, worst);
+    CHECK(hits > (int)n / 8);
+    CHECK(bad == 0);
+    free(a);
+    free(v);
+    clReleaseMemObject(b.hits);
+    clReleaseMemObject(b.height);
+    clReleaseMemObject(b.pyramid);
+}
+
+static void check_choice(void)
+{
+    HfrError err;
+    hfr_error_clear(&err);
+    HfrMarchVariant v;
+    unsetenv("HFR_MARCH_VARIANT");
+    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_SIMD);
+    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_PLAIN);
+    setenv("HFR_MARCH_VARIANT", "simd", 1);
+    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_SIMD);
+    setenv("HFR_MARCH_VARIANT", "plain", 1);
+    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_PLAIN);
+    setenv("HFR_MARCH_VARIANT", "vector", 1);
+    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_ERR_INPUT);
+    CHECK(strstr(err.message, "HFR_MARCH_VARIANT") != NULL);
+    unsetenv("HFR_MARCH_VARIANT");
+}
+
+int main(void)
+{
+    check_choice();
+    ClFixture fx;
+    if (!cl_fixture_open(&fx))
+        return 1;
+    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
+    cl_program program = NULL;
+    cl_kernel primary = NULL, plain = NULL, simd = NULL;
+    HfrBuildInfo info;
+    CHECK(hfr_cl_build_program(&fx.ctx, files, 3, NULL, 1, &program, &info, &fx.err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx.err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_march", &plain, &fx.err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
+    CHECK(hfr_march_variant_of(plain) == HFR_MARCH_VARIANT_PLAIN);
+    CHECK(hfr_march_variant_of(simd) == HFR_MARCH_VARIANT_SIMD);
+    const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
+                       HFR_TECH_RELIEF, HFR_TECH_EXACT};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        Maps m;
+        make_maps(&m, cases[k].tex_w, cases[k].tex_h, cases[k].address, cases[k].convention);
+        for (int i = 0; i < 6; i++)
+            compare(&fx, primary, plain, simd, &cases[k], &m, ids[i]);
+        hfr_height_pyramid_free(&m.pyramid);
+        free(m.height);
+    }
+    clReleaseKernel(primary);
+    clReleaseKernel(plain);
+    clReleaseKernel(simd);
+    clReleaseProgram(program);
+    cl_fixture_close(&fx);
+    return test_report("test_march_simd");
+}

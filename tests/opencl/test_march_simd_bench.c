@@ -1,0 +1,205 @@
+/* Bench (not a ctest): the march stage at 1080p on the default scene, three ways measured
+ * back to back in one process, several times, medians printed:
+ *   native: hfr_pixel_march over the frame with OpenMP on every core (as --device host);
+ *   plain:  the per-pixel kernel hfr_march (march.cl) on the OpenCL device;
+ *   simd:   the packet kernel hfr_march_simd (march_simd.cl).
+ * Kernel times are the summed profiling events of the same 256-pixel tiles hfr render uses.
+ * The machine is shared, so each run's process CPU time (all threads: OpenMP's or PoCL's) is
+ * printed too: under contention it tracks the work better than wall time (run with
+ * OMP_WAIT_POLICY=passive so idle OpenMP threads do not spin into the next measurement).
+ * HFR_BENCH_SIMD_ONLY=1 runs the simd kernel alone (to profile it).
+ * It also counts pixels where simd's hit differs in any bit from plain's.
+ * usage: test_march_simd_bench [pom|relief|steep|exact] [reps] [scene.json] */
+#define _POSIX_C_SOURCE 200809L
+#include <omp.h>
+#include <stdio.h>
+#include <sys/resource.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cl_build.h"
+#include "cl_fixture.h"
+#include "cl_launch.h"
+#include "render.h"
+#include "render_params.h"
+#include "shared/hfr_pixel.h"
+#include "stages.h"
+#include "textures.h"
+
+enum { MAX_REPS = 64 };
+
+typedef struct Bench {
+    ClFixture fx;
+    HfrRenderParams p;
+    HfrTextures tex;
+    HfrFrameBuffers b;
+    cl_kernel primary, plain, simd;
+    int w, h;
+    HfrHit *base, *native, *dev_plain, *dev_simd;
+} Bench;
+
+static double cpu_ms(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return 1e3 * ((double)ru.ru_utime.tv_sec + (double)ru.ru_stime.tv_sec) +
+           1e-3 * ((double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_usec);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static void set_technique(HfrScene *s, const char *name)
+{
+    HfrSceneTechnique *t = &s->technique;
+    t->silhouettes = 0;
+    if (strcmp(name, "exact") == 0) {
+        t->id = HFR_TECH_EXACT;
+        return;
+    }
+    t->id = strcmp(name, "relief") == 0 ? HFR_TECH_RELIEF : strcmp(name, "steep") == 0 ? HFR_TECH_STEEP : HFR_TECH_POM;
+    t->min_steps = t->max_steps = 32;
+    t->refine_kind = t->id == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY
+                   : t->id == HFR_TECH_POM    ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_NONE;
+    t->refine_steps = t->id == HFR_TECH_RELIEF ? 6 : 1;
+}
+
+/* Runs primary and (march != NULL) march over the frame tile by tile as hfr render does (so a
+ * tile's base hits are still in cache when it is marched); returns the summed march event ms. */
+static double run_tiles(Bench *bn, cl_kernel march)
+{
+    double ms = 0.0;
+    for (int ty = 0; ty < bn->h; ty += HFR_RENDER_DEFAULT_TILE)
+        for (int tx = 0; tx < bn->w; tx += HFR_RENDER_DEFAULT_TILE) {
+            size_t origin[2] = {(size_t)tx, (size_t)ty};
+            size_t size[2] = {(size_t)(bn->w - tx < HFR_RENDER_DEFAULT_TILE ? bn->w - tx : HFR_RENDER_DEFAULT_TILE),
+                              (size_t)(bn->h - ty < HFR_RENDER_DEFAULT_TILE ? bn->h - ty : HFR_RENDER_DEFAULT_TILE)};
+            cl_event ev = NULL;
+            if (hfr_stage_primary_enqueue(bn->fx.ctx.queue, bn->primary, &bn->p, &bn->b, origin, size, NULL, &bn->fx.err) ||
+                (march && hfr_stage_march_enqueue(bn->fx.ctx.queue, march, &bn->p, &bn->b, origin, size, &ev, &bn->fx.err))) {
+                fprintf(stderr, "%s\n", bn->fx.err.message);
+                exit(1);
+            }
+            clFinish(bn->fx.ctx.queue);
+            if (ev) {
+                ms += hfr_cl_launch_event_ms(ev);
+                clReleaseEvent(ev);
+            }
+        }
+    return ms;
+}
+
+/* Marches the frame with kernel k into out; *cpu: the process CPU ms of the march alone
+ * (primary's measured separately and taken off). */
+static double run_device(Bench *bn, cl_kernel k, HfrHit *out, double *cpu)
+{
+    double c0 = cpu_ms();
+    run_tiles(bn, NULL);
+    double c1 = cpu_ms();
+    double ms = run_tiles(bn, k);
+    double c2 = cpu_ms();
+    *cpu = (c2 - c1) - (c1 - c0);
+    size_t bytes = sizeof(HfrHit) * (size_t)bn->w * (size_t)bn->h;
+    clEnqueueReadBuffer(bn->fx.ctx.queue, bn->b.hits, CL_TRUE, 0, bytes, out, 0, NULL, NULL);
+    return ms;
+}
+
+/* native_render.c's march loop. */
+static double run_native(Bench *bn)
+{
+    HfrPixelScene s = {bn->p.camera, bn->p.surface, bn->p.material, bn->p.light, bn->p.technique,
+                       bn->p.pyramid, bn->p.background};
+    HfrPixelMaps m = {bn->tex.height.pixels, bn->tex.albedo.pixels, bn->tex.normal.pixels, bn->tex.pyramid.values};
+    int w = bn->w, h = bn->h;
+    double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            bn->native[y * w + x] = hfr_pixel_march(&s, &m, bn->base[y * w + x], x, y);
+    return 1e3 * (omp_get_wtime() - t0);
+}
+
+static void setup(Bench *bn, const char *scene_path, const char *technique)
+{
+    const char *ov[] = {"camera.width=1920", "camera.height=1080"};
+    HfrScene scene;
+    HfrError *err = &bn->fx.err;
+    if (!cl_fixture_open(&bn->fx) || hfr_scene_load(scene_path, ov, 2, &scene, err) ||
+        hfr_textures_load(&scene, &bn->tex, err)) {
+        fprintf(stderr, "%s\n", err->message);
+        exit(1);
+    }
+    set_technique(&scene, technique);
+    hfr_render_params_make(&scene, &bn->tex, &bn->p);
+    bn->w = scene.camera.width;
+    bn->h = scene.camera.height;
+    size_t n = (size_t)bn->w * (size_t)bn->h;
+    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
+    cl_program prog = NULL;
+    HfrBuildInfo info;
+    memset(&bn->b, 0, sizeof bn->b);
+    bn->b.hits = cl_fixture_buffer(&bn->fx, n * sizeof(HfrHit), NULL);
+    bn->b.height = cl_fixture_buffer(&bn->fx, (size_t)bn->tex.height.width * (size_t)bn->tex.height.height * sizeof(float), bn->tex.height.pixels);
+    bn->b.pyramid = cl_fixture_buffer(&bn->fx, (size_t)bn->tex.pyramid.params.total * sizeof(float), bn->tex.pyramid.values);
+    if (hfr_cl_build_program(&bn->fx.ctx, files, 3, NULL, 1, &prog, &info, err) ||
+        hfr_cl_build_kernel(prog, "hfr_primary", &bn->primary, err) ||
+        hfr_cl_build_kernel(prog, "hfr_march", &bn->plain, err) ||
+        hfr_cl_build_kernel(prog, "hfr_march_simd", &bn->simd, err)) {
+        fprintf(stderr, "%s\n", err->message);
+        exit(1);
+    }
+    bn->base = malloc(n * sizeof(HfrHit));
+    bn->native = malloc(n * sizeof(HfrHit));
+    bn->dev_plain = malloc(n * sizeof(HfrHit));
+    bn->dev_simd = malloc(n * sizeof(HfrHit));
+    run_tiles(bn, NULL);
+    clEnqueueReadBuffer(bn->fx.ctx.queue, bn->b.hits, CL_TRUE, 0, n * sizeof(HfrHit), bn->base, 0, NULL, NULL);
+}
+
+int main(int argc, char **argv)
+{
+    const char *technique = argc > 1 ? argv[1] : "pom";
+    int reps = argc > 2 ? atoi(argv[2]) : 5;
+    reps = reps < 1 ? 1 : (reps > MAX_REPS ? MAX_REPS : reps);
+    const char *src = getenv("HFR_TEST_SOURCE");
+    char path[4096];
+    snprintf(path, sizeof path, "%s/../assets/scenes/default.json", src ? src : "tests");
+    static Bench bn;
+    setup(&bn, argc > 3 ? argv[3] : path, technique);
+    double tn[MAX_REPS], tp[MAX_REPS], ts[MAX_REPS], cn[MAX_REPS], cp[MAX_REPS], cs[MAX_REPS];
+    int simd_only = getenv("HFR_BENCH_SIMD_ONLY") != NULL; /* for profiling the simd kernel */
+    double ignored;
+    run_device(&bn, bn.plain, bn.dev_plain, &ignored); /* warm-up: PoCL compiles each local size once */
+    run_device(&bn, bn.simd, bn.dev_simd, &ignored);
+    for (int r = 0; r < reps; r++) {
+        double c0 = cpu_ms();
+        tn[r] = simd_only ? 1.0 : run_native(&bn);
+        cn[r] = cpu_ms() - c0;
+        tp[r] = simd_only ? 1.0 : run_device(&bn, bn.plain, bn.dev_plain, &cp[r]);
+        ts[r] = run_device(&bn, bn.simd, bn.dev_simd, &cs[r]);
+        fprintf(stderr, "rep %d: native %.1f ms, plain %.1f ms, simd %.1f ms (cpu %.0f, %.0f, %.0f ms)\n",
+                r, tn[r], tp[r], ts[r], cn[r], cp[r], cs[r]);
+    }
+    size_t n = (size_t)bn.w * (size_t)bn.h, differ = 0, differ_native = 0;
+    for (size_t i = 0; i < n; i++) {
+        differ += memcmp(&bn.dev_plain[i], &bn.dev_simd[i], sizeof(HfrHit)) != 0;
+        differ_native += memcmp(&bn.native[i], &bn.dev_simd[i], sizeof(HfrHit)) != 0;
+    }
+    double mn = median(tn, reps), mp = median(tp, reps), ms = median(ts, reps);
+    double xn = median(cn, reps), xp = median(cp, reps), xs = median(cs, reps);
+    printf("%s cpu time medians: native %.0f ms, plain %.0f ms, simd %.0f ms; native/simd %.2fx\n",
+           technique, xn, xp, xs, xn / xs);
+    printf("%s 1920x1080, %d reps, medians: native %.1f ms, plain %.1f ms, simd %.1f ms; "
+           "native/simd %.2fx, plain/simd %.2fx; hits differing in any bit: simd vs plain %zu, "
+           "simd vs native %zu\n", technique, reps, mn, mp, ms, mn / ms, mp / ms, differ, differ_native);
+    return 0;
+}
