@@ -12,6 +12,7 @@ endif()
 
 option(HFR_WERROR "Treat warnings as errors" OFF)
 option(HFR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HFR_FUZZ "Build the libFuzzer harnesses with clang (cmake/Fuzz.cmake, docs/hardening.md)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(HFR_WERROR)
@@ -20,6 +21,9 @@ endif()
 if(HFR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(HFR_FUZZ)
+  include(cmake/Fuzz.cmake)
 endif()
 
 find_package(PkgConfig REQUIRED)

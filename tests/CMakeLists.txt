@@ -21,3 +21,10 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 include(host/tests.cmake)
 include(opencl/tests.cmake)
 include(cli/tests.cmake)
+# Kernels under Oclgrind (label oclgrind) and the fuzz harnesses (docs/hardening.md).
+include(oclgrind/tests.cmake OPTIONAL)
+# The corpus and regression replays run in every build; HFR_FUZZ=ON builds libFuzzer binaries.
+option(HFR_FUZZ_TESTS "Build the fuzz harnesses (replay runners, or libFuzzer with HFR_FUZZ)" ON)
+if(HFR_FUZZ_TESTS OR HFR_FUZZ)
+  include(fuzz/tests.cmake OPTIONAL)
+endif()

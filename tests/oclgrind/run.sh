@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# One hfr command under Oclgrind, with its invalid-memory (always on), data-race,
+# uninitialised-read and API checks. Oclgrind exits 0 even when it reports an error, so the
+# test passes only when the command succeeds AND Oclgrind's log is empty.
+#   bash run.sh <hfr> <source root> <scratch dir> [--skip-unavailable] -- ARGS...
+# ARGS are hfr's; FIXTURE in them is replaced by this folder (the tiny scene and textures).
+# --skip-unavailable: a technique this build does not have yet exits 77 (ctest SKIP).
+# --no-uninitialized: leave out the uninitialised-read check where Oclgrind 21.10 reports
+#   false positives (docs/hardening.md): it does not count clEnqueueFillBuffer as initialising.
+# The march runs as the plain (one pixel per work-item, GPU-shaped) kernel: hfr_march_simd
+# cannot run under Oclgrind 21.10 (docs/hardening.md, "Known gaps").
+source "$(dirname "$0")/../cli/lib.sh"
+cli_init "$1" "$2" "$3"
+shift 3
+FIXTURE=$SRC/tests/oclgrind
+SKIP_UNAVAILABLE=0
+UNINIT=(--uninitialized)
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do
+    case "$1" in
+    --skip-unavailable) SKIP_UNAVAILABLE=1 ;;
+    --no-uninitialized) UNINIT=() ;;
+    *) echo "run.sh: unknown option $1" >&2; exit 1 ;;
+    esac
+    shift
+done
+[ "${1:-}" = "--" ] && shift
+ARGS=()
+for a in "$@"; do ARGS+=("${a//FIXTURE/$FIXTURE}"); done
+
+command -v oclgrind >/dev/null || fail "oclgrind is not installed (Debian package oclgrind)"
+# A fresh cache and --no-cache where the command takes it: Oclgrind must compile from source.
+export HFR_CACHE_DIR=$SCRATCH/cache
+# Refuse to pass on another device: without Oclgrind's runtime in front there is no Oclgrind
+# device, and selecting it fails loudly instead of silently testing PoCL.
+export HFR_DEVICE=Oclgrind
+export HFR_MARCH_VARIANT=plain
+# -cl-opt-disable: Oclgrind 21.10 cannot run the optimiser's output (clCreateKernel fails on
+# "Undefined external function: llvm.experimental.noalias.scope.decl", and its uninitialised
+# plugin segfaults in memcpy on optimised kernels). Unoptimised IR keeps every private load and
+# store, which is what the uninitialised-read check wants to see anyway.
+OG_FLAGS=(--data-races "${UNINIT[@]}" --check-api --build-options -cl-opt-disable)
+
+# Fails the test on a bad exit status or on any Oclgrind report.
+run_checked()
+{
+    local log=$SCRATCH/oclgrind.log
+    run oclgrind "${OG_FLAGS[@]}" --log "$log" "$HFR" "${ARGS[@]}"
+    if [ "$RC" -ne 0 ] && [ "$SKIP_UNAVAILABLE" -eq 1 ] && grep -q "not available in this build" "$ERR_FILE"; then
+        note "skipped: $(head -n 1 "$ERR_FILE")"
+        exit 77
+    fi
+    [ "$RC" -eq 0 ] || fail "hfr failed under Oclgrind"
+    if [ -s "$log" ] || grep -qi "oclgrind.*error\|OCLGRIND FATAL" "$ERR_FILE"; then
+        echo "--- Oclgrind log ($log) ---" >&2
+        head -n 200 "$log" >&2
+        fail "Oclgrind reported errors"
+    fi
+    check "clean under Oclgrind: hfr ${ARGS[*]}"
+}
+
+run_checked
+pass
