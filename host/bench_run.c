@@ -87,7 +87,7 @@ static int clamp_runs(int runs) { return runs < 1 ? 1 : runs > HFR_BENCH_MAX_RUN
 
 static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, HfrFrame *f, HfrError *err)
 {
-    HfrRenderOptions opt = {0, 1, 0, 0}; /* the cache on, as users run it; quiet */
+    HfrRenderOptions opt = {.quiet = 1}; /* the cache on, as users run it; quiet */
     return hfr_render_frame(ctx, scene, &opt, f, err);
 }
 

@@ -8,7 +8,8 @@ static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
                                              "--width", "--height", "--steps", "--refine",
-                                             "--tess-level", "--tess-pixels", "--tess-memory"};
+                                             "--tess-level", "--tess-pixels", "--tess-memory",
+                                             "--memory-cap"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (strcmp(opt, with_value[i]) == 0)
             return 1;
@@ -62,7 +63,13 @@ static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char
         return add_steps(a, value, err);
     else if (strcmp(opt, "--refine") == 0)
         return add_derived(a, 4, "technique.refine", value, 1, err);
-    else if (strcmp(opt, "--tess-level") == 0)
+    else if (strcmp(opt, "--memory-cap") == 0) {
+        char *end = NULL;
+        double mib = strtod(value, &end);
+        if (end == value || *end != '\0' || !(mib >= 1.0 && mib <= 1048576.0))
+            return hfr_error_set(err, HFR_ERR_INPUT, "--memory-cap %s: expected MiB in [1, 1048576]", value);
+        a->memory_cap = (unsigned long long)(mib * 1048576.0);
+    } else if (strcmp(opt, "--tess-level") == 0)
         return add_derived(a, 5, "technique.tess_level", value, 0, err);
     else if (strcmp(opt, "--tess-pixels") == 0)
         return add_derived(a, 6, "technique.tess_pixels", value, 0, err);

@@ -16,6 +16,7 @@ typedef struct HfrRenderArgs {
     int set_count;
     char derived[HFR_CLI_SHORTHANDS][96]; /* the overrides made from the shorthands */
     int quiet, verbose, no_cache, progress, help;
+    unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: none */
 } HfrRenderArgs;
 
 HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *args, HfrError *err);

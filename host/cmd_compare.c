@@ -23,12 +23,13 @@
 
 static const char *usage =
     "usage: hfr compare SCENE... -o RESULTS_DIR [--techniques LIST] [--steps LIST]\n"
-    "                   [--refine LIST] [--angles LIST] [--maps LIST] [--width W --height H]\n"
+    "                   [--refine LIST] [--tess-level LIST] [--tess-pixels LIST]\n"
+    "                   [--angles LIST] [--maps LIST] [--width W --height H]\n"
     "                   [--images] [--device D] [--set key.path=value]... [--no-cache]\n"
     "                   [--quiet|--verbose]\n"
     "  LISTs are comma-separated; see docs/compare.md\n";
 
-#define OWN_SETS 12 /* the overrides compare adds to the user's */
+#define OWN_SETS 14 /* the overrides compare adds to the user's */
 
 /* A scene with one of its height maps: the views differ from it only in the camera angle. */
 typedef struct Source {
@@ -124,6 +125,13 @@ static void config_overrides(const HfrCompareConfig *c, Overrides *o)
     if (c->has_refine) {
         hfr_compare_args_refine_text(&c->refine, text, sizeof text);
         add_own(o, "technique.refine=\"%s\"", text);
+    }
+    /* both keys: a scene's own tess_pixels would otherwise turn a level into adaptive dicing */
+    if (c->tess.kind == HFR_COMPARE_TESS_LEVEL) {
+        add_own(o, "technique.tess_level=%d", c->tess.level);
+        add_own(o, "technique.tess_pixels=0");
+    } else if (c->tess.kind == HFR_COMPARE_TESS_PIXELS) {
+        add_own(o, "technique.tess_pixels=%.17g", c->tess.pixels);
     }
 }
 
@@ -223,11 +231,21 @@ static HfrStatus make_dir(const char *dir, HfrError *err)
 static HfrStatus render(Run *run, const Overrides *o, const char *scene_path, HfrScene *scene,
                         HfrFrame *frame, HfrError *err)
 {
-    HfrRenderOptions opt = {run->args->no_cache, 1, 0, 0};
+    HfrRenderOptions opt = {.no_cache = run->args->no_cache, .quiet = 1};
     if (hfr_scene_load(scene_path, o->list, o->count, scene, err) != HFR_OK)
         return err->status;
     return hfr_render_frame(&run->ctx, scene, &opt, frame, err);
 }
+
+/* The technique's own kernels: the march, or tessellation's three stages (the primary and
+ * shade kernels are the same for every technique). */
+static double technique_ms(const HfrFrame *f)
+{
+    return f->march_ms + f->tess.tessellate_ms + f->tess.raster_ms + f->tess.resolve_ms;
+}
+
+/* Every kernel of the frame: what one frame of the technique costs on the device. */
+static double frame_ms(const HfrFrame *f) { return f->primary_ms + f->shade_ms + technique_ms(f); }
 
 static void progress(const Run *run, const char *key, const HfrCompareStats *s, double ms)
 {
@@ -254,15 +272,17 @@ static HfrStatus measure(Run *run, const Source *src, const HfrFrame *ref, const
 }
 
 static HfrStatus record(Run *run, const Source *src, const HfrCompareView *v, const HfrCompareConfig *c,
-                        const char *key, const HfrCompareStats *stats, double ms, HfrError *err)
+                        const char *key, const HfrCompareStats *stats, const HfrFrame *f, HfrError *err)
 {
-    char steps[64], refine[64];
+    char steps[64], refine[64], tess[64];
     hfr_compare_plan_steps_text(c, steps, sizeof steps);
     hfr_compare_plan_refine_text(c, refine, sizeof refine);
+    hfr_compare_plan_tess_text(c, tess, sizeof tess);
     HfrCompareRecord rec = {key, v->scene_label, v->map_label, hfr_scene_technique_name(c->technique),
                             steps, refine, run->ctx.device.name, v->angle_deg,
                             run->args->width, run->args->height, src->texels_u, src->texels_v,
-                            *stats, ms};
+                            *stats, technique_ms(f), tess, f->tess.triangles,
+                            (double)(f->device_bytes + f->tess.bytes) / 1048576.0, frame_ms(f)};
     return hfr_compare_results_append(&run->results, &rec, err);
 }
 
@@ -285,8 +305,8 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
     if (c->technique != HFR_TECH_EXACT && render(run, &o, src->scene_path, &scene, &own, err) == HFR_OK)
         test = &own;
     if (err->status == HFR_OK && measure(run, src, ref, test, key, px, &stats, err) == HFR_OK &&
-        record(run, src, v, c, key, &stats, test->march_ms, err) == HFR_OK)
-        progress(run, key, &stats, test->march_ms);
+        record(run, src, v, c, key, &stats, test, err) == HFR_OK)
+        progress(run, key, &stats, technique_ms(test));
     hfr_render_frame_free(&own);
     free(px);
     return err->status;
@@ -310,7 +330,8 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
 {
     static Overrides o;
     static HfrScene scene;
-    const HfrCompareConfig exact = {HFR_TECH_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0}};
+    const HfrCompareConfig exact = {HFR_TECH_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+                                    {HFR_COMPARE_TESS_NONE, 0, 0.0}};
     view_overrides(run, src, angle, &o);
     config_overrides(&exact, &o);
     if (render(run, &o, src->scene_path, &scene, ref, err) == HFR_OK && run->args->verbose) {

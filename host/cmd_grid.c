@@ -109,7 +109,7 @@ static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, Hf
         if (!grid->pixels)
             return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
     }
-    HfrRenderOptions opt = {g->render.no_cache, 1, 0, 0};
+    HfrRenderOptions opt = {.no_cache = g->render.no_cache, .quiet = 1};
     HfrFrame frame;
     if (hfr_render_frame(ctx, &scene, &opt, &frame, err) != HFR_OK)
         return err->status;

@@ -121,6 +121,38 @@ HfrStatus hfr_compare_args_refine(const char *list, HfrCompareRefine *out, int *
     return HFR_OK;
 }
 
+HfrStatus hfr_compare_args_tess_levels(const char *list, HfrCompareTess *out, int *count, HfrError *err)
+{
+    char buf[1024], *items[HFR_COMPARE_MAX_ITEMS];
+    if (split("--tess-level", list, buf, sizeof buf, items, count, err) != HFR_OK)
+        return err->status;
+    for (int i = 0; i < *count; i++) {
+        out[i] = (HfrCompareTess){HFR_COMPARE_TESS_LEVEL, 0, 0.0};
+        if (!parse_int(items[i], 1, HFR_TESS_MAX_LEVEL, &out[i].level))
+            return hfr_error_set(err, HFR_ERR_INPUT, "compare: --tess-level %s: an integer in [1, %d]",
+                                 items[i], HFR_TESS_MAX_LEVEL);
+    }
+    return HFR_OK;
+}
+
+HfrStatus hfr_compare_args_tess_pixels(const char *list, HfrCompareTess *out, int *count, HfrError *err)
+{
+    char buf[1024], *items[HFR_COMPARE_MAX_ITEMS];
+    if (split("--tess-pixels", list, buf, sizeof buf, items, count, err) != HFR_OK)
+        return err->status;
+    for (int i = 0; i < *count; i++) {
+        char *end;
+        double v = strtod(items[i], &end);
+        /* 0 would mean uniform dicing (the scene format's tess_pixels = 0): that is --tess-level;
+         * the upper bound keeps "%g" in the key exact enough to tell items apart */
+        if (end == items[i] || *end != '\0' || !(v > 0.0) || v > 4096.0)
+            return hfr_error_set(err, HFR_ERR_INPUT,
+                                 "compare: --tess-pixels %s: pixels per micro-edge in (0, 4096]", items[i]);
+        out[i] = (HfrCompareTess){HFR_COMPARE_TESS_PIXELS, 0, v};
+    }
+    return HFR_OK;
+}
+
 HfrStatus hfr_compare_args_angles(const char *list, double *out, int *count, HfrError *err)
 {
     char buf[1024], *items[HFR_COMPARE_MAX_ITEMS];
@@ -215,6 +247,10 @@ static int option_with_value(HfrCompareArgs *a, const char *opt, const char *v, 
         hfr_compare_args_steps(v, a->steps, &a->steps_count, err);
     else if (strcmp(opt, "--refine") == 0)
         hfr_compare_args_refine(v, a->refine, &a->refine_count, err);
+    else if (strcmp(opt, "--tess-level") == 0)
+        hfr_compare_args_tess_levels(v, a->tess_levels, &a->tess_level_count, err);
+    else if (strcmp(opt, "--tess-pixels") == 0)
+        hfr_compare_args_tess_pixels(v, a->tess_pixels, &a->tess_pixels_count, err);
     else if (strcmp(opt, "--angles") == 0)
         hfr_compare_args_angles(v, a->angles, &a->angle_count, err);
     else if (strcmp(opt, "--maps") == 0)
@@ -249,10 +285,22 @@ static HfrStatus flag(HfrCompareArgs *a, const char *opt, HfrError *err)
     return HFR_OK;
 }
 
+static int lists_tessellation(const HfrCompareArgs *a)
+{
+    for (int i = 0; i < a->technique_count; i++)
+        if (a->techniques[i] == HFR_TECH_TESSELLATION)
+            return 1;
+    return 0;
+}
+
 static HfrStatus apply_defaults(HfrCompareArgs *a, HfrError *err)
 {
     if (!a->technique_count)
         hfr_compare_args_techniques(default_techniques, a->techniques, &a->technique_count, err);
+    /* the lists configure one technique only: without it they would silently do nothing */
+    if ((a->tess_level_count || a->tess_pixels_count) && !lists_tessellation(a))
+        return hfr_error_set(err, HFR_ERR_INPUT, "compare: %s needs tessellation in --techniques",
+                             a->tess_level_count ? "--tess-level" : "--tess-pixels");
     if (!a->steps_count)
         hfr_compare_args_steps(default_steps, a->steps, &a->steps_count, err);
     a->width = a->width ? a->width : 320;
@@ -264,8 +312,9 @@ static HfrStatus apply_defaults(HfrCompareArgs *a, HfrError *err)
 
 static int takes_value(const char *arg)
 {
-    static const char *const opts[] = {"-o", "--techniques", "--steps", "--refine", "--angles",
-                                       "--maps", "--width", "--height", "--device", "--set"};
+    static const char *const opts[] = {"-o", "--techniques", "--steps", "--refine", "--tess-level",
+                                       "--tess-pixels", "--angles", "--maps", "--width", "--height",
+                                       "--device", "--set"};
     for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++)
         if (strcmp(arg, opts[i]) == 0)
             return 1;
@@ -313,4 +362,14 @@ void hfr_compare_args_refine_text(const HfrCompareRefine *r, char *out, size_t s
         snprintf(out, size, "none");
     else
         snprintf(out, size, "%s:%d", kinds[r->kind], r->steps);
+}
+
+void hfr_compare_args_tess_text(const HfrCompareTess *t, char *out, size_t size)
+{
+    if (t->kind == HFR_COMPARE_TESS_LEVEL)
+        snprintf(out, size, "level:%d", t->level);
+    else if (t->kind == HFR_COMPARE_TESS_PIXELS)
+        snprintf(out, size, "pixels:%g", t->pixels);
+    else if (size)
+        out[0] = '\0';
 }

@@ -23,6 +23,20 @@ typedef struct HfrCompareRefine {
     int steps; /* estimates; 0 for none */
 } HfrCompareRefine;
 
+/* A tessellation item: a uniform level (technique.tess_level = N, tess_pixels = 0) or an
+ * adaptive target (technique.tess_pixels = P pixels per micro-edge). */
+typedef enum HfrCompareTessKind {
+    HFR_COMPARE_TESS_NONE, /* not tessellation: the field is empty */
+    HFR_COMPARE_TESS_LEVEL,
+    HFR_COMPARE_TESS_PIXELS
+} HfrCompareTessKind;
+
+typedef struct HfrCompareTess {
+    HfrCompareTessKind kind;
+    int level;     /* LEVEL: in [1, 4096], the scene format's range */
+    double pixels; /* PIXELS: > 0 */
+} HfrCompareTess;
+
 typedef struct HfrCompareMap {
     char name[256];                /* as given: the key's map field */
     char path[HFR_SCENE_PATH_MAX]; /* absolute path of the height map */
@@ -37,6 +51,10 @@ typedef struct HfrCompareArgs {
     int steps_count;
     HfrCompareRefine refine[HFR_COMPARE_MAX_ITEMS];
     int refine_count;                     /* 0: the presets' own */
+    HfrCompareTess tess_levels[HFR_COMPARE_MAX_ITEMS]; /* --tess-level items */
+    int tess_level_count;
+    HfrCompareTess tess_pixels[HFR_COMPARE_MAX_ITEMS]; /* --tess-pixels items */
+    int tess_pixels_count; /* neither list: the preset, level:64 */
     double angles[HFR_COMPARE_MAX_ITEMS]; /* degrees */
     int angle_count;                      /* 0: the scene camera's own elevation */
     HfrCompareMap maps[HFR_COMPARE_MAX_MAPS];
@@ -54,6 +72,8 @@ HfrStatus hfr_compare_args_parse(int argc, char **argv, HfrCompareArgs *a, HfrEr
 HfrStatus hfr_compare_args_techniques(const char *list, HfrTechniqueId *out, int *count, HfrError *err);
 HfrStatus hfr_compare_args_steps(const char *list, HfrCompareSteps *out, int *count, HfrError *err);
 HfrStatus hfr_compare_args_refine(const char *list, HfrCompareRefine *out, int *count, HfrError *err);
+HfrStatus hfr_compare_args_tess_levels(const char *list, HfrCompareTess *out, int *count, HfrError *err);
+HfrStatus hfr_compare_args_tess_pixels(const char *list, HfrCompareTess *out, int *count, HfrError *err);
 HfrStatus hfr_compare_args_angles(const char *list, double *out, int *count, HfrError *err);
 /* A map item: an existing file (relative to the current folder), else a shipped pattern name
  * looked up as <assets>/textures/<name>_height.png ($HFR_ASSET_DIR, else the source tree's). */
@@ -62,5 +82,7 @@ HfrStatus hfr_compare_args_map(const char *item, HfrCompareMap *out, HfrError *e
 /* "8" or "8:32" for a steps item; "none", "secant:1", "binary:6" for a refine item. */
 void hfr_compare_args_steps_text(const HfrCompareSteps *s, char *out, size_t size);
 void hfr_compare_args_refine_text(const HfrCompareRefine *r, char *out, size_t size);
+/* "level:64" or "pixels:0.5" (%g); "" for NONE. */
+void hfr_compare_args_tess_text(const HfrCompareTess *t, char *out, size_t size);
 
 #endif

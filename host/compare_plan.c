@@ -6,9 +6,18 @@
 
 static const double pi = 3.14159265358979323846;
 
+/* Compared as written: two --tess-pixels values that print alike would share a key. */
+static int same_tess(const HfrCompareTess *a, const HfrCompareTess *b)
+{
+    char ta[64], tb[64];
+    hfr_compare_args_tess_text(a, ta, sizeof ta);
+    hfr_compare_args_tess_text(b, tb, sizeof tb);
+    return a->kind == b->kind && strcmp(ta, tb) == 0;
+}
+
 static int same_config(const HfrCompareConfig *a, const HfrCompareConfig *b)
 {
-    return a->technique == b->technique && a->has_steps == b->has_steps &&
+    return same_tess(&a->tess, &b->tess) && a->technique == b->technique && a->has_steps == b->has_steps &&
            (!a->has_steps || (a->steps.min == b->steps.min && a->steps.max == b->steps.max &&
                               a->steps.fixed == b->steps.fixed)) &&
            a->has_refine == b->has_refine &&
@@ -51,11 +60,31 @@ static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrComp
         n = refine_items(a, t == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_BINARY, refine);
     for (int s = 0; s < a->steps_count; s++)
         for (int r = 0; r < n; r++) {
-            HfrCompareConfig c = {t, 1, a->steps[s], 1, refine[r]};
+            HfrCompareConfig c = {t, 1, a->steps[s], 1, refine[r], {HFR_COMPARE_TESS_NONE, 0, 0.0}};
             if (add(&c, out, count, err) != HFR_OK)
                 return err->status;
         }
     return HFR_OK;
+}
+
+/* One configuration per --tess-level item, then per --tess-pixels item; the scene format's
+ * default (level:64) when neither is given. */
+static HfrStatus add_tessellations(const HfrCompareArgs *a, HfrCompareConfig *out, int *count,
+                                   HfrError *err)
+{
+    HfrCompareConfig c = {HFR_TECH_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+                          {HFR_COMPARE_TESS_LEVEL, 64, 0.0}};
+    if (!a->tess_level_count && !a->tess_pixels_count)
+        return add(&c, out, count, err);
+    for (int i = 0; i < a->tess_level_count && err->status == HFR_OK; i++) {
+        c.tess = a->tess_levels[i];
+        add(&c, out, count, err);
+    }
+    for (int i = 0; i < a->tess_pixels_count && err->status == HFR_OK; i++) {
+        c.tess = a->tess_pixels[i];
+        add(&c, out, count, err);
+    }
+    return err->status;
 }
 
 static int lists_technique(const HfrCompareArgs *a, HfrTechniqueId t)
@@ -82,8 +111,11 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
         HfrTechniqueId t = a->techniques[i];
         if (t == HFR_TECH_STEEP || t == HFR_TECH_POM || t == HFR_TECH_RELIEF) {
             add_searches(a, t, out, count, err);
+        } else if (t == HFR_TECH_TESSELLATION) {
+            add_tessellations(a, out, count, err);
         } else {
-            HfrCompareConfig c = {t, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0}};
+            HfrCompareConfig c = {t, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+                                  {HFR_COMPARE_TESS_NONE, 0, 0.0}};
             add(&c, out, count, err);
         }
     }
@@ -109,6 +141,11 @@ void hfr_compare_plan_refine_text(const HfrCompareConfig *c, char *out, size_t s
         out[0] = '\0';
 }
 
+void hfr_compare_plan_tess_text(const HfrCompareConfig *c, char *out, size_t size)
+{
+    hfr_compare_args_tess_text(&c->tess, out, size);
+}
+
 void hfr_compare_plan_angle_text(double angle_deg, char *out, size_t size)
 {
     snprintf(out, size, "%g", angle_deg);
@@ -117,12 +154,13 @@ void hfr_compare_plan_angle_text(double angle_deg, char *out, size_t size)
 void hfr_compare_plan_key(const HfrCompareView *v, const HfrCompareConfig *c, int width,
                           int height, char *out, size_t size)
 {
-    char angle[64], steps[64], refine[64];
+    char angle[64], steps[64], refine[64], tess[64];
     hfr_compare_plan_angle_text(v->angle_deg, angle, sizeof angle);
     hfr_compare_plan_steps_text(c, steps, sizeof steps);
     hfr_compare_plan_refine_text(c, refine, sizeof refine);
-    snprintf(out, size, "%s|%s|%s|%s|%s|%s|%dx%d", v->scene_label, v->map_label, angle,
-             hfr_scene_technique_name(c->technique), steps, refine, width, height);
+    hfr_compare_plan_tess_text(c, tess, sizeof tess);
+    snprintf(out, size, "%s|%s|%s|%s|%s|%s|%s|%dx%d", v->scene_label, v->map_label, angle,
+             hfr_scene_technique_name(c->technique), steps, refine, tess, width, height);
 }
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }

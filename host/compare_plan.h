@@ -1,5 +1,6 @@
-/* What `hfr compare` renders: the configurations of a view (technique x steps x refine, per
- * docs/compare.md), their results keys, and the camera orbit that gives each view's angle. */
+/* What `hfr compare` renders: the configurations of a view (technique x steps x refine, and
+ * tessellation x level/pixels, per docs/compare.md), their results keys, and the camera orbit
+ * that gives each view's angle. */
 #ifndef HFR_COMPARE_PLAN_H
 #define HFR_COMPARE_PLAN_H
 
@@ -17,6 +18,7 @@ typedef struct HfrCompareConfig {
     HfrCompareSteps steps;
     int has_refine; /* steep (none), pom (secant), relief (binary) */
     HfrCompareRefine refine;
+    HfrCompareTess tess; /* kind NONE but for tessellation */
 } HfrCompareConfig;
 
 /* A view: one scene with one height map at one camera elevation. */
@@ -33,9 +35,11 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
 /* steps and refine as written in the results: "" where they do not apply. */
 void hfr_compare_plan_steps_text(const HfrCompareConfig *c, char *out, size_t size);
 void hfr_compare_plan_refine_text(const HfrCompareConfig *c, char *out, size_t size);
+/* "level:N" or "pixels:P" for tessellation, "" otherwise. */
+void hfr_compare_plan_tess_text(const HfrCompareConfig *c, char *out, size_t size);
 /* "%g" of the angle: the key's and the results' angle_deg. */
 void hfr_compare_plan_angle_text(double angle_deg, char *out, size_t size);
-/* scene|map|angle|technique|steps|refine|WxH */
+/* scene|map|angle|technique|steps|refine|tess|WxH */
 void hfr_compare_plan_key(const HfrCompareView *v, const HfrCompareConfig *c, int width,
                           int height, char *out, size_t size);
 

@@ -11,7 +11,7 @@
 
 #include "file_util.h"
 
-#define COLUMN_COUNT 26
+#define COLUMN_COUNT 30
 #define FIELD_MAX 4608
 
 static const struct Column {
@@ -25,6 +25,8 @@ static const struct Column {
     {"layer_error_pct", 0}, {"rms_uv_texels_no_layer", 0}, {"silhouette_pct", 0},
     {"fetches_mean", 0}, {"fetches_p99", 0}, {"fetches_max", 0}, {"kernel_ms", 0},
     {"device", 1},
+    /* schema 2: appended, so a schema-1 file's header differs and it is refused, not mixed */
+    {"tess", 1}, {"triangles", 0}, {"device_mb", 0}, {"frame_ms", 0},
 };
 
 /* One row as text, the form both files are written from (so they always agree). */
@@ -76,6 +78,10 @@ static void format_record(const HfrCompareRecord *r, Fields *f)
     for (int i = 0; i < 13; i++)
         number(f->v[12 + i], numbers[i]);
     text(f->v[25], r->device);
+    text(f->v[26], r->tess);
+    snprintf(f->v[27], FIELD_MAX, "%llu", r->triangles);
+    number(f->v[28], r->device_mb);
+    number(f->v[29], r->frame_ms);
 }
 
 /* Room for every field escaped (each char doubled or \u00XX) plus separators. */
@@ -301,7 +307,8 @@ static HfrStatus check_header(const char *path, const Lines *l, HfrError *err)
 {
     if (l->count > 0 && strcmp(l->line[0], hfr_compare_results_header()) != 0)
         return hfr_error_set(err, HFR_ERR_INPUT,
-                             "%s: its columns differ from this version's (use another results folder)", path);
+                             "%s: its columns differ from this version's (results schema 2: written by "
+                             "another version? use another results folder)", path);
     return HFR_OK;
 }
 

@@ -16,6 +16,11 @@ typedef struct HfrCompareRecord {
     int width, height, texels_u, texels_v;
     HfrCompareStats stats;
     double kernel_ms;
+    /* schema 2 (docs/compare.md): the tessellation item and the frame's cost */
+    const char *tess;             /* "level:64", "pixels:1"; empty for the other techniques */
+    unsigned long long triangles; /* micro-triangles (tessellation), else 0 */
+    double device_mb;             /* the frame's device buffers plus the micro-geometry, MiB */
+    double frame_ms;              /* every kernel of the frame, summed */
 } HfrCompareRecord;
 
 typedef struct HfrCompareResults {

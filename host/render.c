@@ -159,6 +159,39 @@ static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixel
     return HFR_OK;
 }
 
+/* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
+ * the device's largest allocation: a clear error before any allocation, never a driver crash. */
+static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *scene,
+                                     const HfrTextures *tex, const HfrRenderOptions *opt,
+                                     size_t pixels, HfrError *err)
+{
+    unsigned long long texels = (unsigned long long)tex->height.width * tex->height.height;
+    unsigned long long hits = pixels * sizeof(HfrHit), rgba = pixels * 4ull * sizeof(float);
+    unsigned long long textures =
+        sizeof(float) * (texels + (unsigned long long)tex->pyramid.params.total +
+                         4ull * tex->albedo.width * tex->albedo.height +
+                         4ull * tex->normal.width * tex->normal.height);
+    unsigned long long need = hits + rgba + textures;
+    /* A CPU device's memory is the host's, which also holds the frame's read-back copy. */
+    unsigned long long cap = opt->memory_cap ? opt->memory_cap
+                           : (unsigned long long)ctx->device.global_mem /
+                                 ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
+    unsigned long long biggest = hits > rgba ? hits : rgba;
+    const double mib = 1048576.0;
+    if (need > cap)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: a %dx%d frame needs %.1f MiB of device memory, over the %s of %.1f MiB "
+                             "(render smaller, or raise --memory-cap)", scene->path, scene->camera.width,
+                             scene->camera.height, (double)need / mib,
+                             opt->memory_cap ? "--memory-cap" : "device's budget", (double)cap / mib);
+    if (ctx->device.max_alloc && biggest > (unsigned long long)ctx->device.max_alloc)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: a %dx%d frame needs a %.1f MiB buffer, over the device's largest "
+                             "allocation of %.1f MiB (render smaller)", scene->path, scene->camera.width,
+                             scene->camera.height, (double)biggest / mib, (double)ctx->device.max_alloc / mib);
+    return HFR_OK;
+}
+
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err)
 {
@@ -172,6 +205,10 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     memset(&d, 0, sizeof d);
     if (hfr_textures_load(scene, &tex, err) != HFR_OK)
         return err->status;
+    if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
+        hfr_textures_free(&tex);
+        return err->status;
+    }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
     frame->rgba = malloc(pixels * 4 * sizeof(float));

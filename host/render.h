@@ -12,6 +12,7 @@ typedef struct HfrRenderOptions {
     int quiet;     /* errors only */
     int force_progress;
     int tile_size; /* pixels per tile side; 0: HFR_RENDER_DEFAULT_TILE */
+    unsigned long long memory_cap; /* device bytes a frame may use; 0: the device's global memory */
 } HfrRenderOptions;
 
 #define HFR_RENDER_DEFAULT_TILE 256

@@ -5,6 +5,7 @@
  * (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
  * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
  * The hits equal hfr_march's (tests/opencl/test_march_simd.c). */
+#include "shared/hfr_exact_simd.h"
 #include "shared/hfr_march_simd_ray.h"
 #include "shared/hfr_pixel.h"
 
@@ -98,7 +99,24 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
     packet_store(&p, &h, &search, hits);
 }
 
-/* parallax variants (one fetch) and exact (an irregular walk): pixel by pixel. */
+/* exact: the max-mipmap walk as a per-lane state machine (hfr_exact_simd.h). */
+static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                         const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits)
+{
+    SimdPacket p;
+    if (!packet_load(s, hits, b, &p))
+        return;
+    HfrSimdExact e = hfr_simd_exact_intersect(hf, pyramid, pp, &p.rays.r, p.active);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, e.d, s->surf, s->tech);
+    h.hit &= e.found; /* hfr_technique_hit: no hit where the walk found none */
+    h.depth = select((hfr_vf)INFINITY, h.depth, h.hit);
+    HfrSimdSearch counts;
+    counts.fetches = e.fetches;
+    counts.steps = e.visits; /* hfr_technique_exact: visits count as steps */
+    packet_store(&p, &h, &counts, hits);
+}
+
+/* parallax variants (a single fetch: nothing to gain from lanes): pixel by pixel. */
 static void packet_scalar(const HfrPixelScene *s, const HfrPixelMaps *m, const SimdBlock *b,
                           __global HfrHit *hits)
 {
@@ -118,18 +136,22 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
                    min(y_end, cam.height)};
     if (b.x0 >= b.x_end || b.y0 >= b.y_end)
         return;
-    if (tech.id != HFR_TECHNIQUE_STEEP && tech.id != HFR_TECHNIQUE_POM && tech.id != HFR_TECHNIQUE_RELIEF) {
-        HfrPixelScene s;
-        s.cam = cam;
-        s.surf = surf;
-        s.mat = mat;
-        s.tech = tech;
-        s.pyramid = pyramid_params;
-        HfrPixelMaps m = {height_map, 0, 0, pyramid};
-        packet_scalar(&s, &m, &b, hits);
-        return;
-    }
     SimdScene s = {&cam, &surf, &mat, &tech};
     HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
+    if (tech.id == HFR_TECHNIQUE_EXACT) {
+        packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
+        return;
+    }
+    if (tech.id != HFR_TECHNIQUE_STEEP && tech.id != HFR_TECHNIQUE_POM && tech.id != HFR_TECHNIQUE_RELIEF) {
+        HfrPixelScene ps;
+        ps.cam = cam;
+        ps.surf = surf;
+        ps.mat = mat;
+        ps.tech = tech;
+        ps.pyramid = pyramid_params;
+        HfrPixelMaps m = {height_map, 0, 0, pyramid};
+        packet_scalar(&ps, &m, &b, hits);
+        return;
+    }
     packet_search(&s, &hf, &b, hits);
 }

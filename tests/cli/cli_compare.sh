@@ -42,15 +42,17 @@ run "$HFR" compare "$SCENE" "${SMALL[@]}" --techniques parallax,pom,exact --step
     --angles 35 -o out
 expect_rc 0
 expect_stdout_exactly out/results.csv out/results.jsonl
-expect_stderr_contains "[1/4]" "[4/4]" "|35|pom|4:16|secant:1|64x48: rms"
+expect_stderr_contains "[1/4]" "[4/4]" "|35|pom|4:16|secant:1||64x48: rms"
 [ "$(wc -l <out/results.csv)" -eq 5 ] || fail "expected a header and 4 rows: $(cat out/results.csv)"
 [ "$(wc -l <out/results.jsonl)" -eq 4 ] || fail "expected 4 JSONL rows"
 head -n 1 out/results.csv | grep -q '^config,scene,map,angle_deg,technique,steps,refine,width,height,texels_u,texels_v,ref_pixels,rms_uv_texels,' ||
     fail "unexpected header: $(head -n 1 out/results.csv)"
-grep -qF "$SCENE|default_height.png|35|parallax|||64x48,$SCENE,default_height.png,35,parallax,,,64,48,512,512," out/results.csv ||
+head -n 1 out/results.csv | grep -q ',kernel_ms,device,tess,triangles,device_mb,frame_ms$' ||
+    fail "schema 2 columns missing: $(head -n 1 out/results.csv)"
+grep -qF "$SCENE|default_height.png|35|parallax||||64x48,$SCENE,default_height.png,35,parallax,,,64,48,512,512," out/results.csv ||
     fail "parallax row missing"
 # the exact row is the reference against itself: every error column is 0
-exact_row=$(grep -F '|exact|||' out/results.csv)
+exact_row=$(grep -F '|exact||||' out/results.csv)
 [ "$(echo "$exact_row" | cut -d, -f13-21)" = "0,0,0,0,0,0,0,0,0" ] || fail "exact row has errors: $exact_row"
 grep -q '"technique":"pom","steps":"4:16","refine":"secant:1"' out/results.jsonl || fail "JSONL row missing"
 expect_no_file out/images
@@ -72,14 +74,14 @@ run "$HFR" compare "$SCENE" "${SMALL[@]}" --techniques steep --steps 8 --maps si
 expect_rc 0
 expect_stderr_empty
 expect_stdout_exactly img/results.csv img/results.jsonl img/images
-slug=$(echo "$SCENE|sine|40|steep|8|none|64x48" | sed 's/[^A-Za-z0-9]/_/g')
+slug=$(echo "$SCENE|sine|40|steep|8|none||64x48" | sed 's/[^A-Za-z0-9]/_/g')
 for f in render.png error.exr error.png layer.png; do expect_file "img/images/${slug}_$f"; done
 expect_image_size "img/images/${slug}_render.png" 64x48
 expect_image_size "img/images/${slug}_layer.png" 64x48
 legend=$(image_size "img/images/${slug}_error.png")
 [ "${legend%x*}" -gt 64 ] && [ "${legend#*x}" -eq 48 ] || fail "error.png has no legend strip: $legend"
 oiiotool --info -v "img/images/${slug}_error.exr" | grep -q "error.Y" || fail "no error.Y channel"
-grep -qF '|sine|40|steep|8|none|64x48,' img/results.csv || fail "sine row missing"
+grep -qF '|sine|40|steep|8|none||64x48,' img/results.csv || fail "sine row missing"
 texels=$(oiiotool --info "$SRC/assets/textures/sine_height.png" | sed -n 's/^.*: *\([0-9]*\) x *\([0-9]*\),.*$/\1,\2/p')
 grep -qF ",sine,40,steep,8,none,64,48,$texels," img/results.csv || fail "the row does not carry the map's texels ($texels)"
 expect_no_temps img/images

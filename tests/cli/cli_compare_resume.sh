@@ -5,9 +5,10 @@ source "$(dirname "$0")/lib.sh"
 cli_init "$@"
 SCENE=$(default_scene)
 SWEEP=(--width 64 --height 48 --techniques steep,pom,relief,exact --steps 4,8,16 --angles 25,50,75 -q)
-# without the kernel_ms column (the 25th of 26) and its JSON field
-strip_csv() { cut -d, -f1-24,26 "$1"; }
-strip_jsonl() { sed 's/"kernel_ms":[^,]*,//' "$1"; }
+# without the times: kernel_ms (the 25th of 30 columns) and frame_ms (the 30th), and their
+# JSON fields
+strip_csv() { cut -d, -f1-24,26-29 "$1"; }
+strip_jsonl() { sed 's/"kernel_ms":[^,]*,//; s/,"frame_ms":[^}]*}/}/' "$1"; }
 
 check "an uninterrupted run"
 run "$HFR" compare "$SCENE" "${SWEEP[@]}" -o whole

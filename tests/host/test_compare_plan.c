@@ -47,6 +47,16 @@ static void test_errors(void)
     expect_error("s.json", "-o RESULTS_DIR is required");
     expect_error("-o d", "no scene file given");
     expect_error("s.json -o", "-o needs a value");
+    expect_error("s.json -o d --techniques tessellation --tess-level 0",
+                 "--tess-level 0: an integer in [1, 4096]");
+    expect_error("s.json -o d --techniques tessellation --tess-level 5000", "--tess-level 5000");
+    expect_error("s.json -o d --techniques tessellation --tess-level 16,,32", "empty item");
+    expect_error("s.json -o d --techniques tessellation --tess-pixels 0",
+                 "--tess-pixels 0: pixels per micro-edge");
+    expect_error("s.json -o d --techniques tessellation --tess-pixels -1", "--tess-pixels -1");
+    expect_error("s.json -o d --techniques tessellation --tess-pixels nan", "--tess-pixels nan");
+    expect_error("s.json -o d --tess-level 16", "--tess-level needs tessellation in --techniques");
+    expect_error("s.json -o d --techniques pom --tess-pixels 1", "--tess-pixels needs tessellation");
 }
 
 static void test_defaults(void)
@@ -87,12 +97,47 @@ static void test_configs(void)
     HfrCompareView v = {"scenes/a.json", "sine", 30.0};
     char key[HFR_COMPARE_KEY_MAX];
     hfr_compare_plan_key(&v, &c[3], 64, 48, key, sizeof key);
-    CHECK(strcmp(key, "scenes/a.json|sine|30|pom|4:16|secant:2|64x48") == 0);
+    CHECK(strcmp(key, "scenes/a.json|sine|30|pom|4:16|secant:2||64x48") == 0);
     hfr_compare_plan_key(&v, &c[8], 64, 48, key, sizeof key);
-    CHECK(strcmp(key, "scenes/a.json|sine|30|exact|||64x48") == 0);
+    CHECK(strcmp(key, "scenes/a.json|sine|30|exact||||64x48") == 0);
     v.angle_deg = 22.5;
     hfr_compare_plan_key(&v, &c[9], 320, 240, key, sizeof key);
-    CHECK(strcmp(key, "scenes/a.json|sine|22.5|steep|8|none|320x240") == 0);
+    CHECK(strcmp(key, "scenes/a.json|sine|22.5|steep|8|none||320x240") == 0);
+}
+
+/* One tessellation configuration per --tess-level item, then per --tess-pixels item (in that
+ * order whatever the options' order), repeats dropped; steps and refine do not apply. */
+static void test_tess_configs(void)
+{
+    HfrError err;
+    HfrCompareConfig c[HFR_COMPARE_MAX_CONFIGS];
+    int n;
+    CHECK(parse("s.json -o d --techniques tessellation,pom --tess-pixels 1,0.5 --steps 8 "
+                "--tess-level 16,64,16", &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
+    CHECK(n == 2 + 2 + 1);
+    CHECK(c[0].technique == HFR_TECH_TESSELLATION && c[0].tess.kind == HFR_COMPARE_TESS_LEVEL &&
+          c[0].tess.level == 16 && !c[0].has_steps && !c[0].has_refine);
+    CHECK(c[1].tess.kind == HFR_COMPARE_TESS_LEVEL && c[1].tess.level == 64);
+    CHECK(c[2].tess.kind == HFR_COMPARE_TESS_PIXELS && c[2].tess.pixels == 1.0);
+    CHECK(c[3].tess.kind == HFR_COMPARE_TESS_PIXELS && c[3].tess.pixels == 0.5);
+    CHECK(c[4].technique == HFR_TECH_POM && c[4].tess.kind == HFR_COMPARE_TESS_NONE);
+
+    HfrCompareView v = {"scenes/a.json", "sine", 45.0};
+    char key[HFR_COMPARE_KEY_MAX], text[64];
+    hfr_compare_plan_key(&v, &c[1], 48, 36, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|45|tessellation|||level:64|48x36") == 0);
+    hfr_compare_plan_key(&v, &c[3], 48, 36, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|45|tessellation|||pixels:0.5|48x36") == 0);
+    hfr_compare_plan_tess_text(&c[4], text, sizeof text);
+    CHECK(text[0] == '\0');
+
+    /* no list: the scene format's default level */
+    CHECK(parse("s.json -o d --techniques tessellation", &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
+    CHECK(n == 1 && c[0].tess.kind == HFR_COMPARE_TESS_LEVEL && c[0].tess.level == 64);
+    hfr_compare_plan_tess_text(&c[0], text, sizeof text);
+    CHECK(strcmp(text, "level:64") == 0);
 }
 
 static void test_maps(void)
@@ -141,6 +186,7 @@ int main(void)
     test_errors();
     test_defaults();
     test_configs();
+    test_tess_configs();
     test_maps();
     test_orbit();
     return test_report("test_compare_plan");

@@ -69,7 +69,7 @@ static int render_exact(ClFixture *fx, int w, int h, HfrFrame *frame)
     snprintf(sw, sizeof sw, "camera.width=%d", w);
     snprintf(sh, sizeof sh, "camera.height=%d", h);
     const char *sets[] = {"technique.name=exact", "technique.shadows=off", sw, sh};
-    HfrRenderOptions opt = {0, 1, 0, 0};
+    HfrRenderOptions opt = {.quiet = 1};
     if (hfr_scene_load(path, sets, 4, &scene, &fx->err) != HFR_OK ||
         hfr_render_frame(&fx->ctx, &scene, &opt, frame, &fx->err) != HFR_OK) {
         fprintf(stderr, "render: %s\n", fx->err.message);

@@ -18,7 +18,7 @@ static HfrStatus render(ClFixture *fx, const char *technique, const char *positi
     hfr_error_clear(&fx->err);
     if (hfr_scene_load(scene_path, sets, 4, &scene, &fx->err) != HFR_OK)
         return fx->err.status;
-    HfrRenderOptions opt = {0, 1, 0, 0};
+    HfrRenderOptions opt = {.quiet = 1};
     return hfr_render_frame(&fx->ctx, &scene, &opt, f, &fx->err);
 }
 

@@ -22,6 +22,7 @@
 #include "cl_launch.h"
 #include "render.h"
 #include "render_params.h"
+#include "shared/hfr_march_simd_lanes.h"
 #include "shared/hfr_pixel.h"
 #include "stages.h"
 #include "textures.h"
@@ -194,6 +195,21 @@ int main(int argc, char **argv)
         differ += memcmp(&bn.dev_plain[i], &bn.dev_simd[i], sizeof(HfrHit)) != 0;
         differ_native += memcmp(&bn.native[i], &bn.dev_simd[i], sizeof(HfrHit)) != 0;
     }
+    /* lane occupancy: a packet iterates as long as its slowest lane (steps = visits for exact) */
+    double lane_sum = 0.0, block_sum = 0.0;
+    for (int by = 0; by < bn.h; by += HFR_SIMD_ROWS)
+        for (int bx = 0; bx < bn.w; bx += HFR_SIMD_COLUMNS) {
+            unsigned most = 0;
+            for (int y = by; y < by + HFR_SIMD_ROWS && y < bn.h; y++)
+                for (int x = bx; x < bx + HFR_SIMD_COLUMNS && x < bn.w; x++) {
+                    unsigned it = bn.dev_simd[(size_t)y * (size_t)bn.w + (size_t)x].iterations;
+                    lane_sum += it;
+                    most = it > most ? it : most;
+                }
+            block_sum += (double)most * HFR_SIMD_LANES;
+        }
+    printf("%s steps: %.0f per frame in lanes, %.0f lane slots iterated (%.0f%% busy)\n", technique,
+           lane_sum, block_sum, block_sum > 0 ? 100.0 * lane_sum / block_sum : 0.0);
     double mn = median(tn, reps), mp = median(tp, reps), ms = median(ts, reps);
     double xn = median(cn, reps), xp = median(cp, reps), xs = median(cs, reps);
     printf("%s cpu time medians: native %.0f ms, plain %.0f ms, simd %.0f ms; native/simd %.2fx\n",

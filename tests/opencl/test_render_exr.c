@@ -85,7 +85,7 @@ static void render_and_check(ClFixture *fx, const char *technique)
     HfrError err;
     hfr_error_clear(&err);
     CHECK(hfr_scene_load(scene_path, NULL, 0, &scene, &err) == HFR_OK);
-    HfrRenderOptions opt = {0, 1, 0, 8}; /* small tiles: several per frame */
+    HfrRenderOptions opt = {.quiet = 1, .tile_size = 8}; /* small tiles: several per frame */
     HfrFrame frame;
     CHECK(hfr_render_frame(&fx->ctx, &scene, &opt, &frame, &err) == HFR_OK);
     if (err.status != HFR_OK) {

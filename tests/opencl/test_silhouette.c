@@ -66,7 +66,7 @@ int main(void)
         return 1;
     static HfrScene scene;
     CHECK(hfr_scene_load(scene_path, NULL, 0, &scene, &err) == HFR_OK);
-    HfrRenderOptions opt = {0, 1, 0, 0};
+    HfrRenderOptions opt = {.quiet = 1};
     HfrFrame frame;
     CHECK(hfr_render_frame(&fx.ctx, &scene, &opt, &frame, &err) == HFR_OK);
     int wrong = 0, visible = 0, cut = 0;

@@ -239,7 +239,7 @@ static double level_error(const HfrFrame *exact, int level)
     const char *sets[] = {"camera.width=64", "camera.height=48", "technique.name=tessellation", lv};
     static HfrScene scene;
     HfrFrame f;
-    HfrRenderOptions opt = {0, 1, 0, 0};
+    HfrRenderOptions opt = {.quiet = 1};
     if (hfr_scene_load(sine_scene, sets, 4, &scene, &fx.err) || hfr_render_frame(&fx.ctx, &scene, &opt, &f, &fx.err)) {
         fprintf(stderr, "%s\n", fx.err.message);
         return INFINITY;
@@ -264,7 +264,7 @@ static void check_convergence(void)
     const char *sets[] = {"camera.width=64", "camera.height=48", "technique.name=exact"};
     static HfrScene scene;
     HfrFrame exact;
-    HfrRenderOptions opt = {0, 1, 0, 0};
+    HfrRenderOptions opt = {.quiet = 1};
     if (hfr_scene_load(sine_scene, sets, 3, &scene, &fx.err) ||
         hfr_render_frame(&fx.ctx, &scene, &opt, &exact, &fx.err)) {
         fprintf(stderr, "%s\n", fx.err.message);
