@@ -35,6 +35,21 @@ static void choose_outputs(const HfrRenderArgs *a, const HfrScene *scene, const 
     *exr = exr_buf;
 }
 
+/* The quad is one-sided and the relief lies within depth_scale of it: a camera below the top
+ * of the relief sees nothing or a cut through it. Worth a word, not an error. */
+static void warn_camera_below(const HfrScene *s, int quiet)
+{
+    double h = 0;
+    for (int i = 0; i < 3; i++)
+        h += (s->camera.position[i] - s->surface.center[i]) * s->surface.normal[i];
+    double top = (1.0 - s->technique.reference_plane) * s->material.depth_scale;
+    if (quiet || h > top)
+        return;
+    fprintf(stderr, "hfr: warning: %s: the camera is %s (%.3g above the quad): the surface is "
+            "one-sided, so little or nothing will be visible\n", s->path,
+            h < 0 ? "below the surface" : "inside the relief", h);
+}
+
 static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
 {
     fprintf(stderr, "device: %s (%s, driver %s)\n", device->name, device->platform_name,
@@ -118,6 +133,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
+    warn_camera_below(&scene, args.quiet);
     const char *png, *exr;
     char png_buf[1024], exr_buf[1024];
     choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);

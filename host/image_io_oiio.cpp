@@ -11,7 +11,9 @@ extern "C" {
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -152,8 +154,35 @@ HfrStatus check_spec(const char *path, const OIIO::ImageSpec &spec, HfrError *er
     return HFR_OK;
 }
 
+/* libpng, inside OIIO, prints its own "libpng error: ..." on stderr before OIIO reports the
+ * failure to us; our promise is one line per error, so stderr is muted while a file is read. */
+class MutedStderr {
+  public:
+    MutedStderr() : saved_(dup(STDERR_FILENO))
+    {
+        int null_fd = open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null_fd >= 0)
+            dup2(null_fd, STDERR_FILENO);
+        if (null_fd >= 0)
+            close(null_fd);
+    }
+    ~MutedStderr()
+    {
+        if (saved_ >= 0) {
+            dup2(saved_, STDERR_FILENO);
+            close(saved_);
+        }
+    }
+    MutedStderr(const MutedStderr &) = delete;
+    MutedStderr &operator=(const MutedStderr &) = delete;
+
+  private:
+    int saved_;
+};
+
 HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err)
 {
+    MutedStderr muted;
     struct stat st;
     if (stat(path, &st) != 0)
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: %s", path, std::strerror(errno));

@@ -1,6 +1,9 @@
 /* Shading: turns the hit buffer into linear RGBA, whatever technique produced the hits. */
 #include "shared/hfr_pixel.h"
 
+/* The parameters go by reference (hfr_pixel_shade_refs): building an HfrPixelScene of copies
+ * here cost PoCL a per-work-item copy of ~450 bytes, about as much as the shading of a flat
+ * frame (bench/shade_notes.md). */
 __kernel void hfr_shade(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
                         HfrLightParams light, HfrTechniqueParams tech,
                         HfrPyramidParams pyramid_params, float4 background,
@@ -11,8 +14,8 @@ __kernel void hfr_shade(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialP
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     if (x >= cam.width || y >= cam.height)
         return;
-    HfrPixelScene s = {cam, surf, mat, light, tech, pyramid_params, background};
+    HfrPixelRefs s = {&cam, &surf, &mat, &light, &tech, &pyramid_params, background};
     HfrPixelMaps m = {height_map, albedo_map, normal_map, pyramid};
     int idx = y * cam.width + x;
-    rgba[idx] = hfr_pixel_shade(&s, &m, hits[idx], x, y);
+    rgba[idx] = hfr_pixel_shade_refs(&s, &m, hits[idx], x, y);
 }

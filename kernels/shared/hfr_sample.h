@@ -10,6 +10,8 @@ HFR_INLINE int hfr_texel_index(int i, int n, int address)
 {
     if (address == HFR_ADDRESS_CLAMP_MODE)
         return i < 0 ? 0 : (i >= n ? n - 1 : i);
+    if ((n & (n - 1)) == 0) /* power of two: a mask (two's complement wraps negatives too) */
+        return i & (n - 1);
     int r = i % n;
     return r < 0 ? r + n : r;
 }

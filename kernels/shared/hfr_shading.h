@@ -58,6 +58,24 @@ HFR_INLINE hfr_float4 hfr_to_light(const HfrLightParams *light, hfr_float4 p)
     return hfr_scale(light->direction, -1.0f);
 }
 
+/* x^s for the specular lobe, as exp2(s log2 x): pow() handles every special case of its
+ * domain (negative x, integer s, overflow) and costs PoCL as much as the rest of the shading
+ * (bench/shade_notes.md); here x is a clamped cosine in [0, 1] and s > 0 (scene.c checks), so
+ * only x <= 0 needs a guard (log2(0) = -inf would give exp2(-inf) = 0 anyway, but NaN and
+ * negative x would not). The relative error vs pow is a few ulp times s log2 x, far inside
+ * the colour tolerances; the host build uses the same formula, so host and device agree. */
+#ifdef __OPENCL_C_VERSION__
+#define HFR_SHADING_EXP2 exp2
+#define HFR_SHADING_LOG2 log2
+#else
+#define HFR_SHADING_EXP2 exp2f
+#define HFR_SHADING_LOG2 log2f
+#endif
+HFR_INLINE float hfr_specular_pow(float x, float s)
+{
+    return x > 0.0f ? HFR_SHADING_EXP2(s * HFR_SHADING_LOG2(x)) : 0.0f;
+}
+
 /* Blinn-Phong: albedo (ambient + V E max(N.L, 0)) + V ks E max(N.H, 0)^shininess, with E the
  * light's radiance (point lights: / d^2) and V the light's visibility (self-shadowing).
  * Light from below the base quad is blocked. */
@@ -76,7 +94,7 @@ HFR_INLINE hfr_float4 hfr_blinn_phong(const HfrLightParams *light, const HfrMate
     if (n_dot_l <= 0.0f || hfr_dot(surf->normal, to_light) <= 0.0f)
         return color;
     hfr_float4 half_vec = hfr_normalize(hfr_add(to_light, hfr_normalize(hfr_sub(eye, p))));
-    float spec = mat->specular * hfr_pow(hfr_max(hfr_dot(n, half_vec), 0.0f), mat->shininess);
+    float spec = mat->specular * hfr_specular_pow(hfr_dot(n, half_vec), mat->shininess);
     color = hfr_add(color, hfr_mul(radiance, hfr_scale(albedo, n_dot_l)));
     return hfr_add(color, hfr_scale(radiance, spec));
 }

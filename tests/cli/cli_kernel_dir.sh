@@ -73,9 +73,9 @@ done
 
 check "an edited (valid) shade.cl changes the image, with the cache enabled"
 cp -r "$KERNELS" "$SCRATCH/edited"
-grep -q 'rgba\[idx\] = hfr_pixel_shade(&s, &m, hits\[idx\], x, y);' "$SCRATCH/edited/shade.cl" ||
+grep -q 'rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);' "$SCRATCH/edited/shade.cl" ||
     fail "shade.cl's final store not found (update this test)"
-sed -i 's/rgba\[idx\] = hfr_pixel_shade(&s, &m, hits\[idx\], x, y);/rgba[idx] = hfr_pixel_shade(\&s, \&m, hits[idx], x, y).zyxw;/' \
+sed -i 's/rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);/rgba[idx] = hfr_pixel_shade_refs(\&s, \&m, hits[idx], x, y).zyxw;/' \
     "$SCRATCH/edited/shade.cl"
 run env HFR_KERNEL_DIR="$SCRATCH/edited" "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/edited.png"
 expect_rc 0

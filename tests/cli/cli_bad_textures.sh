@@ -1,0 +1,48 @@
+# Textures from anywhere: truncated, corrupt or non-image files fail with one line naming the
+# scene, the field and the file, exit 2, nothing written; odd but valid maps (1x1, non-square,
+# non-power-of-two, float heights outside [0, 1]) render with every technique; a camera below
+# the surface renders the background with a warning.
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+cli_init "$@"
+BRICKS=$SRC/assets/textures/bricks_height.png
+
+scene() { # scene NAME HEIGHT_MAP [TECHNIQUE]
+    cat >"$1.json" <<JSON
+{"camera": {"position": [0.2, 1.0, 1.6], "look_at": [0, 0, 0], "width": 40, "height": 30},
+ "material": {"height_map": "$2", "albedo": [0.6, 0.5, 0.4], "depth_scale": 0.1},
+ "technique": "${3:-relief}"}
+JSON
+}
+
+check "truncated PNG, text named .png, empty file: exit 2, one line, nothing written"
+head -c 3000 "$BRICKS" >truncated.png
+echo "not an image" >text.png
+: >empty.png
+for f in truncated text empty; do
+    scene "bad_$f" "$f.png"
+    run "$HFR" render "bad_$f.json" -o "bad_$f.png"
+    [ "$RC" -eq 2 ] || fail "$f: exit $RC"
+    [ "$(wc -l <"$ERR_FILE")" -eq 1 ] || fail "$f: not one line"
+    grep -q "bad_$f.json: material.height_map: .*$f.png" "$ERR_FILE" || fail "$f: message does not name scene, field and file"
+    [ ! -e "bad_$f.png" ] || fail "$f: output written"
+done
+
+check "odd but valid maps render with every technique"
+oiiotool --pattern constant:color=0.5 1x1 1 -d uint16 -o one.png
+oiiotool "$BRICKS" --resize 37x19 -d uint16 -o npot.png
+oiiotool "$BRICKS" --resize 64x64 --mulc 3 --subc 1 -d float -o outside.exr
+for m in one.png npot.png outside.exr; do
+    for t in flat normal parallax parallax-limited steep pom relief exact tessellation; do
+        scene odd "$m" "$t"
+        run "$HFR" render odd.json -o "odd_${m%.*}_$t.png" -q
+        [ "$RC" -eq 0 ] || fail "$m with $t: exit $RC"
+    done
+done
+
+check "a camera below the surface: the background, exit 0, one warning line"
+scene below "$BRICKS"
+run "$HFR" render below.json --set 'camera.position=[0.2, -1.0, 1.6]' -o below.png
+[ "$RC" -eq 0 ] || fail "exit $RC"
+grep -q "warning: .*below the surface" "$ERR_FILE" || fail "no warning"
+echo "cli_bad_textures: all checks passed"
