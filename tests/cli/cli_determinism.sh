@@ -32,4 +32,24 @@ expect_rc 0
 run "$HFR" render "$SCENE" --width 600 --height 8 -o "$SCRATCH/wide-2.png"
 expect_rc 0
 cmp "$SCRATCH/wide-1.png" "$SCRATCH/wide-2.png" || fail "multi-tile PNGs differ"
+
+# Bit-identical EXR pixels whatever the thread count, kernel variant (plain one work-item per
+# pixel, or the SIMD packet kernel with its own work-group shape) and raster path: the hit
+# buffer depends only on the scene. (PoCL picks local sizes per variant; the tessellation
+# tests cover explicit local sizes of the raster kernels.)
+for technique in pom relief exact tessellation; do
+    check "technique $technique: identical across POCL_MAX_PTHREAD_COUNT=1/2 and march variants"
+    i=0
+    for env in "POCL_MAX_PTHREAD_COUNT=1 HFR_MARCH_VARIANT=simd" "POCL_MAX_PTHREAD_COUNT=2 HFR_MARCH_VARIANT=simd" \
+               "POCL_MAX_PTHREAD_COUNT=2 HFR_MARCH_VARIANT=plain"; do
+        i=$((i + 1))
+        run env $env "$HFR" render "$SCENE" --width 77 --height 53 --technique "$technique" \
+            -o "$SCRATCH/t-$technique-$i.png" --exr "$SCRATCH/t-$technique-$i.exr"
+        expect_rc 0
+    done
+    for i in 2 3; do
+        run idiff -fail 0 -failpercent 0 -warn 0 "$SCRATCH/t-$technique-1.exr" "$SCRATCH/t-$technique-$i.exr"
+        [ "$RC" -eq 0 ] || fail "$technique: run $i differs from run 1"
+    done
+done
 pass
