@@ -64,7 +64,8 @@ static int run_dir(const char *dir, int *ran)
         snprintf(names[n++], len, "%s/%s", dir, e->d_name);
     }
     closedir(d);
-    qsort(names, n, sizeof *names, cmp_names);
+    if (n > 1) /* qsort must not see the NULL of an empty folder */
+        qsort(names, n, sizeof *names, cmp_names);
     int rc = 0;
     for (size_t i = 0; i < n; i++) {
         int r = run_file(names[i]);
