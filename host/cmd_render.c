@@ -93,6 +93,17 @@ static HfrStatus check_outputs(const char *png, const char *exr, HfrError *err)
 
 /* Both files are written under temporary names first and renamed only when both are complete,
  * so a failure leaves neither (and any older file under the final name stays as it was). */
+/* Messages from the writers name the temporary file; the user knows the final one. */
+static void name_final_file(HfrError *err, const char *tmp, const char *final_path)
+{
+    char *at = tmp[0] ? strstr(err->message, tmp) : NULL;
+    if (!at)
+        return;
+    char rest[sizeof err->message];
+    snprintf(rest, sizeof rest, "%s", at + strlen(tmp));
+    snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
+}
+
 static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame *frame,
                                const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
 {
@@ -110,6 +121,10 @@ static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame 
         png_tmp[0] = '\0';
     if (err->status == HFR_OK && exr && hfr_file_commit(exr_tmp, exr, err) == HFR_OK)
         exr_tmp[0] = '\0';
+    if (err->status != HFR_OK) {
+        name_final_file(err, png_tmp, png ? png : "");
+        name_final_file(err, exr_tmp, exr ? exr : "");
+    }
     remove(png_tmp); /* whatever was not committed */
     remove(exr_tmp);
     while (tracked-- > 0)
