@@ -28,3 +28,4 @@ option(HFR_FUZZ_TESTS "Build the fuzz harnesses (replay runners, or libFuzzer wi
 if(HFR_FUZZ_TESTS OR HFR_FUZZ)
   include(fuzz/tests.cmake OPTIONAL)
 endif()
+include(valgrind/tests.cmake OPTIONAL)
