@@ -25,9 +25,13 @@ cli_init()
     # In an ASan build (-DHFR_SANITIZE=ON), PoCL's pthread device leaks LLVM state when it
     # compiles a kernel variant for a new work-group size (seen with PoCL 3.1 / LLVM 15, all
     # stacks inside libpocl/libLLVM worker threads). Suppress those, not hfr's own leaks.
+    # OpenImageIO 2.4 also leaks one std::string (31 bytes) when libpng longjmps out of a
+    # truncated PNG (docs/hardening.md); with fast unwinding only the string's own frames show,
+    # and hfr's C code makes no std::string, so that frame names it.
     # Harmless in other builds; a caller's own LSAN_OPTIONS wins.
     if [ -z "${LSAN_OPTIONS:-}" ]; then
         printf '%s\n' 'leak:libpocl.so' 'leak:libpocl-devices-' 'leak:libLLVM' 'leak:libclang' \
+            'leak:std::__cxx11::basic_string<char, std::char_traits<char>, std::allocator<char> >::_M_assign' \
             >"$SCRATCH/.lsan.supp"
         export LSAN_OPTIONS="suppressions=$SCRATCH/.lsan.supp:print_suppressions=0"
     fi
