@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 
 #include "file_util.h"
+#include "scene_checks.h"
 #include "scene_override.h"
 #include "shared/hfr_limits.h"
 
@@ -191,14 +192,7 @@ HfrTechniqueId hfr_scene_technique_find(const char *name)
 
 /* ---- Errors ------------------------------------------------------------------------------ */
 
-typedef struct Ctx {
-    const char *file; /* the scene path as given, first in every message */
-    const char *const *overrides;
-    int override_count;
-    const cJSON *root;
-    HfrScene *scene;
-    HfrError *err;
-} Ctx;
+typedef HfrSceneContext Ctx;
 
 #define PATH_BUF 512
 
@@ -225,10 +219,7 @@ static void flatten_line(char *s)
             *s = '?';
 }
 
-static HfrStatus field_error(const Ctx *c, const char *path, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static HfrStatus field_error(const Ctx *c, const char *path, const char *fmt, ...)
+HfrStatus hfr_scene_field_error(const HfrSceneContext *c, const char *path, const char *fmt, ...)
 {
     char problem[1024], line[sizeof c->err->message];
     va_list args;
@@ -258,7 +249,7 @@ static const char *json_kind(const cJSON *item)
 
 static HfrStatus type_error(const Ctx *c, const char *path, const char *expected, const cJSON *item)
 {
-    return field_error(c, path, "expected %s, got %s", expected, json_kind(item));
+    return hfr_scene_field_error(c, path, "expected %s, got %s", expected, json_kind(item));
 }
 
 static HfrStatus no_memory(const Ctx *c)
@@ -385,10 +376,10 @@ static HfrStatus read_number(const Ctx *c, const cJSON *item, const Range *r, co
         return type_error(c, path, "a number", item);
     double v = item->valuedouble;
     if (!isfinite(v) || fabs(v) > FLT_MAX)
-        return field_error(c, path, "must be a finite number, got %g", v);
+        return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
     char desc[64];
     if (!in_range(r, v))
-        return field_error(c, path, "must be %s, got %.10g", describe_range(r, desc, sizeof desc),
+        return hfr_scene_field_error(c, path, "must be %s, got %.10g", describe_range(r, desc, sizeof desc),
                            v);
     *out = (float)v;
     return HFR_OK;
@@ -401,10 +392,10 @@ static HfrStatus read_int(const Ctx *c, const cJSON *item, const Range *r, const
         return type_error(c, path, "an integer", item);
     double v = item->valuedouble;
     if (!isfinite(v))
-        return field_error(c, path, "must be a finite number, got %g", v);
+        return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
     char desc[64];
     if (v != floor(v) || !in_range(r, v))
-        return field_error(c, path, "must be an integer %s, got %.10g",
+        return hfr_scene_field_error(c, path, "must be an integer %s, got %.10g",
                            describe_range(r, desc, sizeof desc), v);
     *out = (int)v;
     return HFR_OK;
@@ -419,7 +410,7 @@ static HfrStatus read_vec(const Ctx *c, const Field *f, const cJSON *item, const
         return type_error(c, path, expected, item);
     int n = cJSON_GetArraySize(item);
     if (n != f->count)
-        return field_error(c, path, "expected %s, got %d element%s", expected, n,
+        return hfr_scene_field_error(c, path, "expected %s, got %d element%s", expected, n,
                            n == 1 ? "" : "s");
     const cJSON *elem = item->child;
     for (int i = 0; i < n; i++, elem = elem->next) {
@@ -442,7 +433,7 @@ static HfrStatus read_enum(const Ctx *c, const Field *f, const cJSON *item, cons
         }
     }
     char list[128], hint[96];
-    return field_error(c, path, "must be %s, got \"%.64s\"%s",
+    return hfr_scene_field_error(c, path, "must be %s, got \"%.64s\"%s",
                        join_names(f->names, list, sizeof list), item->valuestring,
                        hint_from_names(item->valuestring, f->names, hint, sizeof hint));
 }
@@ -474,7 +465,7 @@ static HfrStatus read_steps(const Ctx *c, const Field *f, const cJSON *item, con
             return c->err->status;
     }
     if (out[0] > out[1])
-        return field_error(c, path, "min %d is above max %d", out[0], out[1]);
+        return hfr_scene_field_error(c, path, "min %d is above max %d", out[0], out[1]);
     return HFR_OK;
 }
 
@@ -496,13 +487,13 @@ static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, co
         char *end = NULL;
         long n = strtol(colon + 1, &end, 10);
         if (k == HFR_REFINE_KIND_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
-            return field_error(c, path, "\"%.64s\": the count after ':' must be an integer in [1, %d] "
+            return hfr_scene_field_error(c, path, "\"%.64s\": the count after ':' must be an integer in [1, %d] "
                                "(and \"none\" takes none)", text, HFR_MAX_REFINE_STEPS);
         out[1] = (int)n;
         return HFR_OK;
     }
     char list[128];
-    return field_error(c, path, "must be none, secant[:N] or binary[:N], got \"%.64s\" (kinds: %s)",
+    return hfr_scene_field_error(c, path, "must be none, secant[:N] or binary[:N], got \"%.64s\" (kinds: %s)",
                        text, join_names(f->names, list, sizeof list));
 }
 
@@ -517,11 +508,11 @@ static HfrStatus check_input_file(const Ctx *c, const char *path, const char *gi
         snprintf(where, sizeof where, " (resolved to \"%s\")", resolved);
     struct stat st;
     if (stat(resolved, &st) != 0)
-        return field_error(c, path, "cannot read \"%s\": %s%s", given, strerror(errno), where);
+        return hfr_scene_field_error(c, path, "cannot read \"%s\": %s%s", given, strerror(errno), where);
     if (S_ISDIR(st.st_mode))
-        return field_error(c, path, "cannot read \"%s\": is a directory%s", given, where);
+        return hfr_scene_field_error(c, path, "cannot read \"%s\": is a directory%s", given, where);
     if (!S_ISREG(st.st_mode))
-        return field_error(c, path, "cannot read \"%s\": not a regular file%s", given, where);
+        return hfr_scene_field_error(c, path, "cannot read \"%s\": not a regular file%s", given, where);
     return HFR_OK;
 }
 
@@ -530,7 +521,7 @@ static HfrStatus check_output_file(const Ctx *c, const char *path, const char *g
 {
     struct stat st;
     if (stat(resolved, &st) == 0 && S_ISDIR(st.st_mode))
-        return field_error(c, path, "cannot write \"%s\": is a directory", given);
+        return hfr_scene_field_error(c, path, "cannot write \"%s\": is a directory", given);
     return HFR_OK;
 }
 
@@ -538,7 +529,7 @@ static HfrStatus store_path(const Ctx *c, const char *path, const char *resolved
 {
     size_t n = strlen(resolved);
     if (n >= HFR_SCENE_PATH_MAX)
-        return field_error(c, path, "path too long (%zu bytes, limit %d)", n,
+        return hfr_scene_field_error(c, path, "path too long (%zu bytes, limit %d)", n,
                            HFR_SCENE_PATH_MAX - 1);
     memcpy(out, resolved, n + 1);
     return HFR_OK;
@@ -551,7 +542,7 @@ static HfrStatus read_path(const Ctx *c, const cJSON *item, int must_exist, cons
         return type_error(c, path, "a file path (string)", item);
     const char *given = item->valuestring;
     if (given[0] == '\0')
-        return field_error(c, path, "expected a file path, got an empty string");
+        return hfr_scene_field_error(c, path, "expected a file path, got an empty string");
     char *resolved = hfr_path_relative_to(c->file, given);
     if (!resolved)
         return no_memory(c);
@@ -586,7 +577,7 @@ static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item,
     HfrTechniqueId id = hfr_scene_technique_find(item->valuestring);
     char list[128], hint[96];
     if (id == HFR_TECH_COUNT)
-        return field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
+        return hfr_scene_field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
                            hint_from_names(item->valuestring, technique_names, hint, sizeof hint),
                            join_names(technique_names, list, sizeof list));
     c->scene->technique.id = id;
@@ -655,12 +646,12 @@ static HfrStatus check_keys(const Ctx *c, const Field *fields, const cJSON *obj,
         if (!find_field(fields, m->string)) {
             hint_from_fields(m->string, fields, hint, sizeof hint);
             if (hint[0])
-                return field_error(c, p, "unknown key%s", hint);
-            return field_error(c, p, "unknown key (expected one of %s)",
+                return hfr_scene_field_error(c, p, "unknown key%s", hint);
+            return hfr_scene_field_error(c, p, "unknown key (expected one of %s)",
                                join_fields(fields, list, sizeof list));
         }
         if (is_duplicate(obj, m))
-            return field_error(c, p, "duplicate key");
+            return hfr_scene_field_error(c, p, "duplicate key");
     }
     return HFR_OK;
 }
@@ -678,7 +669,7 @@ static HfrStatus read_object(const Ctx *c, const Field *fields, const cJSON *obj
         /* null means "use the default", so --set x=null can undo a value from the file. */
         if (!item || (cJSON_IsNull(item) && !(f->flags & F_REQUIRED))) {
             if (f->flags & F_REQUIRED)
-                return field_error(c, p, "required field is missing");
+                return hfr_scene_field_error(c, p, "required field is missing");
             continue;
         }
         if (read_field(c, f, item, p) != HFR_OK)
@@ -713,116 +704,6 @@ static void apply_defaults(HfrScene *scene, const Field *fields)
                 apply_defaults(scene, f->fields);
         }
     }
-}
-
-/* ---- Cross-field checks ------------------------------------------------------------------ */
-
-static void sub3(const float *a, const float *b, double *out)
-{
-    for (int i = 0; i < 3; i++)
-        out[i] = (double)a[i] - (double)b[i];
-}
-
-static void to3(const float *a, double *out)
-{
-    for (int i = 0; i < 3; i++)
-        out[i] = a[i];
-}
-
-static double dot3(const double *a, const double *b)
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static double len3(const double *a)
-{
-    return sqrt(dot3(a, a));
-}
-
-/* |sin| of the angle between two non-zero vectors; ~0 means parallel or anti-parallel. */
-static double sin_between(const double *a, const double *b)
-{
-    double cx = a[1] * b[2] - a[2] * b[1];
-    double cy = a[2] * b[0] - a[0] * b[2];
-    double cz = a[0] * b[1] - a[1] * b[0];
-    return sqrt(cx * cx + cy * cy + cz * cz) / (len3(a) * len3(b));
-}
-
-static void store_unit(const double *v, float *out)
-{
-    double l = len3(v);
-    for (int i = 0; i < 3; i++)
-        out[i] = (float)(v[i] / l);
-}
-
-#define PARALLEL_SIN 1e-4
-
-static HfrStatus check_camera(const Ctx *c)
-{
-    const HfrSceneCamera *cam = &c->scene->camera;
-    double view[3], up[3];
-    sub3(cam->look_at, cam->position, view);
-    to3(cam->up, up);
-    if (!(len3(view) > 0))
-        return field_error(c, "camera.look_at",
-                           "must differ from camera.position (both are [%g, %g, %g])",
-                           cam->position[0], cam->position[1], cam->position[2]);
-    if (!(len3(up) > 0))
-        return field_error(c, "camera.up", "must be non-zero");
-    if (sin_between(view, up) < PARALLEL_SIN)
-        return field_error(
-            c, "camera.up",
-            "must not be parallel to the view direction (camera.look_at - camera.position)");
-    return HFR_OK;
-}
-
-/* The surface frame must be orthonormal for the tangent-space maths in the kernels. */
-static HfrStatus orthonormalise_surface(const Ctx *c)
-{
-    HfrSceneSurface *s = &c->scene->surface;
-    double n[3], t[3];
-    to3(s->normal, n);
-    to3(s->tangent, t);
-    if (!(len3(n) > 0))
-        return field_error(c, "surface.normal", "must be non-zero");
-    if (!(len3(t) > 0))
-        return field_error(c, "surface.tangent", "must be non-zero");
-    if (sin_between(n, t) < PARALLEL_SIN)
-        return field_error(c, "surface.tangent", "must not be parallel to surface.normal");
-    double nl = len3(n);
-    for (int i = 0; i < 3; i++)
-        n[i] /= nl;
-    double d = dot3(n, t);
-    for (int i = 0; i < 3; i++)
-        t[i] -= d * n[i];
-    store_unit(n, s->normal);
-    store_unit(t, s->tangent);
-    return HFR_OK;
-}
-
-static int light_has_position(const cJSON *root)
-{
-    const cJSON *light = cJSON_GetObjectItemCaseSensitive(root, "light");
-    const cJSON *pos =
-        cJSON_IsObject(light) ? cJSON_GetObjectItemCaseSensitive(light, "position") : NULL;
-    return pos && !cJSON_IsNull(pos);
-}
-
-static HfrStatus check_light(const Ctx *c)
-{
-    HfrSceneLight *l = &c->scene->light;
-    if (l->type == HFR_LIGHT_POINT) {
-        if (!light_has_position(c->root))
-            return field_error(c, "light.position",
-                               "required field is missing (light.type is \"point\")");
-        return HFR_OK;
-    }
-    double d[3];
-    to3(l->direction, d);
-    if (!(len3(d) > 0))
-        return field_error(c, "light.direction", "must be non-zero");
-    store_unit(d, l->direction);
-    return HFR_OK;
 }
 
 /* ---- Loading ----------------------------------------------------------------------------- */
@@ -932,8 +813,7 @@ static HfrStatus build_scene(const Ctx *c)
     apply_defaults(c->scene, scene_fields);
     if (read_object(c, scene_fields, c->root, "") != HFR_OK)
         return c->err->status;
-    if (check_camera(c) != HFR_OK || orthonormalise_surface(c) != HFR_OK ||
-        check_light(c) != HFR_OK)
+    if (hfr_scene_checks_run(c) != HFR_OK)
         return c->err->status;
     resolve_technique_presets(&c->scene->technique);
     return HFR_OK;
