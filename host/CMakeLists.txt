@@ -11,6 +11,7 @@ add_library(hfr_io STATIC
   scene_override.c
   scene_checks.c
   scene_fields.c
+  scene_messages.c
   scene_describe.c
 )
 target_include_directories(hfr_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels

@@ -1,7 +1,7 @@
 /* Scene loading: JSON text -> cJSON tree -> --set overrides -> table-driven validation into
  * HfrScene. The field tables (scene_fields.c) are the one place that lists keys, types, ranges
  * and defaults; docs/scene-format.md describes the same tables for users; the checks that span
- * fields are in scene_checks.c. */
+ * fields are in scene_checks.c, the error messages and did-you-mean hints in scene_messages.c. */
 #define _POSIX_C_SOURCE 200809L
 #include "scene.h"
 
@@ -19,161 +19,14 @@
 #include "file_util.h"
 #include "scene_checks.h"
 #include "scene_fields.h"
+#include "scene_messages.h"
 #include "scene_override.h"
 #include "shared/hfr_limits.h"
 
 typedef HfrSceneField Field;
 typedef HfrSceneRange Range;
-
-/* ---- Errors ------------------------------------------------------------------------------ */
-
 typedef HfrSceneContext Ctx;
-
-#define PATH_BUF 512
-
-/* True when field path p was set, or lies under a key set, by --set; p is "a.b[1]" style. */
-static int path_from_override(const Ctx *c, const char *p)
-{
-    for (int i = 0; i < c->override_count; i++) {
-        const char *key;
-        size_t n = hfr_scene_override_key(c->overrides[i], &key);
-        size_t plen = strlen(p);
-        if (n <= plen && strncmp(p, key, n) == 0 && (p[n] == '\0' || p[n] == '.' || p[n] == '['))
-            return 1;
-        if (plen < n && strncmp(p, key, plen) == 0 && key[plen] == '.')
-            return 1;
-    }
-    return 0;
-}
-
-/* Messages must stay on one line even when keys or values hold control characters. */
-static void flatten_line(char *s)
-{
-    for (; *s; s++)
-        if ((unsigned char)*s < 0x20 || *s == 0x7f)
-            *s = '?';
-}
-
-HfrStatus hfr_scene_field_error(const HfrSceneContext *c, const char *path, const char *fmt, ...)
-{
-    char problem[1024], line[sizeof c->err->message];
-    va_list args;
-    va_start(args, fmt);
-    vsnprintf(problem, sizeof problem, fmt, args);
-    va_end(args);
-    snprintf(line, sizeof line, "%s: %s: %s%s", c->file, path, problem,
-             path_from_override(c, path) ? " (from the command line)" : "");
-    flatten_line(line);
-    return hfr_error_set(c->err, HFR_ERR_INPUT, "%s", line);
-}
-
-static const char *json_kind(const cJSON *item)
-{
-    if (cJSON_IsObject(item))
-        return "an object";
-    if (cJSON_IsArray(item))
-        return "an array";
-    if (cJSON_IsString(item))
-        return "a string";
-    if (cJSON_IsNumber(item))
-        return "a number";
-    if (cJSON_IsBool(item))
-        return "a boolean";
-    return "null";
-}
-
-static HfrStatus type_error(const Ctx *c, const char *path, const char *expected, const cJSON *item)
-{
-    return hfr_scene_field_error(c, path, "expected %s, got %s", expected, json_kind(item));
-}
-
-static HfrStatus no_memory(const Ctx *c)
-{
-    return hfr_error_set(c->err, HFR_ERR_INTERNAL, "%s: out of memory", c->file);
-}
-
-/* ---- Did-you-mean ------------------------------------------------------------------------ */
-
-#define HINT_MAX_LEN 64
-
-static int levenshtein(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > HINT_MAX_LEN || lb > HINT_MAX_LEN)
-        return HINT_MAX_LEN;
-    int row[HINT_MAX_LEN + 1];
-    for (size_t j = 0; j <= lb; j++)
-        row[j] = (int)j;
-    for (size_t i = 1; i <= la; i++) {
-        int diag = row[0];
-        row[0] = (int)i;
-        for (size_t j = 1; j <= lb; j++) {
-            int up = row[j];
-            int best = diag + (a[i - 1] != b[j - 1]);
-            best = up + 1 < best ? up + 1 : best;
-            best = row[j - 1] + 1 < best ? row[j - 1] + 1 : best;
-            row[j] = best;
-            diag = up;
-        }
-    }
-    return row[lb];
-}
-
-/* Keeps cand as *best when it is the closest so far and close enough to be a likely typo:
- * short names allow fewer edits, so "x" is not "corrected" to "up". */
-static void consider(const char *word, const char *cand, int *best_d, const char **best)
-{
-    int d = levenshtein(word, cand);
-    int limit = (int)strlen(cand) / 2 < 2 ? (int)strlen(cand) / 2 : 2;
-    if (d <= limit && d < *best_d) {
-        *best_d = d;
-        *best = cand;
-    }
-}
-
-/* Writes " (did you mean "x"?)" or "" into buf. */
-static const char *hint_from_names(const char *word, const char *const *names, char *buf, size_t n)
-{
-    int best_d = HINT_MAX_LEN;
-    const char *best = NULL;
-    for (int i = 0; names[i]; i++)
-        consider(word, names[i], &best_d, &best);
-    snprintf(buf, n, best ? " (did you mean \"%s\"?)" : "%s", best ? best : "");
-    return buf;
-}
-
-static const char *hint_from_fields(const char *word, const Field *fields, char *buf, size_t n)
-{
-    int best_d = HINT_MAX_LEN;
-    const char *best = NULL;
-    for (int i = 0; fields[i].key; i++)
-        consider(word, fields[i].key, &best_d, &best);
-    snprintf(buf, n, best ? " (did you mean \"%s\"?)" : "%s", best ? best : "");
-    return buf;
-}
-
-/* "\"a\", \"b\" or \"c\"" for messages listing the allowed values. */
-static const char *join_names(const char *const *names, char *buf, size_t n)
-{
-    size_t used = 0;
-    buf[0] = '\0';
-    for (int i = 0; names[i] && used < n; i++) {
-        const char *sep = i == 0 ? "" : names[i + 1] ? ", " : " or ";
-        int w = snprintf(buf + used, n - used, "%s\"%s\"", sep, names[i]);
-        used += w > 0 ? (size_t)w : 0;
-    }
-    return buf;
-}
-
-static const char *join_fields(const Field *fields, char *buf, size_t n)
-{
-    const char *names[16];
-    int count = 0;
-    for (; fields[count].key && count < 15; count++)
-        names[count] = fields[count].key;
-    names[count] = NULL;
-    return join_names(names, buf, n);
-}
+#define PATH_BUF HFR_SCENE_PATH_BUF
 
 /* ---- Scalars and vectors ----------------------------------------------------------------- */
 
@@ -208,7 +61,7 @@ static HfrStatus read_number(const Ctx *c, const cJSON *item, const Range *r, co
                              float *out)
 {
     if (!cJSON_IsNumber(item))
-        return type_error(c, path, "a number", item);
+        return hfr_scene_type_error(c, path, "a number", item);
     double v = item->valuedouble;
     if (!isfinite(v) || fabs(v) > FLT_MAX)
         return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
@@ -224,7 +77,7 @@ static HfrStatus read_int(const Ctx *c, const cJSON *item, const Range *r, const
                           int *out)
 {
     if (!cJSON_IsNumber(item))
-        return type_error(c, path, "an integer", item);
+        return hfr_scene_type_error(c, path, "an integer", item);
     double v = item->valuedouble;
     if (!isfinite(v))
         return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
@@ -242,7 +95,7 @@ static HfrStatus read_vec(const Ctx *c, const Field *f, const cJSON *item, const
     char expected[48];
     snprintf(expected, sizeof expected, "an array of %d numbers", f->count);
     if (!cJSON_IsArray(item))
-        return type_error(c, path, expected, item);
+        return hfr_scene_type_error(c, path, expected, item);
     int n = cJSON_GetArraySize(item);
     if (n != f->count)
         return hfr_scene_field_error(c, path, "expected %s, got %d element%s", expected, n,
@@ -260,7 +113,7 @@ static HfrStatus read_vec(const Ctx *c, const Field *f, const cJSON *item, const
 static HfrStatus read_enum(const Ctx *c, const Field *f, const cJSON *item, const char *path)
 {
     if (!cJSON_IsString(item))
-        return type_error(c, path, "a string", item);
+        return hfr_scene_type_error(c, path, "a string", item);
     for (int i = 0; f->names[i]; i++) {
         if (strcmp(item->valuestring, f->names[i]) == 0) {
             *(int *)field_ptr(c, f) = i;
@@ -269,14 +122,14 @@ static HfrStatus read_enum(const Ctx *c, const Field *f, const cJSON *item, cons
     }
     char list[128], hint[96];
     return hfr_scene_field_error(c, path, "must be %s, got \"%.64s\"%s",
-                       join_names(f->names, list, sizeof list), item->valuestring,
-                       hint_from_names(item->valuestring, f->names, hint, sizeof hint));
+                       hfr_scene_join_names(f->names, list, sizeof list), item->valuestring,
+                       hfr_scene_hint_names(item->valuestring, f->names, hint, sizeof hint));
 }
 
 static HfrStatus read_bool(const Ctx *c, const cJSON *item, const char *path, int *out)
 {
     if (!cJSON_IsBool(item))
-        return type_error(c, path, "true or false", item);
+        return hfr_scene_type_error(c, path, "true or false", item);
     *out = cJSON_IsTrue(item) ? 1 : 0;
     return HFR_OK;
 }
@@ -292,7 +145,7 @@ static HfrStatus read_steps(const Ctx *c, const Field *f, const cJSON *item, con
         return HFR_OK;
     }
     if (!cJSON_IsArray(item) || cJSON_GetArraySize(item) != 2)
-        return type_error(c, path, "an integer or an array [min, max]", item);
+        return hfr_scene_type_error(c, path, "an integer or an array [min, max]", item);
     char elem[PATH_BUF + 16];
     for (int i = 0; i < 2; i++) {
         snprintf(elem, sizeof elem, "%s[%d]", path, i);
@@ -309,7 +162,7 @@ static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, co
 {
     int *out = field_ptr(c, f);
     if (!cJSON_IsString(item))
-        return type_error(c, path, "a string such as \"secant:2\" or \"binary:6\"", item);
+        return hfr_scene_type_error(c, path, "a string such as \"secant:2\" or \"binary:6\"", item);
     const char *text = item->valuestring, *colon = strchr(text, ':');
     size_t kind_len = colon ? (size_t)(colon - text) : strlen(text);
     for (int k = 0; f->names[k]; k++) {
@@ -329,7 +182,7 @@ static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, co
     }
     char list[128];
     return hfr_scene_field_error(c, path, "must be none, secant[:N] or binary[:N], got \"%.64s\" (kinds: %s)",
-                       text, join_names(f->names, list, sizeof list));
+                       text, hfr_scene_join_names(f->names, list, sizeof list));
 }
 
 /* ---- Paths ------------------------------------------------------------------------------- */
@@ -374,13 +227,13 @@ static HfrStatus read_path(const Ctx *c, const cJSON *item, int must_exist, cons
                            char *out)
 {
     if (!cJSON_IsString(item))
-        return type_error(c, path, "a file path (string)", item);
+        return hfr_scene_type_error(c, path, "a file path (string)", item);
     const char *given = item->valuestring;
     if (given[0] == '\0')
         return hfr_scene_field_error(c, path, "expected a file path, got an empty string");
     char *resolved = hfr_path_relative_to(c->file, given);
     if (!resolved)
-        return no_memory(c);
+        return hfr_scene_no_memory(c);
     HfrStatus status = must_exist ? check_input_file(c, path, given, resolved)
                                   : check_output_file(c, path, given, resolved);
     if (status == HFR_OK)
@@ -399,7 +252,7 @@ static HfrStatus read_albedo(const Ctx *c, const Field *f, const cJSON *item, co
         return read_path(c, item, 1, path, c->scene->material.albedo_map);
     if (cJSON_IsArray(item))
         return read_vec(c, f, item, path, field_ptr(c, f));
-    return type_error(c, path, "a texture path (string) or an [r, g, b] array", item);
+    return hfr_scene_type_error(c, path, "a texture path (string) or an [r, g, b] array", item);
 }
 
 static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item, const char *path)
@@ -407,14 +260,14 @@ static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item,
     if (cJSON_IsObject(item) && f->fields)
         return read_object(c, f->fields, item, path);
     if (!cJSON_IsString(item))
-        return type_error(c, path,
+        return hfr_scene_type_error(c, path,
                           f->fields ? "a technique name (string) or an object" : "a string", item);
     HfrTechniqueId id = hfr_scene_technique_find(item->valuestring);
     char list[128], hint[96];
     if (id == HFR_TECH_COUNT)
         return hfr_scene_field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
-                           hint_from_names(item->valuestring, hfr_scene_technique_names, hint, sizeof hint),
-                           join_names(hfr_scene_technique_names, list, sizeof list));
+                           hfr_scene_hint_names(item->valuestring, hfr_scene_technique_names, hint, sizeof hint),
+                           hfr_scene_join_names(hfr_scene_technique_names, list, sizeof list));
     c->scene->technique.id = id;
     snprintf(c->scene->technique.name, sizeof c->scene->technique.name, "%s", hfr_scene_technique_names[id]);
     return HFR_OK;
@@ -479,11 +332,11 @@ static HfrStatus check_keys(const Ctx *c, const Field *fields, const cJSON *obj,
         char p[PATH_BUF], hint[96], list[256];
         child_path(path, m->string, p, sizeof p);
         if (!find_field(fields, m->string)) {
-            hint_from_fields(m->string, fields, hint, sizeof hint);
+            hfr_scene_hint_fields(m->string, fields, hint, sizeof hint);
             if (hint[0])
                 return hfr_scene_field_error(c, p, "unknown key%s", hint);
             return hfr_scene_field_error(c, p, "unknown key (expected one of %s)",
-                               join_fields(fields, list, sizeof list));
+                               hfr_scene_join_fields(fields, list, sizeof list));
         }
         if (is_duplicate(obj, m))
             return hfr_scene_field_error(c, p, "duplicate key");
@@ -494,7 +347,7 @@ static HfrStatus check_keys(const Ctx *c, const Field *fields, const cJSON *obj,
 static HfrStatus read_object(const Ctx *c, const Field *fields, const cJSON *obj, const char *path)
 {
     if (!cJSON_IsObject(obj))
-        return type_error(c, path[0] ? path : "(top level)", "an object", obj);
+        return hfr_scene_type_error(c, path[0] ? path : "(top level)", "an object", obj);
     if (check_keys(c, fields, obj, path) != HFR_OK)
         return c->err->status;
     for (const Field *f = fields; f->key; f++) {
@@ -581,7 +434,7 @@ static HfrStatus technique_to_object(const Ctx *c, cJSON *root)
     cJSON *obj = cJSON_CreateObject();
     if (!obj || !cJSON_AddStringToObject(obj, "name", t->valuestring)) {
         cJSON_Delete(obj);
-        return no_memory(c);
+        return hfr_scene_no_memory(c);
     }
     cJSON_ReplaceItemInObjectCaseSensitive(root, "technique", obj);
     return HFR_OK;
@@ -590,7 +443,7 @@ static HfrStatus technique_to_object(const Ctx *c, cJSON *root)
 static HfrStatus apply_overrides(const Ctx *c, cJSON *root)
 {
     if (!cJSON_IsObject(root))
-        return type_error(c, "(top level)", "an object", root);
+        return hfr_scene_type_error(c, "(top level)", "an object", root);
     if (technique_to_object(c, root) != HFR_OK)
         return c->err->status;
     for (int i = 0; i < c->override_count; i++)
