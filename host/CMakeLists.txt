@@ -4,6 +4,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/EmbedKernels.cmake)
 # hfr_io: plain C/C++ with no OpenCL (errors, files, images, scenes): the host test tier links it.
 add_library(hfr_io STATIC
   error.c
+  clock.c
   file_util.c
   image_io_oiio.cpp
   exr_io.c

@@ -1,5 +1,6 @@
 #define _GNU_SOURCE /* wait4 */
 #include "bench_memory.h"
+#include "clock.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -13,13 +14,6 @@
 #include <unistd.h>
 
 #define MAX_CHILD_ARGS 32
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* In the child: stdout (the paths render prints) goes to /dev/null, stderr stays so that a
  * failing render's one-line error reaches the user. Only async-signal-safe calls here. */
@@ -42,7 +36,7 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
     argv[n] = NULL;
     memset(child, 0, sizeof *child);
     fflush(NULL); /* or the child would inherit, and repeat, our buffered output */
-    double start = now_seconds();
+    double start = hfr_clock_seconds();
     pid_t pid = fork();
     if (pid < 0)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: fork: %s", strerror(errno));
@@ -54,7 +48,7 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
     pid_t got;
     while ((got = wait4(pid, &status, 0, &ru)) < 0 && errno == EINTR)
         ;
-    child->wall_s = now_seconds() - start;
+    child->wall_s = hfr_clock_seconds() - start;
     if (got < 0)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: wait4: %s", strerror(errno));
     child->max_rss_kb = ru.ru_maxrss;

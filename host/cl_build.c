@@ -1,5 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cl_build.h"
+#include "clock.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,13 +10,6 @@
 #include "cl_errors.h"
 #include "kernel_assembly.h"
 #include "program_cache.h"
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static HfrStatus build_failure(HfrClContext *ctx, cl_program program, cl_int rc, HfrError *err)
 {
@@ -87,7 +81,7 @@ HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int 
                                const char *options, int use_cache, cl_program *program,
                                HfrBuildInfo *info, HfrError *err)
 {
-    double start = now_seconds();
+    double start = hfr_clock_seconds();
     memset(info, 0, sizeof *info);
     *program = NULL;
     char all_options[1024];
@@ -115,7 +109,7 @@ HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int 
         clReleaseProgram(*program);
         *program = NULL;
     }
-    info->seconds = now_seconds() - start;
+    info->seconds = hfr_clock_seconds() - start;
     return err->status;
 }
 

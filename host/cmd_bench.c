@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "bench_report.h"
+#include "clock.h"
 #include "commands.h"
 #include "file_util.h"
 
@@ -70,13 +71,6 @@ static HfrStatus parse(int argc, char **argv, BenchArgs *a, HfrError *err)
         i++;
     }
     return HFR_OK;
-}
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* The reference scene from the current folder (the repository root), else from the source
@@ -204,7 +198,7 @@ static HfrStatus write_report(const BenchArgs *a, HfrBenchReport *rep, HfrError 
 
 static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err)
 {
-    double start = now_seconds();
+    double start = hfr_clock_seconds();
     HfrClContext ctx;
     if (hfr_cl_runtime_open(a->device, &ctx, err) != HFR_OK)
         return err->status;
@@ -223,7 +217,7 @@ static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err
         rep.scene = a->scene;
         rep.results = results;
         rep.count = plan->count;
-        rep.total_seconds = now_seconds() - start;
+        rep.total_seconds = hfr_clock_seconds() - start;
         write_report(a, &rep, err);
     }
     free(results);

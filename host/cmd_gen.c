@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "cl_runtime.h"
+#include "clock.h"
 #include "commands.h"
 #include "gen_device.h"
 #include "gen_output.h"
@@ -125,20 +126,13 @@ static HfrStatus parse_args(int argc, char **argv, GenArgs *a, HfrError *err)
     return err->status;
 }
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Generates and writes one pattern; stdout gets each written file. */
 static HfrStatus gen_one(HfrClContext *ctx, const HfrGenDevice *dev, const HfrGenParams *p,
                          const GenArgs *a, HfrError *err)
 {
     char description[1024];
     hfr_gen_patterns_describe(p, description, sizeof description);
-    double t0 = now_seconds();
+    double t0 = hfr_clock_seconds();
     HfrGenMaps maps;
     if (hfr_gen_device_run(ctx, dev, p, NULL, &maps, err) != HFR_OK)
         return err->status;
@@ -149,7 +143,7 @@ static HfrStatus gen_one(HfrClContext *ctx, const HfrGenDevice *dev, const HfrGe
     for (int k = 0; k < written; k++)
         printf("%s\n", paths[k]);
     if (a->verbose)
-        fprintf(stderr, "gen: %s (%.3f s)\n", description, now_seconds() - t0);
+        fprintf(stderr, "gen: %s (%.3f s)\n", description, hfr_clock_seconds() - t0);
     hfr_gen_device_free_maps(&maps);
     return err->status;
 }

@@ -1,16 +1,10 @@
 #define _POSIX_C_SOURCE 200809L
 #include "progress.h"
+#include "clock.h"
 
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 void hfr_progress_begin(HfrProgress *p, const char *label, int total, int quiet, int force)
 {
@@ -21,12 +15,12 @@ void hfr_progress_begin(HfrProgress *p, const char *label, int total, int quiet,
     p->tty = isatty(STDERR_FILENO);
     p->last_decile = -1;
     p->shown = 0;
-    p->start = now_seconds();
+    p->start = hfr_clock_seconds();
 }
 
 void hfr_progress_update(HfrProgress *p, int done)
 {
-    if (p->quiet || (!p->force && now_seconds() - p->start < 1.0))
+    if (p->quiet || (!p->force && hfr_clock_seconds() - p->start < 1.0))
         return;
     int percent = (int)(100.0 * done / p->total);
     if (p->tty) {

@@ -1,5 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "render.h"
+#include "clock.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -20,13 +21,6 @@ typedef struct FrameDevice {
     cl_kernel primary, march, shade;
     HfrFrameBuffers buffers;
 } FrameDevice;
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static HfrStatus upload(cl_context context, const HfrImage *img, const char *what, cl_mem *buf,
                         HfrError *err)
@@ -195,7 +189,7 @@ static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *sc
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err)
 {
-    double start = now_seconds();
+    double start = hfr_clock_seconds();
     memset(frame, 0, sizeof *frame);
     frame->width = scene->camera.width;
     frame->height = scene->camera.height;
@@ -226,7 +220,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     hfr_textures_free(&tex);
     if (err->status != HFR_OK)
         hfr_render_frame_free(frame);
-    frame->seconds = now_seconds() - start;
+    frame->seconds = hfr_clock_seconds() - start;
     return err->status;
 }
 
