@@ -32,7 +32,7 @@ add_library(hfr_core STATIC
   render_output.c
   stage_primary.c
   stage_march.c
-  march_variant.c
+  kernel_variant.c
   stage_shade.c
   textures.c
   progress.c

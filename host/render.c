@@ -9,7 +9,7 @@
 #include "cl_build.h"
 #include "cl_errors.h"
 #include "cl_launch.h"
-#include "march_variant.h"
+#include "kernel_variant.h"
 #include "progress.h"
 #include "render_params.h"
 #include "stages.h"
@@ -34,15 +34,16 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
-    static const char *const files[] = {"primary.cl", "march.cl", "march_simd.cl", "shade.cl"};
+    static const char *const files[] = {"primary.cl", "march.cl", "march_simd.cl", "shade.cl",
+                                         "shade_simd.cl"};
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 4, NULL, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 5, NULL, !opt->no_cache, &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
-        hfr_march_variant_kernel(d->program, ctx->device.type, &d->march, err) ||
-        hfr_cl_build_kernel(d->program, "hfr_shade", &d->shade, err) ||
+        hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_march", &d->march, err) ||
+        hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_shade", &d->shade, err) ||
         upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
         upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
         upload(ctx->context, &tex->normal, "normal map", &d->buffers.normal, err) ||

@@ -1,4 +1,5 @@
 #include "cl_launch.h"
+#include "kernel_variant.h"
 #include "stages.h"
 
 HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
@@ -6,7 +7,8 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const size_t origin[2], const size_t size[2], cl_event *event,
                                   HfrError *err)
 {
-    const char *name = "hfr_shade";
+    int simd = hfr_kernel_variant_of(kernel) == HFR_KERNEL_VARIANT_SIMD;
+    const char *name = simd ? "hfr_shade_simd" : "hfr_shade";
     cl_uint i = 0;
     if (hfr_cl_launch_arg(kernel, name, i++, sizeof p->camera, &p->camera, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof p->surface, &p->surface, err) ||
@@ -22,5 +24,7 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->rgba, err))
         return err->status;
+    if (simd)
+        return hfr_kernel_variant_launch_simd(queue, kernel, name, i, origin, size, event, err);
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

@@ -85,25 +85,38 @@ HFR_SIMD_INLINE void hfr_simd_axis(hfr_vi i, int n, int address, hfr_vi *i0, hfr
     *i1 = select(*i0 + 1, (hfr_vi)0, *i0 + 1 == n); /* (i + 1) mod n */
 }
 
-/* hfr_sample1 per lane: the same setup and the same three lerps. */
-HFR_SIMD_INLINE hfr_vf hfr_simd_sample1(const HfrHeightField *hf, hfr_vf u, hfr_vf v)
+/* hfr_bilinear_setup per lane: the four taps' texel indices (row * w + column) and weights. */
+typedef struct HfrSimdBilinear {
+    hfr_vi a, b, c, e; /* (i0, j0), (i1, j0), (i0, j1), (i1, j1) */
+    hfr_vf fx, fy;
+} HfrSimdBilinear;
+
+HFR_SIMD_INLINE HfrSimdBilinear hfr_simd_bilinear(int w, int h, int address, hfr_vf u, hfr_vf v)
 {
-    int w = hf->width, h = hf->height;
+    HfrSimdBilinear t;
     hfr_vf x = u * (float)w - 0.5f, y = v * (float)h - 0.5f;
     hfr_vf x0 = floor(x), y0 = floor(y);
-    hfr_vf fx = x - x0, fy = y - y0;
+    t.fx = x - x0;
+    t.fy = y - y0;
     hfr_vi i0, i1, j0, j1;
-    hfr_simd_axis(hfr_vi_from_f(x0), w, hf->address, &i0, &i1);
-    hfr_simd_axis(hfr_vi_from_f(y0), h, hf->address, &j0, &j1);
+    hfr_simd_axis(hfr_vi_from_f(x0), w, address, &i0, &i1);
+    hfr_simd_axis(hfr_vi_from_f(y0), h, address, &j0, &j1);
     /* j1 * w without a second vector multiply (slow on x86): j1 is j0 (clamped at an edge),
      * 0 (wrapped) or j0 + 1 */
     hfr_vi r0 = j0 * w;
     hfr_vi r1 = select(select(r0 + w, (hfr_vi)0, j1 == 0), r0, j1 == j0);
-    hfr_vi a = r0 + i0, b = r0 + i1, c = r1 + i0, e = r1 + i1;
-    const HFR_GLOBAL float *t = hf->texels;
-    hfr_vf top = mix(HFR_SIMD_GATHER(t, a), HFR_SIMD_GATHER(t, b), fx);
-    hfr_vf bottom = mix(HFR_SIMD_GATHER(t, c), HFR_SIMD_GATHER(t, e), fx);
-    return mix(top, bottom, fy);
+    t.a = r0 + i0, t.b = r0 + i1, t.c = r1 + i0, t.e = r1 + i1;
+    return t;
+}
+
+/* hfr_sample1 per lane: the same setup and the same three lerps. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_sample1(const HfrHeightField *hf, hfr_vf u, hfr_vf v)
+{
+    HfrSimdBilinear t = hfr_simd_bilinear(hf->width, hf->height, hf->address, u, v);
+    const HFR_GLOBAL float *m = hf->texels;
+    hfr_vf top = mix(HFR_SIMD_GATHER(m, t.a), HFR_SIMD_GATHER(m, t.b), t.fx);
+    hfr_vf bottom = mix(HFR_SIMD_GATHER(m, t.c), HFR_SIMD_GATHER(m, t.e), t.fx);
+    return mix(top, bottom, t.fy);
 }
 
 /* hfr_relief_gap per lane; `live` lanes count the fetch. */

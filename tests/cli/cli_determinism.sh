@@ -40,8 +40,8 @@ cmp "$SCRATCH/wide-1.png" "$SCRATCH/wide-2.png" || fail "multi-tile PNGs differ"
 for technique in pom relief exact tessellation; do
     check "technique $technique: identical across POCL_MAX_PTHREAD_COUNT=1/2 and march variants"
     i=0
-    for env in "POCL_MAX_PTHREAD_COUNT=1 HFR_MARCH_VARIANT=simd" "POCL_MAX_PTHREAD_COUNT=2 HFR_MARCH_VARIANT=simd" \
-               "POCL_MAX_PTHREAD_COUNT=2 HFR_MARCH_VARIANT=plain"; do
+    for env in "POCL_MAX_PTHREAD_COUNT=1 HFR_KERNEL_VARIANT=simd" "POCL_MAX_PTHREAD_COUNT=2 HFR_KERNEL_VARIANT=simd" \
+               "POCL_MAX_PTHREAD_COUNT=2 HFR_KERNEL_VARIANT=plain"; do
         i=$((i + 1))
         run env $env "$HFR" render "$SCENE" --width 77 --height 53 --technique "$technique" \
             -o "$SCRATCH/t-$technique-$i.png" --exr "$SCRATCH/t-$technique-$i.exr"

@@ -77,7 +77,9 @@ grep -q 'rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);' "$SCRAT
     fail "shade.cl's final store not found (update this test)"
 sed -i 's/rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);/rgba[idx] = hfr_pixel_shade_refs(\&s, \&m, hits[idx], x, y).zyxw;/' \
     "$SCRATCH/edited/shade.cl"
-run env HFR_KERNEL_DIR="$SCRATCH/edited" "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/edited.png"
+# shade.cl holds the per-pixel kernel; a CPU device would run shade_simd.cl's packet kernel
+run env HFR_KERNEL_DIR="$SCRATCH/edited" HFR_KERNEL_VARIANT=plain "$HFR" render "$SCENE" "${SMALL[@]}" \
+    -o "$SCRATCH/edited.png"
 expect_rc 0
 if cmp -s "$SCRATCH/embedded.png" "$SCRATCH/edited.png"; then
     fail "edited kernel gave the same image as the embedded one (stale program from the cache?)"

@@ -33,7 +33,7 @@ export HFR_CACHE_DIR=$SCRATCH/cache
 # Refuse to pass on another device: without Oclgrind's runtime in front there is no Oclgrind
 # device, and selecting it fails loudly instead of silently testing PoCL.
 export HFR_DEVICE=Oclgrind
-export HFR_MARCH_VARIANT=plain
+export HFR_KERNEL_VARIANT=plain
 # -cl-opt-disable: Oclgrind 21.10 cannot run the optimiser's output (clCreateKernel fails on
 # "Undefined external function: llvm.experimental.noalias.scope.decl", and its uninitialised
 # plugin segfaults in memcpy on optimised kernels). Unoptimised IR keeps every private load and

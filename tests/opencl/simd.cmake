@@ -1,5 +1,6 @@
-# The SIMD (packet) march for CPU devices: parity with the per-pixel kernel, and its bench.
+# The SIMD (packet) march and shade for CPU devices: parity with the per-pixel kernels, and a bench.
 hfr_add_c_test(test_march_simd opencl hfr_core opencl/test_march_simd.c)
+hfr_add_c_test(test_shade_simd opencl hfr_core opencl/test_shade_simd.c)
 # Not a test: timings (bench/simd_notes.md). Run it from the build folder with
 # HFR_TEST_SOURCE=<repo>/tests tests/test_march_simd_bench pom 7
 add_executable(test_march_simd_bench opencl/test_march_simd_bench.c)

@@ -10,7 +10,7 @@
 #include "cl_build.h"
 #include "cl_fixture.h"
 #include "height_pyramid.h"
-#include "march_variant.h"
+#include "kernel_variant.h"
 #include "render_params.h"
 #include "stages.h"
 #include "test_util.h"
@@ -146,18 +146,18 @@ static void check_choice(void)
 {
     HfrError err;
     hfr_error_clear(&err);
-    HfrMarchVariant v;
-    unsetenv("HFR_MARCH_VARIANT");
-    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_SIMD);
-    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_PLAIN);
-    setenv("HFR_MARCH_VARIANT", "simd", 1);
-    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_SIMD);
-    setenv("HFR_MARCH_VARIANT", "plain", 1);
-    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_MARCH_VARIANT_PLAIN);
-    setenv("HFR_MARCH_VARIANT", "vector", 1);
-    CHECK(hfr_march_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_ERR_INPUT);
-    CHECK(strstr(err.message, "HFR_MARCH_VARIANT") != NULL);
-    unsetenv("HFR_MARCH_VARIANT");
+    HfrKernelVariant v;
+    unsetenv("HFR_KERNEL_VARIANT");
+    CHECK(hfr_kernel_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_KERNEL_VARIANT_SIMD);
+    CHECK(hfr_kernel_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_KERNEL_VARIANT_PLAIN);
+    setenv("HFR_KERNEL_VARIANT", "simd", 1);
+    CHECK(hfr_kernel_variant_choose(CL_DEVICE_TYPE_GPU, &v, &err) == HFR_OK && v == HFR_KERNEL_VARIANT_SIMD);
+    setenv("HFR_KERNEL_VARIANT", "plain", 1);
+    CHECK(hfr_kernel_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_OK && v == HFR_KERNEL_VARIANT_PLAIN);
+    setenv("HFR_KERNEL_VARIANT", "vector", 1);
+    CHECK(hfr_kernel_variant_choose(CL_DEVICE_TYPE_CPU, &v, &err) == HFR_ERR_INPUT);
+    CHECK(strstr(err.message, "HFR_KERNEL_VARIANT") != NULL);
+    unsetenv("HFR_KERNEL_VARIANT");
 }
 
 int main(void)
@@ -174,8 +174,8 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx.err) == HFR_OK);
     CHECK(hfr_cl_build_kernel(program, "hfr_march", &plain, &fx.err) == HFR_OK);
     CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
-    CHECK(hfr_march_variant_of(plain) == HFR_MARCH_VARIANT_PLAIN);
-    CHECK(hfr_march_variant_of(simd) == HFR_MARCH_VARIANT_SIMD);
+    CHECK(hfr_kernel_variant_of(plain) == HFR_KERNEL_VARIANT_PLAIN);
+    CHECK(hfr_kernel_variant_of(simd) == HFR_KERNEL_VARIANT_SIMD);
     const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
                        HFR_TECH_RELIEF, HFR_TECH_EXACT};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {

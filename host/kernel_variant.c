@@ -1,0 +1,73 @@
+#include "kernel_variant.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cl_build.h"
+#include "cl_errors.h"
+#include "cl_launch.h"
+#include "shared/hfr_march_simd_lanes.h"
+
+HfrStatus hfr_kernel_variant_choose(cl_device_type type, HfrKernelVariant *variant, HfrError *err)
+{
+    const char *env = getenv("HFR_KERNEL_VARIANT");
+    /* One work-item per pixel is what GPUs want; CPUs need pixels in vector lanes. */
+    *variant = (type & CL_DEVICE_TYPE_CPU) ? HFR_KERNEL_VARIANT_SIMD : HFR_KERNEL_VARIANT_PLAIN;
+    if (!env || !*env)
+        return HFR_OK;
+    if (strcasecmp(env, "plain") == 0)
+        *variant = HFR_KERNEL_VARIANT_PLAIN;
+    else if (strcasecmp(env, "simd") == 0)
+        *variant = HFR_KERNEL_VARIANT_SIMD;
+    else
+        return hfr_error_set(err, HFR_ERR_INPUT, "HFR_KERNEL_VARIANT=%s: expected plain or simd", env);
+    return HFR_OK;
+}
+
+HfrStatus hfr_kernel_variant_create(cl_program program, cl_device_type type, const char *name,
+                                    cl_kernel *kernel, HfrError *err)
+{
+    HfrKernelVariant variant;
+    if (hfr_kernel_variant_choose(type, &variant, err))
+        return err->status;
+    char full[64];
+    snprintf(full, sizeof full, "%s%s", name, variant == HFR_KERNEL_VARIANT_SIMD ? "_simd" : "");
+    return hfr_cl_build_kernel(program, full, kernel, err);
+}
+
+HfrKernelVariant hfr_kernel_variant_of(cl_kernel kernel)
+{
+    char name[64] = "";
+    if (clGetKernelInfo(kernel, CL_KERNEL_FUNCTION_NAME, sizeof name, name, NULL) != CL_SUCCESS)
+        return HFR_KERNEL_VARIANT_PLAIN;
+    size_t n = strlen(name);
+    return n > 5 && strcmp(name + n - 5, "_simd") == 0 ? HFR_KERNEL_VARIANT_SIMD
+                                                       : HFR_KERNEL_VARIANT_PLAIN;
+}
+
+HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kernel, const char *name,
+                                         cl_uint bounds_arg, const size_t origin[2],
+                                         const size_t size[2], cl_event *event, HfrError *err)
+{
+    cl_int bounds[4] = {(cl_int)origin[0], (cl_int)(origin[0] + size[0]), (cl_int)origin[1],
+                        (cl_int)(origin[1] + size[1])};
+    size_t blocks[2] = {(size[0] + HFR_SIMD_COLUMNS - 1) / HFR_SIMD_COLUMNS,
+                        (size[1] + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS};
+    size_t zero[2] = {0, 0};
+    for (cl_uint i = 0; i < 4; i++)
+        if (hfr_cl_launch_arg(kernel, name, bounds_arg + i, sizeof bounds[i], &bounds[i], err))
+            return err->status;
+    /* One row of blocks per work-group: fine-grained enough to balance the cores (PoCL's own
+     * choice for a row-of-16 packet, 16x128 for a 256 tile, gave each core half of it). */
+    size_t local[2] = {blocks[0], 1};
+    int own = blocks[0] <= 256; /* within any device's work-group limit; else the driver's */
+    cl_int rc = clEnqueueNDRangeKernel(queue, kernel, 2, zero, blocks, own ? local : NULL, 0, NULL, event);
+    if (rc != CL_SUCCESS) {
+        char what[96];
+        snprintf(what, sizeof what, "clEnqueueNDRangeKernel(%s)", name);
+        return hfr_cl_errors_fail(err, what, rc);
+    }
+    return HFR_OK;
+}
