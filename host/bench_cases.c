@@ -4,7 +4,7 @@
 #include <string.h>
 
 /* Fixed step counts (not the default 8:32 range) so that the step sweep's x is exact. */
-static const int sweep_steps[] = {8, 32, 128};
+static const int sweep_steps[] = {8, 16, 32, 64, 128};
 static const float dicing_rates[] = {4.0f, 2.0f, 1.0f, 0.5f};
 
 static HfrBenchCase *add(HfrBenchPlan *p, const char *technique, int steps, const char *refine,
@@ -76,7 +76,7 @@ static void add_step_sweep(HfrBenchPlan *p, int quick)
     static const char *const techniques[] = {"steep", "pom", "relief"};
     static const char *const refines[] = {"", "secant:1", "binary:6"};
     for (int t = quick ? 1 : 0; t < (quick ? 2 : 3); t++)
-        for (int i = 0; i < 3; i++)
+        for (size_t i = 0; i < sizeof sweep_steps / sizeof sweep_steps[0]; i++)
             if (sweep_steps[i] != 32) /* 32 is in the technique table */
                 add(p, techniques[t], sweep_steps[i], refines[t], p->ref_width, p->ref_height,
                     HFR_BENCH_SWEEP_STEPS);

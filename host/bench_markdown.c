@@ -74,10 +74,12 @@ static void case_row(Text *t, const HfrBenchResult *r)
     num(t, rate(r->cl.fetches, s->march_ms) / 1e6);
     num(t, rate(r->cl.micro_triangles, geometry) / 1e6);
     num(t, r->cl.device_bytes / 1e6);
+    /* ray set-up + march on both sides (the CPU packet march does the set-up itself) */
+    double cl_march = s->primary_ms + s->march_ms;
+    double native_march = r->native.median.primary_ms + r->native.median.march_ms;
     if (r->c.native && r->native.available && s->march_ms > 0.0) {
-        num(t, r->native.median.march_ms);
-        put(t, " %.2fx | %.2fx |\n", r->native.median.march_ms / s->march_ms,
-            r->native.median.wall_ms / s->wall_ms);
+        num(t, native_march);
+        put(t, " %.2fx | %.2fx |\n", native_march / cl_march, r->native.median.wall_ms / s->wall_ms);
     } else {
         put(t, " – | – | – |\n");
     }
@@ -87,7 +89,7 @@ static void cases_table(Text *t, const HfrBenchReport *r)
 {
     put(t, "## Cases (median of %d runs after 1 warm-up; times in ms)\n\n", r->plan->runs);
     put(t, "| case | ray set-up | march | shade | tessellate | raster | resolve | kernels | build "
-           "| host | wall | Mpix/s | Mfetch/s | Mtri/s | device MB | native march | speed-up march "
+           "| host | wall | Mpix/s | Mfetch/s | Mtri/s | device MB | native set-up + march | speed-up set-up + march "
            "| speed-up frame |\n");
     put(t, "|---|");
     for (int i = 0; i < 17; i++)
@@ -95,8 +97,10 @@ static void cases_table(Text *t, const HfrBenchReport *r)
     put(t, "\n");
     for (int i = 0; i < r->count; i++)
         case_row(t, &r->results[i]);
-    put(t, "\nSpeed-up = native C time / OpenCL time (above 1: OpenCL is faster); march compares the "
-           "march kernel with the native march loop, frame the whole frames. Mpix/s over the kernel "
+    put(t, "\nSpeed-up = native C time / OpenCL time (above 1: OpenCL is faster); set-up + march compares "
+           "the primary + march kernels with the native primary + march loops (a CPU device's "
+           "packet march computes the base-quad hits itself: its ray set-up is 0), frame the whole "
+           "frames. Mpix/s over the kernel "
            "time; Mfetch/s = hit-buffer fetches / march time; Mtri/s = micro-triangles / "
            "(tessellate + raster + resolve).\n\n");
 }

@@ -40,10 +40,13 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
     const HfrBenchResult *pom = by_key(plan, results, count, "pom32");
     const HfrBenchResult *exact = by_key(plan, results, count, "exact");
     const HfrBenchResult *tess = by_key(plan, results, count, "tess1");
-    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (march stage)",
-                               4.0, 0, "x", "native march loop ms / OpenCL march kernel ms");
-    measure(t, pom && pom->native.available && pom->cl.median.march_ms > 0.0,
-            pom ? pom->native.median.march_ms / pom->cl.median.march_ms : 0.0, 4.0, 0);
+    /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
+     * itself (its primary_ms is 0), the native renderer runs them as two loops */
+    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)",
+                               4.0, 0, "x", "native primary + march loops ms / OpenCL primary + march kernels ms");
+    double native_ms = pom ? pom->native.median.primary_ms + pom->native.median.march_ms : 0.0;
+    double cl_ms = pom ? pom->cl.median.primary_ms + pom->cl.median.march_ms : 0.0;
+    measure(t, pom && pom->native.available && cl_ms > 0.0, cl_ms > 0.0 ? native_ms / cl_ms : 0.0, 4.0, 0);
     t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x",
                "sum of stage kernel times, same scene and size");
     measure(t, pom && exact && pom->cl.median.kernels_ms > 0.0,

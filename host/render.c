@@ -102,7 +102,9 @@ static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderP
                              HfrError *err)
 {
     cl_event ev[3] = {NULL, NULL, NULL};
-    if ((is_tessellation(p) ||
+    /* the packet march computes the base-quad hits itself (march_simd.cl) */
+    int fused = has_relief(p) && hfr_kernel_variant_of(d->march) == HFR_KERNEL_VARIANT_SIMD;
+    if ((is_tessellation(p) || fused ||
          hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK) &&
         (!has_relief(p) ||
          hfr_stage_march_enqueue(ctx->queue, d->march, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) &&

@@ -1,6 +1,8 @@
 /* The march for CPU devices: each work-item marches a block of HFR_SIMD_COLUMNS x
  * HFR_SIMD_ROWS pixels in vector lanes (hfr_march_simd.h), since PoCL runs the per-pixel kernel
- * (march.cl) one pixel at a time. Same arguments as hfr_march, plus the pixels
+ * (march.cl) one pixel at a time. It also does the primary stage's work: it computes the
+ * base-quad hits itself and writes every pixel of the launch, so hfr_primary does not run
+ * before it (host/render.c). Same arguments as hfr_march, plus the pixels
  * [x_begin, x_end) x [y_begin, y_end) of the launch: work-item (i, j) takes the block at
  * (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
  * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
@@ -18,8 +20,8 @@ typedef struct SimdScene {
     const HfrTechniqueParams *tech;
 } SimdScene;
 
-/* The packet's base-quad hits (lanes past the launch's edge get none) and its rays; inactive
- * lanes get a harmless ray (uv 0), so their taps stay inside the map. 0: no lane is active. */
+/* The packet's base-quad hits (hfr_simd_primary_hit: lanes past the launch's edge get none)
+ * and its rays; inactive lanes get a harmless ray (uv 0), so their taps stay inside the map. */
 typedef struct SimdPacket {
     HfrSimdRays rays;
     hfr_vi active;
@@ -31,28 +33,42 @@ typedef struct SimdBlock {
     int x0, y0, x_end, y_end;
 } SimdBlock;
 
-static int packet_load(const SimdScene *s, __global const HfrHit *hits, const SimdBlock *b,
-                       SimdPacket *p)
+/* The miss record hfr_primary_hit writes. */
+static HfrHit simd_miss(void)
 {
-    float u[HFR_SIMD_LANES], v[HFR_SIMD_LANES], depth[HFR_SIMD_LANES];
-    int act[HFR_SIMD_LANES], x[HFR_SIMD_LANES], y[HFR_SIMD_LANES];
+    HfrHit h = {0.0f, 0.0f, 0.0f, INFINITY, 0u, 0u, 0u, 0u};
+    return h;
+}
+
+/* Writes the miss record to the packet's pixels with no base-quad hit. */
+static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits)
+{
+    int act[HFR_SIMD_LANES];
+    hfr_vstore(p->active, 0, act);
+    for (int k = 0; k < HFR_SIMD_LANES; k++)
+        if (p->index[k] >= 0 && !act[k])
+            hits[p->index[k]] = simd_miss();
+}
+
+/* 0: no lane meets the quad (most of a frame's sky); the misses are written then. */
+static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __global HfrHit *hits)
+{
+    int x[HFR_SIMD_LANES], y[HFR_SIMD_LANES], inside[HFR_SIMD_LANES];
     for (int k = 0; k < HFR_SIMD_LANES; k++) {
         x[k] = b->x0 + k % HFR_SIMD_COLUMNS;
         y[k] = b->y0 + k / HFR_SIMD_COLUMNS;
-        p->index[k] = x[k] < b->x_end && y[k] < b->y_end ? y[k] * s->cam->width + x[k] : -1;
-        act[k] = p->index[k] >= 0 && (hits[p->index[k]].flags & HFR_HIT_FLAG_HIT) ? -1 : 0;
+        inside[k] = x[k] < b->x_end && y[k] < b->y_end ? -1 : 0;
+        p->index[k] = inside[k] ? y[k] * s->cam->width + x[k] : -1;
     }
-    p->active = hfr_vload(0, act);
-    if (!any(p->active))
-        return 0; /* the packet misses the quad: nothing to march (most of a frame's sky) */
-    for (int k = 0; k < HFR_SIMD_LANES; k++) {
-        HfrHit base = act[k] ? hits[p->index[k]] : (HfrHit){0};
-        u[k] = base.u, v[k] = base.v, depth[k] = base.depth;
+    HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, hfr_vload(0, x), hfr_vload(0, y));
+    HfrSimdBase base = hfr_simd_primary_hit(s->cam, s->surf, dir);
+    p->active = base.hit & hfr_vload(0, inside);
+    if (!any(p->active)) {
+        packet_store_misses(p, hits);
+        return 0;
     }
     hfr_vf zero = (hfr_vf)0.0f;
-    p->rays = hfr_simd_relief_ray(s->surf, s->mat, s->cam,
-                                  hfr_simd_primary_direction(s->cam, hfr_vload(0, x), hfr_vload(0, y)),
-                                  hfr_vload(0, u), hfr_vload(0, v), hfr_vload(0, depth),
+    p->rays = hfr_simd_relief_ray(s->surf, s->mat, s->cam, dir, base.u, base.v, base.depth,
                                   s->tech->reference_plane);
     p->rays.r.u0 = select(zero, p->rays.r.u0, p->active);
     p->rays.r.v0 = select(zero, p->rays.r.v0, p->active);
@@ -61,7 +77,7 @@ static int packet_load(const SimdScene *s, __global const HfrHit *hits, const Si
     return 1;
 }
 
-/* Writes the active lanes' hits as hfr_march would; the others stay as they are. */
+/* Writes the active lanes' hits as hfr_march would, and the others' misses. */
 static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimdSearch *search,
                          __global HfrHit *hits)
 {
@@ -76,11 +92,11 @@ static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimd
     hfr_vstore(h->hit, 0, hit);
     hfr_vstore(p->active, 0, act);
     for (int k = 0; k < HFR_SIMD_LANES; k++) {
-        if (!act[k])
+        if (p->index[k] < 0)
             continue;
         HfrHit o = {u[k], v[k], height[k], depth[k], (hfr_uint)fetches[k],
                     hit[k] ? HFR_HIT_FLAG_HIT : 0u, (hfr_uint)steps[k], 0u};
-        hits[p->index[k]] = o;
+        hits[p->index[k]] = act[k] ? o : simd_miss();
     }
 }
 
@@ -90,7 +106,7 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
 {
     const HfrTechniqueParams *t = s->tech;
     SimdPacket p;
-    if (!packet_load(s, hits, b, &p))
+    if (!packet_load(s, b, &p, hits))
         return;
     hfr_vi n = hfr_simd_step_count(t->min_steps, t->max_steps, p.rays.r.cos_view);
     HfrSimdSearch search = hfr_simd_linear(hf, &p.rays.r, n, p.active);
@@ -104,7 +120,7 @@ static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR
                          const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits)
 {
     SimdPacket p;
-    if (!packet_load(s, hits, b, &p))
+    if (!packet_load(s, b, &p, hits))
         return;
     HfrSimdExact e = hfr_simd_exact_intersect(hf, pyramid, pp, &p.rays.r, p.active);
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, e.d, s->surf, s->tech);
@@ -121,8 +137,10 @@ static void packet_scalar(const HfrPixelScene *s, const HfrPixelMaps *m, const S
                           __global HfrHit *hits)
 {
     for (int y = b->y0; y < b->y0 + HFR_SIMD_ROWS && y < b->y_end; y++)
-        for (int x = b->x0; x < b->x0 + HFR_SIMD_COLUMNS && x < b->x_end; x++)
-            hits[y * s->cam.width + x] = hfr_pixel_march(s, m, hits[y * s->cam.width + x], x, y);
+        for (int x = b->x0; x < b->x0 + HFR_SIMD_COLUMNS && x < b->x_end; x++) {
+            HfrHit base = hfr_primary_hit(&s->cam, &s->surf, s->tech.reference_plane, x, y);
+            hits[y * s->cam.width + x] = hfr_pixel_march(s, m, base, x, y);
+        }
 }
 
 __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,

@@ -38,6 +38,32 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_primary_direction(const HfrCameraParams *ca
     return d;
 }
 
+/* hfr_primary_hit per lane: the base-quad hits of pixels (x, y), computed here rather than read
+ * from the hit buffer (the packet march needs no primary pass: the buffer's round trip through
+ * memory cost as much as the set-up itself). */
+typedef struct HfrSimdBase {
+    hfr_vf u, v, depth;
+    hfr_vi hit; /* -1: the ray meets the quad's front face */
+} HfrSimdBase;
+
+HFR_SIMD_INLINE HfrSimdBase hfr_simd_primary_hit(const HfrCameraParams *cam,
+                                                 const HfrSurfaceParams *surf, HfrSimdVec3 dir)
+{
+    HfrSimdBase b;
+    hfr_float4 c = surf->center, e = cam->position;
+    hfr_vf facing = hfr_simd_dot(dir, surf->normal);
+    hfr_vf t = hfr_dot(hfr_sub(c, e), surf->normal) / facing;
+    HfrSimdVec3 rel = {(e.x + dir.x * t) - c.x, (e.y + dir.y * t) - c.y, (e.z + dir.z * t) - c.z};
+    hfr_vf s = hfr_simd_dot(rel, surf->tangent) / surf->size_tiling.x + 0.5f;
+    hfr_vf r = hfr_simd_dot(rel, surf->bitangent) / surf->size_tiling.y + 0.5f;
+    /* the scalar tests' exact negations, so NaNs go the same way */
+    b.hit = (facing < 0.0f) & (t > 0.0f) & ~((s < 0.0f) | (s > 1.0f) | (r < 0.0f) | (r > 1.0f));
+    b.u = select((hfr_vf)0.0f, s * surf->size_tiling.z, b.hit);
+    b.v = select((hfr_vf)0.0f, r * surf->size_tiling.w, b.hit);
+    b.depth = select((hfr_vf)INFINITY, t, b.hit);
+    return b;
+}
+
 /* hfr_relief_ray per lane from the base-quad hits (base_u, base_v, base_depth). */
 HFR_SIMD_INLINE HfrSimdRays hfr_simd_relief_ray(const HfrSurfaceParams *surf,
                                                 const HfrMaterialParams *mat,

@@ -187,7 +187,7 @@ static void test_scaling_and_targets(void)
         }
         if (strcmp(s[i].x_name, "steps") == 0) {
             step_fits++;
-            CHECK(s[i].n == 3 && s[i].fitted);
+            CHECK(s[i].n == 5 && s[i].fitted);
             CHECK_NEAR(s[i].fit.slope, 0.5, 1e-9);
         }
         if (strcmp(s[i].x_name, "fetches") == 0) {

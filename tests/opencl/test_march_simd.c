@@ -3,7 +3,8 @@
  * packets have partial tails and start at any column), wrapped and clamped maps, power-of-two
  * and other map sizes, height and depth conventions, silhouettes on and off, the hits must
  * agree in flags and fetch counts and to 1e-5 texel in uv (they are in fact bit-identical:
- * the worst difference is printed). Also checks the variant choice and its override. */
+ * the worst difference is printed). The packet march runs without the primary kernel, on a
+ * buffer of garbage: it computes the base-quad hits itself and writes every pixel. Also checks the variant choice and its override. */
 #define _DEFAULT_SOURCE
 #include <stdlib.h>
 
@@ -88,7 +89,8 @@ static void run(ClFixture *fx, cl_kernel primary, cl_kernel march, const HfrRend
             size_t origin[2] = {(size_t)tx, (size_t)ty};
             size_t size[2] = {(size_t)(c->width - tx < c->tile_w ? c->width - tx : c->tile_w),
                               (size_t)(c->height - ty < c->tile_h ? c->height - ty : c->tile_h)};
-            CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
+            if (primary) /* the packet march computes the base-quad hits itself */
+                CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
             CHECK(hfr_stage_march_enqueue(fx->ctx.queue, march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
         }
     CHECK(cl_fixture_read(fx, b->hits, sizeof(HfrHit) * (size_t)(c->width * c->height), out));
@@ -115,7 +117,10 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
     b.pyramid = cl_fixture_buffer(fx, (size_t)m->pyramid.params.total * sizeof(float), m->pyramid.values);
     HfrHit *a = malloc(sizeof(HfrHit) * n), *v = malloc(sizeof(HfrHit) * n);
     run(fx, primary, plain, &p, &b, c, a);
-    run(fx, primary, simd, &p, &b, c, v);
+    /* garbage in the buffer first: the packet march must write every pixel itself */
+    memset(v, 0xA5, sizeof(HfrHit) * n);
+    CHECK(clEnqueueWriteBuffer(fx->ctx.queue, b.hits, CL_TRUE, 0, sizeof(HfrHit) * n, v, 0, NULL, NULL) == CL_SUCCESS);
+    run(fx, NULL, simd, &p, &b, c, v);
     int hits = 0, bad = 0, identical = 0;
     double worst = 0;
     for (size_t i = 0; i < n; i++) {
@@ -124,8 +129,10 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
             bad++;
             continue;
         }
-        if (!(a[i].flags & HFR_HIT_FLAG_HIT))
+        if (!(a[i].flags & HFR_HIT_FLAG_HIT)) { /* a miss record: every field as hfr_march's */
+            bad += memcmp(&a[i], &v[i], sizeof(HfrHit)) != 0;
             continue;
+        }
         hits++;
         double e = fmax(fabs(a[i].u - v[i].u) * m->w, fabs(a[i].v - v[i].v) * m->h);
         worst = fmax(worst, e);
