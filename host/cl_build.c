@@ -77,6 +77,41 @@ static void store_binary(HfrClContext *ctx, cl_program program, const HfrProgram
     free(binary);
 }
 
+/* The context's program for this key (retained for the caller), or NULL. */
+static cl_program program_from_context(HfrClContext *ctx, const char *id)
+{
+    for (int i = 0; i < HFR_CL_PROGRAM_SLOTS; i++)
+        if (ctx->programs[i].program && strcmp(ctx->programs[i].id, id) == 0) {
+            clRetainProgram(ctx->programs[i].program);
+            return ctx->programs[i].program;
+        }
+    return NULL;
+}
+
+/* Keeps a reference in a free slot (or the oldest's, released). */
+static void keep_in_context(HfrClContext *ctx, const char *id, cl_program program)
+{
+    int slot = HFR_CL_PROGRAM_SLOTS - 1;
+    for (int i = 0; i < HFR_CL_PROGRAM_SLOTS; i++)
+        if (!ctx->programs[i].program) {
+            slot = i;
+            break;
+        }
+    if (ctx->programs[slot].program)
+        clReleaseProgram(ctx->programs[slot].program);
+    clRetainProgram(program);
+    snprintf(ctx->programs[slot].id, sizeof ctx->programs[slot].id, "%s", id);
+    ctx->programs[slot].program = program;
+}
+
+void hfr_cl_build_forget(HfrClContext *ctx)
+{
+    for (int i = 0; i < HFR_CL_PROGRAM_SLOTS; i++)
+        if (ctx->programs[i].program)
+            clReleaseProgram(ctx->programs[i].program);
+    memset(ctx->programs, 0, sizeof ctx->programs);
+}
+
 HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int file_count,
                                const char *options, int use_cache, cl_program *program,
                                HfrBuildInfo *info, HfrError *err)
@@ -93,7 +128,11 @@ HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int 
     HfrProgramCacheKey key;
     hfr_program_cache_key(&ctx->device, all_options, source, &key);
     snprintf(info->cache_file, sizeof info->cache_file, "%s", key.file);
-    if (use_cache && (*program = program_from_cache(ctx, &key, all_options)) != NULL) {
+    char id[33];
+    hfr_program_cache_hash(key.text, strlen(key.text), id);
+    if (use_cache && (*program = program_from_context(ctx, id)) != NULL) {
+        info->from_cache = info->from_context = 1;
+    } else if (use_cache && (*program = program_from_cache(ctx, &key, all_options)) != NULL) {
         info->from_cache = 1;
     } else {
         cl_int rc;
@@ -109,6 +148,8 @@ HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int 
         clReleaseProgram(*program);
         *program = NULL;
     }
+    if (*program && use_cache && !info->from_context)
+        keep_in_context(ctx, id, *program);
     info->seconds = hfr_clock_seconds() - start;
     return err->status;
 }

@@ -1,6 +1,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "cl_runtime.h"
 
+#include "cl_build.h"
+
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
@@ -184,6 +186,7 @@ HfrStatus hfr_cl_runtime_open(const char *selector, HfrClContext *ctx, HfrError 
 
 void hfr_cl_runtime_close(HfrClContext *ctx)
 {
+    hfr_cl_build_forget(ctx);
     if (ctx->queue)
         clReleaseCommandQueue(ctx->queue);
     if (ctx->context)

@@ -22,10 +22,18 @@ typedef struct HfrClDevice {
     cl_ulong max_alloc;
 } HfrClDevice;
 
+/* Programs built in this context, kept for the next frame (host/cl_build.c). */
+#define HFR_CL_PROGRAM_SLOTS 8
+typedef struct HfrClProgramSlot {
+    char id[33]; /* hash of the program cache key: device, options, source */
+    cl_program program;
+} HfrClProgramSlot;
+
 typedef struct HfrClContext {
     HfrClDevice device;
     cl_context context;
     cl_command_queue queue; /* in-order, with profiling enabled */
+    HfrClProgramSlot programs[HFR_CL_PROGRAM_SLOTS];
 } HfrClContext;
 
 /* Lists every device of every platform; *devices is malloc'd. */

@@ -22,7 +22,7 @@ static void write_text(const char *name, const char *text)
 }
 
 /* Builds k.cl, runs it once and returns what it wrote (or -1). */
-static int build_and_run(ClFixture *fx, const char *options, int use_cache, HfrBuildInfo *info)
+static int build_kept(ClFixture *fx, const char *options, int use_cache, HfrBuildInfo *info)
 {
     const char *files[] = {"k.cl"};
     cl_program program = NULL;
@@ -45,6 +45,31 @@ static int build_and_run(ClFixture *fx, const char *options, int use_cache, HfrB
     return value;
 }
 
+/* The same with the context's kept programs forgotten first: the disk cache answers. */
+static int build_and_run(ClFixture *fx, const char *options, int use_cache, HfrBuildInfo *info)
+{
+    hfr_cl_build_forget(&fx->ctx);
+    return build_kept(fx, options, use_cache, info);
+}
+
+/* The context keeps what it built: the same sources and options come back from it; the disk
+ * cache is tested below with the context's programs forgotten before each build. */
+static void test_context_reuse(ClFixture *fx)
+{
+    HfrBuildInfo a, b, c;
+    write_text("k.cl", "#include \"inc.h\"\n__kernel void k(__global int *o) { o[0] = VALUE; }\n");
+    write_text("inc.h", "#define VALUE 7\n");
+    CHECK(build_and_run(fx, NULL, 1, &a) == 7);
+    CHECK(!a.from_context);
+    CHECK(build_kept(fx, NULL, 1, &b) == 7);
+    CHECK(b.from_cache && b.from_context);
+    write_text("inc.h", "#define VALUE 8\n"); /* other source: not the kept program */
+    CHECK(build_kept(fx, NULL, 1, &c) == 8);
+    CHECK(!c.from_context);
+    CHECK(build_kept(fx, NULL, 0, &c) == 8); /* --no-cache: neither cache */
+    CHECK(!c.from_cache && !c.from_context);
+}
+
 static void test_hits_and_keys(ClFixture *fx)
 {
     HfrBuildInfo a, b, c, d;
@@ -54,7 +79,7 @@ static void test_hits_and_keys(ClFixture *fx)
     CHECK(!a.from_cache && a.cache_stored);
     CHECK(hfr_file_exists(a.cache_file));
     CHECK(build_and_run(fx, NULL, 1, &b) == 1);
-    CHECK(b.from_cache);
+    CHECK(b.from_cache && !b.from_context);
     CHECK(strcmp(a.cache_file, b.cache_file) == 0);
     /* other options: another key */
     CHECK(build_and_run(fx, "-cl-fast-relaxed-math", 1, &c) == 1);
@@ -136,6 +161,7 @@ int main(void)
     if (!cl_fixture_open(&fx))
         return 1;
     test_key_text(&fx);
+    test_context_reuse(&fx);
     test_hits_and_keys(&fx);
     test_corrupt_entry(&fx);
     test_build_log(&fx);
