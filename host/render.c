@@ -2,6 +2,7 @@
 #include "render.h"
 #include "clock.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -49,10 +50,10 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
         hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                              (size_t)tex->pyramid.params.total * sizeof(float), tex->pyramid.values,
                              "height pyramid", &d->buffers.pyramid, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE, pixels * sizeof(HfrHit), NULL,
-                             "hit buffer", &d->buffers.hits, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY, pixels * 4 * sizeof(float), NULL,
-                             "colour buffer", &d->buffers.rgba, err))
+        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                             pixels * sizeof(HfrHit), frame->hits, "hit buffer", &d->buffers.hits, err) ||
+        hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
+                             pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &d->buffers.rgba, err))
         return err->status;
     return HFR_OK;
 }
@@ -139,18 +140,51 @@ static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRender
     return err->status;
 }
 
-static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrFrame *frame,
-                           HfrError *err)
+/* The kernels wrote into the frame's own memory (CL_MEM_USE_HOST_PTR). A blocking map makes it
+ * current on the host: no copy on a CPU device, which used it in place, and one transfer on a
+ * device with memory of its own. For a buffer made over host memory the map returns that memory
+ * (OpenCL 1.2, 5.4.2), so once unmapped the frame's arrays hold the result. */
+static HfrStatus sync_to_host(HfrClContext *ctx, cl_mem buffer, size_t bytes, const char *what,
+                              HfrError *err)
 {
-    cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.hits, CL_TRUE, 0,
-                                    pixels * sizeof(HfrHit), frame->hits, 0, NULL, NULL);
-    if (rc != CL_SUCCESS)
-        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(hit buffer)", rc);
-    rc = clEnqueueReadBuffer(ctx->queue, d->buffers.rgba, CL_TRUE, 0, pixels * 4 * sizeof(float),
-                             frame->rgba, 0, NULL, NULL);
-    if (rc != CL_SUCCESS)
-        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(colour buffer)", rc);
+    char call[96];
+    cl_int rc;
+    void *mapped = clEnqueueMapBuffer(ctx->queue, buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0, NULL,
+                                      NULL, &rc);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueMapBuffer(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
+    rc = clEnqueueUnmapMemObject(ctx->queue, buffer, mapped, 0, NULL, NULL);
+    if (rc == CL_SUCCESS)
+        rc = clFinish(ctx->queue);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueUnmapMemObject(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
     return HFR_OK;
+}
+
+static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrError *err)
+{
+    if (sync_to_host(ctx, d->buffers.hits, pixels * sizeof(HfrHit), "hit buffer", err) ||
+        sync_to_host(ctx, d->buffers.rgba, pixels * 4 * sizeof(float), "colour buffer", err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Aligned for the device (CL_DEVICE_MEM_BASE_ADDR_ALIGN, at least a page) so that a CPU device
+ * takes the frame's arrays as its buffers as they are, instead of allocating and copying.
+ * posix_memalign's memory is released with free(), like the native renderer's malloc'd frame. */
+static void *frame_array(const HfrClContext *ctx, size_t bytes)
+{
+    cl_uint bits = 0;
+    size_t align = 4096;
+    if (clGetDeviceInfo(ctx->device.device, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof bits, &bits,
+                        NULL) == CL_SUCCESS && bits / 8 > align)
+        align = bits / 8;
+    void *p = NULL;
+    return posix_memalign(&p, align, bytes) == 0 ? p : NULL;
 }
 
 /* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
@@ -166,7 +200,8 @@ static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *sc
                          4ull * tex->albedo.width * tex->albedo.height +
                          4ull * tex->normal.width * tex->normal.height);
     unsigned long long need = hits + rgba + textures;
-    /* A CPU device's memory is the host's, which also holds the frame's read-back copy. */
+    /* A CPU device's memory is the host's, shared with the rest of the process (libraries, the
+     * textures' host copies while they upload, the outputs): a frame may take half of it. */
     unsigned long long cap = opt->memory_cap ? opt->memory_cap
                            : (unsigned long long)ctx->device.global_mem /
                                  ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
@@ -205,8 +240,8 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
-    frame->rgba = malloc(pixels * 4 * sizeof(float));
-    frame->hits = malloc(pixels * sizeof(HfrHit));
+    frame->rgba = frame_array(ctx, pixels * 4 * sizeof(float));
+    frame->hits = frame_array(ctx, pixels * sizeof(HfrHit));
     if (!frame->rgba || !frame->hits)
         hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
                       frame->width, frame->height);
@@ -214,7 +249,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
              (!is_tessellation(&params) ||
               hfr_tess_render_hits(ctx, scene, &params, &d.buffers, opt, frame, err) == HFR_OK) &&
              render_tiles(ctx, &d, &params, opt, frame, err) == HFR_OK)
-        read_back(ctx, &d, pixels, frame, err);
+        read_back(ctx, &d, pixels, err);
     frame->device_bytes = device_bytes(&d);
     device_release(&d);
     hfr_textures_free(&tex);
