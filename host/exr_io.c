@@ -1,5 +1,7 @@
 /* Multi-channel EXR (beauty plus AOVs) through OpenEXRCore's C API: one scanline part, FLOAT
  * channels, ZIP compression, string/float header attributes, written through temp + rename.
+ * Pixels are asked for one chunk of scanlines at a time (16 with ZIP), so writing a frame holds
+ * only that chunk's planar floats, never a planar copy of the whole image.
  * OpenEXR keeps channels sorted by name, so channels are always matched by name, never index. */
 #define _POSIX_C_SOURCE 200809L
 #include "image_io.h"
@@ -68,31 +70,31 @@ static HfrStatus check(exr_result_t rv, const char *path, const char *what, HfrE
                          exr_get_error_code_as_string(rv), detail);
 }
 
-/* ---- writing ---------------------------------------------------------------------------- */
+/* ---- writing ----------------------------------------------------------------------------- */
 
-static const HfrExrChannel *find_input(const HfrExrChannel *channels, int count, const char *name)
+static int find_name(const char *const *names, int count, const char *name)
 {
     for (int i = 0; i < count; i++)
-        if (strcmp(channels[i].name, name) == 0)
-            return &channels[i];
-    return NULL;
+        if (strcmp(names[i], name) == 0)
+            return i;
+    return -1;
 }
 
 static HfrStatus check_write_args(const char *path, int width, int height,
-                                  const HfrExrChannel *channels, int channel_count,
-                                  const HfrExrAttr *attrs, int attr_count, HfrError *err)
+                                  const HfrExrRowSource *src, const HfrExrAttr *attrs,
+                                  int attr_count, HfrError *err)
 {
     if (width <= 0 || height <= 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d", path, width, height);
-    if (channel_count <= 0 || !channels)
+    if (src->channel_count <= 0 || !src->names || !src->fill)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: no channels to write", path);
-    for (int i = 0; i < channel_count; i++) {
-        if (!channels[i].name || !channels[i].name[0] || !channels[i].data)
+    for (int i = 0; i < src->channel_count; i++) {
+        if (!src->names[i] || !src->names[i][0])
             return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel %d has no name or data", path, i);
         /* The library would reject a duplicate too, but less clearly. */
-        if (find_input(channels, i, channels[i].name))
+        if (find_name(src->names, i, src->names[i]) >= 0)
             return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel \"%s\" given twice", path,
-                                 channels[i].name);
+                                 src->names[i]);
     }
     for (int i = 0; i < attr_count; i++)
         if (!attrs[i].name || (attrs[i].type == HFR_EXR_ATTR_STRING && !attrs[i].string_value))
@@ -102,8 +104,8 @@ static HfrStatus check_write_args(const char *path, int width, int height,
 }
 
 static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, int height,
-                               const HfrExrChannel *channels, int channel_count,
-                               const HfrExrAttr *attrs, int attr_count, HfrError *err)
+                               const HfrExrRowSource *src, const HfrExrAttr *attrs,
+                               int attr_count, HfrError *err)
 {
     int part = 0;
     if (check(exr_add_part(ctxt, NULL, EXR_STORAGE_SCANLINE, &part), path, "adding part", err) ||
@@ -114,9 +116,9 @@ static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, 
         return err->status;
     /* Added in caller order: the library inserts each into its name-sorted list itself. */
     char what[320];
-    for (int i = 0; i < channel_count; i++) {
-        snprintf(what, sizeof what, "adding channel %.256s", channels[i].name);
-        if (check(exr_add_channel(ctxt, part, channels[i].name, EXR_PIXEL_FLOAT,
+    for (int i = 0; i < src->channel_count; i++) {
+        snprintf(what, sizeof what, "adding channel %.256s", src->names[i]);
+        if (check(exr_add_channel(ctxt, part, src->names[i], EXR_PIXEL_FLOAT,
                                   EXR_PERCEPTUALLY_LINEAR, 1, 1),
                   path, what, err))
             return err->status;
@@ -133,28 +135,34 @@ static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, 
     return check(exr_write_header(ctxt), path, "writing header", err);
 }
 
-/* Points every channel of the encoder at its rows of the caller's planar data, by name. */
-static HfrStatus bind_encode_channels(exr_encode_pipeline_t *enc, const char *path, int width,
-                                      const HfrExrChannel *channels, int channel_count,
-                                      HfrError *err)
+/* One chunk's rows of every channel, planar: the only pixel data the writer holds. */
+typedef struct ChunkRows {
+    const HfrExrRowSource *src;
+    int width;
+    float **planes; /* channel_count arrays of lines * width floats, in the source's order */
+} ChunkRows;
+
+/* Points every channel of the encoder at its rows in the chunk buffer, by name. */
+static HfrStatus bind_encode_channels(exr_encode_pipeline_t *enc, const char *path,
+                                      const ChunkRows *rows, HfrError *err)
 {
     for (int c = 0; c < enc->channel_count; c++) {
         exr_coding_channel_info_t *ch = &enc->channels[c];
-        const HfrExrChannel *src = find_input(channels, channel_count, ch->channel_name);
-        if (!src)
+        int i = find_name(rows->src->names, rows->src->channel_count, ch->channel_name);
+        if (i < 0)
             return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: encoder channel %s not ours", path,
                                  ch->channel_name);
         ch->user_bytes_per_element = (int16_t)sizeof(float);
         ch->user_data_type = EXR_PIXEL_FLOAT;
         ch->user_pixel_stride = (int32_t)sizeof(float);
-        ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)width);
-        ch->encode_from_ptr = (const uint8_t *)(src->data + (size_t)enc->chunk.start_y * width);
+        ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)rows->width);
+        ch->encode_from_ptr = (const uint8_t *)rows->planes[i];
     }
     return HFR_OK;
 }
 
-static HfrStatus write_chunk(exr_context_t ctxt, const char *path, int y, int width,
-                             const HfrExrChannel *channels, int channel_count, HfrError *err)
+static HfrStatus write_chunk(exr_context_t ctxt, const char *path, int y, const ChunkRows *rows,
+                             HfrError *err)
 {
     exr_chunk_info_t cinfo;
     exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
@@ -162,10 +170,11 @@ static HfrStatus write_chunk(exr_context_t ctxt, const char *path, int y, int wi
                          "preparing scanline chunk", err);
     if (st)
         return st;
+    rows->src->fill(rows->src->user, cinfo.start_y, cinfo.height, rows->planes);
     st = check(exr_encoding_initialize(ctxt, 0, &cinfo, &enc), path, "starting encoder", err);
     if (st)
         goto done;
-    st = bind_encode_channels(&enc, path, width, channels, channel_count, err);
+    st = bind_encode_channels(&enc, path, rows, err);
     if (st)
         goto done;
     st = check(exr_encoding_choose_default_routines(ctxt, 0, &enc), path, "choosing encoder",
@@ -178,24 +187,47 @@ done:
     return st;
 }
 
+/* The chunk buffer: one allocation, cut into a plane per channel. */
+static HfrStatus alloc_chunk_rows(const char *path, int width, int lines, ChunkRows *rows,
+                                  HfrError *err)
+{
+    size_t plane = (size_t)width * (size_t)lines, count = (size_t)rows->src->channel_count;
+    rows->width = width;
+    rows->planes = malloc(count * sizeof *rows->planes);
+    float *block = malloc(count * plane * sizeof *block);
+    if (!rows->planes || !block) {
+        free(rows->planes);
+        free(block);
+        rows->planes = NULL;
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    }
+    for (size_t c = 0; c < count; c++)
+        rows->planes[c] = block + c * plane;
+    return HFR_OK;
+}
+
 static HfrStatus write_pixels(exr_context_t ctxt, const char *path, int width, int height,
-                              const HfrExrChannel *channels, int channel_count, HfrError *err)
+                              const HfrExrRowSource *src, HfrError *err)
 {
     int32_t lines = 0;
     if (check(exr_get_scanlines_per_chunk(ctxt, 0, &lines), path, "querying chunk size", err))
         return err->status;
+    ChunkRows rows = {src, width, NULL};
+    if (alloc_chunk_rows(path, width, lines, &rows, err))
+        return err->status;
     for (int y = 0; y < height; y += lines)
-        if (write_chunk(ctxt, path, y, width, channels, channel_count, err))
-            return err->status;
-    return HFR_OK;
+        if (write_chunk(ctxt, path, y, &rows, err))
+            break;
+    free(rows.planes[0]);
+    free(rows.planes);
+    return err->status;
 }
 
-HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrChannel *channels,
-                        int channel_count, const HfrExrAttr *attrs, int attr_count,
-                        HfrError *err)
+HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
+                             const HfrExrAttr *attrs, int attr_count, HfrError *err)
 {
     char tmp[4096];
-    if (check_write_args(path, width, height, channels, channel_count, attrs, attr_count, err) ||
+    if (check_write_args(path, width, height, src, attrs, attr_count, err) ||
         hfr_file_check_writable_dir(path, err) || hfr_file_temp_name(path, tmp, sizeof tmp, err))
         return err->status;
 
@@ -206,10 +238,10 @@ HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrCha
     if (st)
         goto fail;
     hfr_file_track_temp(tmp);
-    st = define_header(ctxt, path, width, height, channels, channel_count, attrs, attr_count, err);
+    st = define_header(ctxt, path, width, height, src, attrs, attr_count, err);
     if (st)
         goto fail;
-    st = write_pixels(ctxt, path, width, height, channels, channel_count, err);
+    st = write_pixels(ctxt, path, width, height, src, err);
     if (st)
         goto fail;
     /* finish writes the chunk offset table: the file is incomplete until it succeeds. */
@@ -225,6 +257,43 @@ fail:
         exr_finish(&ctxt);
     remove(tmp);
     hfr_file_track_temp(NULL);
+    return st;
+}
+
+/* Planar channels in memory are a row source that copies its rows out. */
+typedef struct PlanarSource {
+    const HfrExrChannel *channels;
+    int count, width;
+} PlanarSource;
+
+static void fill_from_planes(const void *user, int y, int rows, float *const *planes)
+{
+    const PlanarSource *p = user;
+    size_t first = (size_t)y * (size_t)p->width, n = (size_t)rows * (size_t)p->width;
+    for (int c = 0; c < p->count; c++)
+        memcpy(planes[c], p->channels[c].data + first, n * sizeof(float));
+}
+
+HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrChannel *channels,
+                        int channel_count, const HfrExrAttr *attrs, int attr_count,
+                        HfrError *err)
+{
+    if (channel_count <= 0 || !channels)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: no channels to write", path);
+    const char **names = malloc((size_t)channel_count * sizeof *names);
+    if (!names)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    for (int i = 0; i < channel_count; i++) {
+        names[i] = channels[i].name; /* a missing or repeated name: hfr_exr_write_rows says so */
+        if (!channels[i].data) {
+            free(names);
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel %d has no name or data", path, i);
+        }
+    }
+    PlanarSource planar = {channels, channel_count, width};
+    HfrExrRowSource src = {names, channel_count, fill_from_planes, &planar};
+    HfrStatus st = hfr_exr_write_rows(path, width, height, &src, attrs, attr_count, err);
+    free(names);
     return st;
 }
 

@@ -29,6 +29,10 @@ void hfr_image_free(HfrImage *img);
  * encoded with the sRGB transfer first (OIIO does not apply it when quantising). */
 HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb,
                               HfrError *err);
+/* The same, writing only the first `channels` of each pixel (the RGB of an RGBA frame, without
+ * a copy of it). */
+HfrStatus hfr_image_write_png_channels(const char *path, const HfrImage *img, int channels,
+                                       int bits, int srgb, HfrError *err);
 
 /* Draws text into the image (top-left corner at x, y; size in pixels), in the given colour,
  * with DejaVu Sans or the font file $HFR_FONT names. For labelled grids. */
@@ -53,6 +57,21 @@ typedef struct HfrExrAttr {
 HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrChannel *channels,
                         int channel_count, const HfrExrAttr *attrs, int attr_count,
                         HfrError *err);
+
+/* Channels whose values are made on demand, one chunk of scanlines at a time, for images that
+ * are not held planar in memory (a frame's interleaved colour and hit buffer): fill writes rows
+ * [y, y + rows) into planes[c], rows * width floats for names[c], rows top to bottom. */
+typedef void (*HfrExrFillRows)(const void *user, int y, int rows, float *const *planes);
+
+typedef struct HfrExrRowSource {
+    const char *const *names;
+    int channel_count;
+    HfrExrFillRows fill;
+    const void *user;
+} HfrExrRowSource;
+
+HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
+                             const HfrExrAttr *attrs, int attr_count, HfrError *err);
 
 /* An EXR read back: channels looked up by name (OpenEXR stores them sorted by name). */
 typedef struct HfrExrImage {

@@ -219,42 +219,49 @@ HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err
     return HFR_OK;
 }
 
-HfrStatus check_png_args(const char *path, const HfrImage *img, int bits, HfrError *err)
+HfrStatus check_png_args(const char *path, const HfrImage *img, int channels, int bits,
+                         HfrError *err)
 {
     if (bits != 8 && bits != 16)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG bit depth must be 8 or 16, not %d",
                              path, bits);
     if (!img || !img->pixels || img->width <= 0 || img->height <= 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: no pixels to write", path);
-    if (img->channels < 1 || img->channels > 4)
+    if (channels < 1 || channels > 4)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG needs 1 to 4 channels, not %d", path,
-                             img->channels);
+                             channels);
+    if (channels > img->channels)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %d channels asked of a %d-channel image",
+                             path, channels, img->channels);
     return HFR_OK;
 }
 
-/* Clamp (NaN goes to 0), encode colour channels if asked, round to nearest code. */
+/* The first nch channels of each pixel: clamp (NaN goes to 0), encode colour channels if asked,
+ * round to nearest code. Reading through the image's own stride spares a float copy. */
 template <typename T>
-std::vector<T> quantise(const HfrImage *img, bool srgb)
+std::vector<T> quantise(const HfrImage *img, size_t nch, bool srgb)
 {
     const double max = (double)std::numeric_limits<T>::max();
-    const size_t nch = (size_t)img->channels;
+    const size_t stride = (size_t)img->channels;
     const size_t alpha = (nch == 2 || nch == 4) ? nch - 1 : nch;
-    std::vector<T> out((size_t)img->width * img->height * nch);
-    for (size_t i = 0; i < out.size(); i++) {
-        double v = img->pixels[i];
-        v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
-        if (srgb && i % nch != alpha)
-            v = srgb_oetf(v);
-        out[i] = (T)(v * max + 0.5);
-    }
+    const size_t pixels = (size_t)img->width * img->height;
+    std::vector<T> out(pixels * nch);
+    for (size_t p = 0; p < pixels; p++)
+        for (size_t c = 0; c < nch; c++) {
+            double v = img->pixels[p * stride + c];
+            v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+            if (srgb && c != alpha)
+                v = srgb_oetf(v);
+            out[p * nch + c] = (T)(v * max + 0.5);
+        }
     return out;
 }
 
-HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int bits, int srgb,
-                     HfrError *err)
+HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int channels,
+                     int bits, int srgb, HfrError *err)
 {
     OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-    OIIO::ImageSpec spec(img->width, img->height, img->channels, type);
+    OIIO::ImageSpec spec(img->width, img->height, channels, type);
     /* Our values are straight alpha: stop OIIO from un-premultiplying them on the way out. */
     spec.attribute("oiio:UnassociatedAlpha", 1);
     if (srgb)
@@ -264,10 +271,10 @@ HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int
     std::vector<uint16_t> q16;
     const void *data;
     if (bits == 8) {
-        q8 = quantise<uint8_t>(img, srgb != 0);
+        q8 = quantise<uint8_t>(img, (size_t)channels, srgb != 0);
         data = q8.data();
     } else {
-        q16 = quantise<uint16_t>(img, srgb != 0);
+        q16 = quantise<uint16_t>(img, (size_t)channels, srgb != 0);
         data = q16.data();
     }
 
@@ -283,9 +290,10 @@ HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int
     return HFR_OK;
 }
 
-HfrStatus write_png(const char *path, const HfrImage *img, int bits, int srgb, HfrError *err)
+HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bits, int srgb,
+                    HfrError *err)
 {
-    if (check_png_args(path, img, bits, err) != HFR_OK)
+    if (check_png_args(path, img, channels, bits, err) != HFR_OK)
         return err->status;
     if (hfr_file_check_writable_dir(path, err) != HFR_OK)
         return err->status;
@@ -294,7 +302,8 @@ HfrStatus write_png(const char *path, const HfrImage *img, int bits, int srgb, H
         return err->status;
     hfr_file_track_temp(tmp);
     /* Guarded here too so that an exception still removes the temp file. */
-    HfrStatus st = guarded(path, err, [&] { return write_file(path, tmp, img, bits, srgb, err); });
+    HfrStatus st =
+        guarded(path, err, [&] { return write_file(path, tmp, img, channels, bits, srgb, err); });
     if (st == HFR_OK)
         st = hfr_file_commit(tmp, path, err);
     else
@@ -351,7 +360,15 @@ extern "C" void hfr_image_free(HfrImage *img)
 extern "C" HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits,
                                          int srgb, HfrError *err)
 {
-    return guarded(path, err, [&] { return write_png(path, img, bits, srgb, err); });
+    return guarded(path, err, [&] {
+        return write_png(path, img, img ? img->channels : 0, bits, srgb, err);
+    });
+}
+
+extern "C" HfrStatus hfr_image_write_png_channels(const char *path, const HfrImage *img,
+                                                  int channels, int bits, int srgb, HfrError *err)
+{
+    return guarded(path, err, [&] { return write_png(path, img, channels, bits, srgb, err); });
 }
 
 extern "C" HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,

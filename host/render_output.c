@@ -10,53 +10,41 @@
 
 HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err)
 {
-    size_t pixels = (size_t)frame->width * (size_t)frame->height;
-    HfrImage img = {frame->width, frame->height, 3, malloc(pixels * 3 * sizeof(float))};
-    if (!img.pixels)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of host memory", path);
-    /* Misses already carry the background colour: the preview is opaque. */
-    for (size_t i = 0; i < pixels; i++)
-        for (int c = 0; c < 3; c++)
-            img.pixels[3 * i + (size_t)c] = frame->rgba[4 * i + (size_t)c];
-    HfrStatus st = hfr_image_write_png(path, &img, 8, 1, err);
-    free(img.pixels);
-    return st;
+    /* The RGB of the RGBA frame, read in place. Misses already carry the background colour: the
+     * preview is opaque. */
+    HfrImage rgba = {frame->width, frame->height, 4, frame->rgba};
+    return hfr_image_write_png_channels(path, &rgba, 3, 8, 1, err);
 }
 
 enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_ITERATIONS, CH_COUNT };
 static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv.U", "uv.V",
                                                     "height.Y", "fetches.Y", "iterations.Y"};
 
-/* Splits the interleaved colour and the hit buffer into planar channels. */
-static void split_channels(const HfrFrame *frame, float *planes, size_t pixels)
+/* One chunk of rows of the EXR's planar channels, from the interleaved colour and the hit
+ * buffer: the writer asks chunk by chunk, so no planar copy of the frame is ever made. */
+static void fill_rows(const void *user, int y, int rows, float *const *planes)
 {
-    for (size_t i = 0; i < pixels; i++) {
-        const HfrHit *h = &frame->hits[i];
+    const HfrFrame *frame = user;
+    size_t first = (size_t)y * (size_t)frame->width, n = (size_t)rows * (size_t)frame->width;
+    for (size_t i = 0; i < n; i++) {
+        const HfrHit *h = &frame->hits[first + i];
+        const float *rgba = &frame->rgba[4 * (first + i)];
         int hit = (h->flags & HFR_HIT_FLAG_HIT) != 0;
         for (int c = 0; c < 4; c++)
-            planes[(size_t)c * pixels + i] = frame->rgba[4 * i + (size_t)c];
-        planes[CH_Z * pixels + i] = hit ? h->depth : INFINITY;
-        planes[CH_U * pixels + i] = hit ? h->u : 0.0f;
-        planes[CH_V * pixels + i] = hit ? h->v : 0.0f;
-        planes[CH_HEIGHT * pixels + i] = hit ? h->height : 0.0f;
-        planes[CH_FETCHES * pixels + i] = (float)h->fetches;
-        planes[CH_ITERATIONS * pixels + i] = (float)h->iterations;
+            planes[c][i] = rgba[c];
+        planes[CH_Z][i] = hit ? h->depth : INFINITY;
+        planes[CH_U][i] = hit ? h->u : 0.0f;
+        planes[CH_V][i] = hit ? h->v : 0.0f;
+        planes[CH_HEIGHT][i] = hit ? h->height : 0.0f;
+        planes[CH_FETCHES][i] = (float)h->fetches;
+        planes[CH_ITERATIONS][i] = (float)h->iterations;
     }
 }
 
 HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const HfrScene *scene,
                                 const HfrOutputMeta *meta, HfrError *err)
 {
-    size_t pixels = (size_t)frame->width * (size_t)frame->height;
-    float *planes = malloc(pixels * CH_COUNT * sizeof(float));
-    if (!planes)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of host memory", path);
-    split_channels(frame, planes, pixels);
-    HfrExrChannel channels[CH_COUNT];
-    for (int c = 0; c < CH_COUNT; c++) {
-        channels[c].name = channel_names[c];
-        channels[c].data = planes + (size_t)c * pixels;
-    }
+    HfrExrRowSource rows = {channel_names, CH_COUNT, fill_rows, frame};
     char date[32], params[512];
     time_t t = time(NULL);
     struct tm tm;
@@ -84,7 +72,5 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
     int count = (int)(sizeof attrs / sizeof attrs[0]);
     if (scene->technique.id != HFR_TECH_TESSELLATION)
         count -= 3; /* the tessellation counts come last */
-    HfrStatus st = hfr_exr_write(path, frame->width, frame->height, channels, CH_COUNT, attrs, count, err);
-    free(planes);
-    return st;
+    return hfr_exr_write_rows(path, frame->width, frame->height, &rows, attrs, count, err);
 }

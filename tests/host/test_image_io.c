@@ -144,6 +144,31 @@ static void test_png_round_trip(int bits, int channels)
     CHECK(back.pixels == NULL);
 }
 
+/* The first channels of a wider image (the RGB of an RGBA frame): read through the stride. */
+static void test_png_channels(int bits, int channels)
+{
+    enum { W = 11, H = 5 };
+    const float max = bits == 8 ? 255.0f : 65535.0f;
+    float px[W * H * 4];
+    for (size_t i = 0; i < sizeof px / sizeof px[0]; i++)
+        px[i] = (float)code_at(i, bits) / max;
+    char path[4096], name[64];
+    snprintf(name, sizeof name, "first_%d_%d.png", bits, channels);
+    tmp_path(path, sizeof path, name);
+    HfrImage img = {W, H, 4, px}, back = {0};
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_image_write_png_channels(path, &img, channels, bits, 0, &err) == HFR_OK);
+    CHECK(hfr_image_load(path, HFR_IMAGE_DATA, &back, &err) == HFR_OK);
+    CHECK(back.pixels && back.width == W && back.height == H && back.channels == channels);
+    int mismatches = 0;
+    for (size_t p = 0; back.pixels && back.channels == channels && p < (size_t)W * H; p++)
+        for (int c = 0; c < channels; c++)
+            mismatches += back.pixels[p * (size_t)channels + (size_t)c] != px[p * 4 + (size_t)c];
+    CHECK(mismatches == 0);
+    hfr_image_free(&back);
+}
+
 /* ---- sRGB -------------------------------------------------------------------------------- */
 
 static const double srgb_inputs[] = {0.0,  0.0005, 0.0031308, 0.004, 0.01, 0.05, 0.18,
@@ -304,6 +329,70 @@ static void test_exr_texture(void)
     hfr_image_free(&img);
 }
 
+/* A row source: values made on demand chunk by chunk, and every row asked for exactly once, in
+ * chunks of at most 16 rows (ZIP), even where the height is not a multiple of that. */
+enum { ROWS_W = 23, ROWS_H = 37, ROWS_CH = 3 };
+static const char *const rows_names[ROWS_CH] = {"Z", "A", "depth.Y"}; /* not in name order */
+
+typedef struct RowLog {
+    int asked[ROWS_H];
+    int too_big;
+} RowLog;
+
+static float row_value(int c, int x, int y)
+{
+    return c == 0 && x == 3 ? INFINITY : (float)(c * 100000 + y * 100 + x) * 0.25f - 7.0f;
+}
+
+static void fill_test_rows(const void *user, int y, int rows, float *const *planes)
+{
+    RowLog *log = (RowLog *)user; /* the test's own log: written through the source's pointer */
+    log->too_big += rows < 1 || rows > 16 || y < 0 || y + rows > ROWS_H;
+    for (int r = 0; r < rows && y + r < ROWS_H; r++) {
+        log->asked[y + r]++;
+        for (int c = 0; c < ROWS_CH; c++)
+            for (int x = 0; x < ROWS_W; x++)
+                planes[c][r * ROWS_W + x] = row_value(c, x, y + r);
+    }
+}
+
+static void test_exr_row_source(void)
+{
+    RowLog log;
+    memset(&log, 0, sizeof log);
+    HfrExrRowSource src = {rows_names, ROWS_CH, fill_test_rows, &log};
+    char path[4096];
+    tmp_path(path, sizeof path, "rows.exr");
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_exr_write_rows(path, ROWS_W, ROWS_H, &src, NULL, 0, &err) == HFR_OK);
+    CHECK(log.too_big == 0);
+    int once = 0;
+    for (int y = 0; y < ROWS_H; y++)
+        once += log.asked[y] == 1;
+    CHECK(once == ROWS_H);
+    HfrExrImage img;
+    CHECK(hfr_exr_read(path, &img, &err) == HFR_OK);
+    CHECK(img.width == ROWS_W && img.height == ROWS_H && img.channel_count == ROWS_CH);
+    int mismatches = 0;
+    for (int c = 0; c < ROWS_CH; c++) {
+        const float *got = hfr_exr_channel(&img, rows_names[c]);
+        CHECK(got != NULL);
+        for (int i = 0; got && i < ROWS_W * ROWS_H; i++)
+            mismatches += got[i] != row_value(c, i % ROWS_W, i / ROWS_W);
+    }
+    CHECK(mismatches == 0);
+    hfr_exr_free(&img);
+
+    const char *const twice[] = {"Y", "Y"};
+    HfrExrRowSource dup = {twice, 2, fill_test_rows, &log};
+    tmp_path(path, sizeof path, "rows-twice.exr");
+    hfr_error_clear(&err);
+    CHECK(hfr_exr_write_rows(path, 1, 1, &dup, NULL, 0, &err) == HFR_ERR_INPUT);
+    CHECK_STR_CONTAINS(err.message, "given twice");
+    CHECK(!file_exists(path));
+}
+
 /* ---- failures ---------------------------------------------------------------------------- */
 
 static void expect_load_failure(const char *path)
@@ -419,6 +508,11 @@ static void test_bad_writes(void)
     HfrImage five = {1, 1, 5, px};
     hfr_error_clear(&err);
     CHECK(hfr_image_write_png(path, &five, 8, 0, &err) == HFR_ERR_INPUT);
+    hfr_error_clear(&err);
+    CHECK(hfr_image_write_png_channels(path, &img, 5, 8, 0, &err) == HFR_ERR_INPUT);
+    hfr_error_clear(&err);
+    HfrImage one = {1, 1, 1, px};
+    CHECK(hfr_image_write_png_channels(path, &one, 3, 8, 0, &err) == HFR_ERR_INPUT);
     CHECK(!file_exists(path));
 
     const HfrExrChannel twice[] = {{"Y", px}, {"Y", px}};
@@ -435,10 +529,14 @@ int main(void)
         test_png_round_trip(8, channels);
         test_png_round_trip(16, channels);
     }
+    test_png_channels(8, 3);
+    test_png_channels(16, 3);
+    test_png_channels(8, 1);
     test_srgb(8);
     test_srgb(16);
     test_exr_aov_round_trip();
     test_exr_texture();
+    test_exr_row_source();
     test_bad_inputs();
     test_bad_writes();
     CHECK(count_temp_files() == 0);

@@ -75,7 +75,43 @@ static void check_exr(const char *path, const char *technique)
     hfr_exr_free(&exr);
 }
 
-static void render_and_check(ClFixture *fx, const char *technique)
+/* Every channel at every pixel against the frame it was written from: the EXR is encoded from
+ * the frame chunk by chunk (16 rows with ZIP; this frame has 25), so rows must land in place. */
+static void check_exr_matches_frame(const char *path, const HfrFrame *f)
+{
+    HfrExrImage exr;
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_exr_read(path, &exr, &err) == HFR_OK);
+    if (err.status != HFR_OK)
+        return;
+    const char *rgba[4] = {"R", "G", "B", "A"};
+    const char *aov[6] = {"Z", "uv.U", "uv.V", "height.Y", "fetches.Y", "iterations.Y"};
+    const float *ch[10];
+    for (int c = 0; c < 10; c++) {
+        ch[c] = hfr_exr_channel(&exr, c < 4 ? rgba[c] : aov[c - 4]);
+        CHECK(ch[c] != NULL);
+        if (!ch[c]) {
+            hfr_exr_free(&exr);
+            return;
+        }
+    }
+    int mismatches = 0;
+    for (int i = 0; i < f->width * f->height; i++) {
+        const HfrHit *h = &f->hits[i];
+        int hit = (h->flags & HFR_HIT_FLAG_HIT) != 0;
+        float want[10] = {f->rgba[4 * i], f->rgba[4 * i + 1], f->rgba[4 * i + 2], f->rgba[4 * i + 3],
+                          hit ? h->depth : INFINITY, hit ? h->u : 0.0f, hit ? h->v : 0.0f,
+                          hit ? h->height : 0.0f, (float)h->fetches, (float)h->iterations};
+        for (int c = 0; c < 10; c++)
+            mismatches += memcmp(&ch[c][i], &want[c], sizeof(float)) != 0;
+    }
+    CHECK(mismatches == 0);
+    hfr_exr_free(&exr);
+}
+
+/* known: the technique sees the quad itself (flat, normal), so the centre pixel's answers hold. */
+static void render_and_check(ClFixture *fx, const char *technique, int known)
 {
     write_scene(technique);
     char scene_path[2048], exr_path[2048];
@@ -94,8 +130,10 @@ static void render_and_check(ClFixture *fx, const char *technique)
     }
     HfrOutputMeta meta = {"hfr render test", &fx->ctx.device};
     CHECK(hfr_render_output_exr(exr_path, &frame, &scene, &meta, &err) == HFR_OK);
+    check_exr_matches_frame(exr_path, &frame);
     hfr_render_frame_free(&frame);
-    check_exr(exr_path, technique);
+    if (known)
+        check_exr(exr_path, technique);
 }
 
 int main(void)
@@ -109,8 +147,9 @@ int main(void)
     ClFixture fx;
     if (!cl_fixture_open(&fx))
         return 1;
-    render_and_check(&fx, "flat");
-    render_and_check(&fx, "normal");
+    render_and_check(&fx, "flat", 1);
+    render_and_check(&fx, "normal", 1);
+    render_and_check(&fx, "relief", 0); /* marched: fetches and iterations vary per pixel */
     cl_fixture_close(&fx);
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     CHECK(system(cmd) == 0);
