@@ -221,6 +221,23 @@ static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *sc
     return HFR_OK;
 }
 
+static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
+                                  const HfrRenderOptions *opt, const HfrRenderParams *params,
+                                  HfrTextures *tex, FrameDevice *d, HfrFrame *frame, HfrError *err)
+{
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    if (device_setup(ctx, tex, pixels, opt, d, frame, err) != HFR_OK)
+        return err->status;
+    /* The device has its own copies now; ours would be a second one all through the render (on
+     * a CPU device, both in host memory). */
+    hfr_textures_free(tex);
+    if ((!is_tessellation(params) ||
+         hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
+        render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
+        read_back(ctx, d, pixels, err);
+    return err->status;
+}
+
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err)
 {
@@ -245,11 +262,8 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     if (!frame->rgba || !frame->hits)
         hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
                       frame->width, frame->height);
-    else if (device_setup(ctx, &tex, pixels, opt, &d, frame, err) == HFR_OK &&
-             (!is_tessellation(&params) ||
-              hfr_tess_render_hits(ctx, scene, &params, &d.buffers, opt, frame, err) == HFR_OK) &&
-             render_tiles(ctx, &d, &params, opt, frame, err) == HFR_OK)
-        read_back(ctx, &d, pixels, err);
+    else
+        render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
     frame->device_bytes = device_bytes(&d);
     device_release(&d);
     hfr_textures_free(&tex);
