@@ -36,6 +36,7 @@ add_library(hfr_core STATIC
   stage_shade.c
   textures.c
   progress.c
+  proc_memory.c
   cli_args.c
   cmd_render.c
   cmd_devices.c

@@ -1,6 +1,7 @@
 #define _GNU_SOURCE /* wait4 */
 #include "bench_memory.h"
 #include "clock.h"
+#include "proc_memory.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -61,16 +62,10 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
 
 long hfr_bench_memory_self_peak_kb(void)
 {
-    FILE *f = fopen("/proc/self/status", "r");
-    char line[256];
-    long kb = -1;
-    while (f && fgets(line, sizeof line, f))
-        if (sscanf(line, "VmHWM: %ld kB", &kb) == 1)
-            break;
-    if (f)
-        fclose(f);
-    if (kb >= 0)
-        return kb;
+    HfrProcMemory m;
+    hfr_proc_memory_read(&m);
+    if (m.peak_kb >= 0)
+        return m.peak_kb;
     struct rusage ru;
     return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_maxrss : -1;
 }

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "file_util.h"
 #include "native_render.h"
+#include "proc_memory.h"
 #include "render.h"
 #include "render_output.h"
 #include "scene.h"
@@ -69,6 +70,23 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
                 f->tess.patches, f->tess.culled, f->tess.vertices, f->tess.triangles,
                 (double)f->tess.bytes / 1048576.0, f->tess.chunks, f->tess.covered, f->tess.tessellate_ms,
                 f->tess.raster_ms, f->tess.resolve_ms);
+}
+
+/* Where a render's memory went, for --verbose, once everything is written. The peak is what
+ * getrusage's ru_maxrss (and so hfr bench) reports. File-backed pages are the libraries' code and
+ * data, mapped from their files (OpenImageIO's dependencies and PoCL's LLVM make most of them);
+ * anonymous pages are hfr's own buffers plus the libraries' heaps. */
+static void print_memory(void)
+{
+    HfrProcMemory m;
+    if (!hfr_proc_memory_read(&m))
+        return;
+    const double mb = 1024.0 / 1e6;
+    fprintf(stderr,
+            "memory: peak %.1f MB resident (VmHWM); at exit %.1f MB: %.1f MB file-backed "
+            "(libraries' code and data), %.1f MB anonymous (hfr's buffers, libraries' heaps)\n",
+            (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
+            (double)m.anon_kb * mb);
 }
 
 /* Output paths are checked before any work: the right extension, not a folder, a folder that
@@ -175,5 +193,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         hfr_render_frame_free(&frame);
     }
     hfr_cl_runtime_close(&ctx);
+    if (err->status == HFR_OK && args.verbose)
+        print_memory();
     return err->status;
 }

@@ -120,7 +120,7 @@ expect_stdout_exactly "$SCRATCH/out/p2.png"
 progress_lines
 [ "$(wc -l <"$ERR_FILE")" -ge 2 ] || fail "--progress over 3 tiles printed fewer than 2 lines"
 
-check "--verbose prints device, scene and timing lines on stderr; stdout still only the paths"
+check "--verbose prints device, scene, timing and memory lines on stderr; stdout still only the paths"
 run "$HFR" render "$SCENE" "${SMALL[@]}" --verbose -o "$SCRATCH/out/v.png" --exr "$SCRATCH/out/v.exr"
 expect_rc 0
 expect_stdout_exactly "$SCRATCH/out/v.png" "$SCRATCH/out/v.exr"
@@ -128,6 +128,13 @@ grep -qE '^device: .+' "$ERR_FILE" || fail "--verbose: no 'device:' line"
 grep -qE '^scene: .*default_scene\.json.*64x48' "$ERR_FILE" || fail "--verbose: no 'scene: ... 64x48' line"
 grep -qE '^kernel build: [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no 'kernel build: N s' line"
 grep -qE '^kernels: .*frame [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no kernel timing line"
+# The memory line: the peak (what ru_maxrss reports) and, at exit, what is resident: file-backed
+# plus anonymous (plus shared memory, which the line leaves out; rounding to 0.1 MB each).
+mem_re='^memory: peak ([0-9.]+) MB resident \(VmHWM\); at exit ([0-9.]+) MB: ([0-9.]+) MB file-backed .*, ([0-9.]+) MB anonymous'
+grep -qE "$mem_re" "$ERR_FILE" || fail "--verbose: no 'memory: peak N MB ...' line"
+grep -E "$mem_re" "$ERR_FILE" | sed -E "s/$mem_re.*/\1 \2 \3 \4/" |
+    awk '{ exit !($1 >= $2 && $3 > 0 && $4 > 0 && $3 + $4 <= $2 + 0.2) }' ||
+    fail "--verbose: memory figures do not add up (peak >= at exit >= file-backed + anonymous)"
 
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
