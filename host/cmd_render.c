@@ -1,3 +1,4 @@
+#include <malloc.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -89,6 +90,17 @@ static void print_memory(void)
             (double)m.anon_kb * mb);
 }
 
+/* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
+ * textures' load buffers are freed, later blocks of that size come from the heap, and freed
+ * there behind live blocks they stay resident. A fixed threshold keeps every large buffer in a
+ * mapping of its own, returned to the system when freed (8 MB off a 1080p render's peak). */
+static void keep_large_blocks_mapped(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
+
 /* Output paths are checked before any work: the right extension, not a folder, a folder that
  * exists and is writable, and not the same file twice. */
 static HfrStatus check_output(const char *path, const char *ext, const char *what, HfrError *err)
@@ -163,6 +175,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         fputs(usage, stdout);
         return HFR_OK;
     }
+    keep_large_blocks_mapped();
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
