@@ -23,15 +23,47 @@ typedef struct FrameDevice {
     HfrFrameBuffers buffers;
 } FrameDevice;
 
-static HfrStatus upload(cl_context context, const HfrImage *img, const char *what, cl_mem *buf,
-                        HfrError *err)
+/* Each host array is freed as soon as the device has its copy: the device's copies are all the
+ * render needs, and at most one texture is held twice at a time (on a CPU device, both copies in
+ * host memory). */
+static HfrStatus upload_image(cl_context context, HfrImage *img, const char *what, cl_mem *buf,
+                              HfrError *err)
 {
     size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
-    return hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
-                                img->pixels, what, buf, err);
+    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
+                                        img->pixels, what, buf, err);
+    hfr_image_free(img);
+    return st;
 }
 
-static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t pixels,
+static HfrStatus upload_textures(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                                 HfrError *err)
+{
+    if (upload_image(context, &tex->height, "height map", &b->height, err) ||
+        upload_image(context, &tex->albedo, "albedo", &b->albedo, err) ||
+        upload_image(context, &tex->normal, "normal map", &b->normal, err))
+        return err->status;
+    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                                        (size_t)tex->pyramid.params.total * sizeof(float),
+                                        tex->pyramid.values, "height pyramid", &b->pyramid, err);
+    hfr_height_pyramid_free(&tex->pyramid);
+    return st;
+}
+
+/* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place. */
+static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *frame,
+                               HfrFrameBuffers *b, HfrError *err)
+{
+    if (hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                             pixels * sizeof(HfrHit), frame->hits, "hit buffer", &b->hits, err) ||
+        hfr_cl_launch_buffer(context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
+                             pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &b->rgba, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Kernels, then the textures (their host copies are freed on the way), then the frame. */
+static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels,
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
@@ -44,16 +76,8 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
         hfr_march_variant_kernel(d->program, ctx->device.type, &d->march, err) ||
         hfr_cl_build_kernel(d->program, "hfr_shade", &d->shade, err) ||
-        upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
-        upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
-        upload(ctx->context, &tex->normal, "normal map", &d->buffers.normal, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                             (size_t)tex->pyramid.params.total * sizeof(float), tex->pyramid.values,
-                             "height pyramid", &d->buffers.pyramid, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
-                             pixels * sizeof(HfrHit), frame->hits, "hit buffer", &d->buffers.hits, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
-                             pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &d->buffers.rgba, err))
+        upload_textures(ctx->context, tex, &d->buffers, err) ||
+        frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
 }
@@ -228,9 +252,6 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
     if (device_setup(ctx, tex, pixels, opt, d, frame, err) != HFR_OK)
         return err->status;
-    /* The device has its own copies now; ours would be a second one all through the render (on
-     * a CPU device, both in host memory). */
-    hfr_textures_free(tex);
     if ((!is_tessellation(params) ||
          hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
         render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
