@@ -1,3 +1,4 @@
+#include <malloc.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -6,6 +7,7 @@
 #include "commands.h"
 #include "file_util.h"
 #include "native_render.h"
+#include "proc_memory.h"
 #include "render.h"
 #include "render_output.h"
 #include "scene.h"
@@ -69,6 +71,34 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
                 f->tess.patches, f->tess.culled, f->tess.vertices, f->tess.triangles,
                 (double)f->tess.bytes / 1048576.0, f->tess.chunks, f->tess.covered, f->tess.tessellate_ms,
                 f->tess.raster_ms, f->tess.resolve_ms);
+}
+
+/* Where a render's memory went, for --verbose, once everything is written. The peak is what
+ * getrusage's ru_maxrss (and so hfr bench) reports. File-backed pages are the libraries' code and
+ * data, mapped from their files (OpenImageIO's dependencies and PoCL's LLVM make most of them);
+ * anonymous pages are hfr's own buffers plus the libraries' heaps. */
+static void print_memory(void)
+{
+    HfrProcMemory m;
+    if (!hfr_proc_memory_read(&m))
+        return;
+    const double mb = 1024.0 / 1e6;
+    fprintf(stderr,
+            "memory: peak %.1f MB resident (VmHWM); at exit %.1f MB: %.1f MB file-backed "
+            "(libraries' code and data), %.1f MB anonymous (hfr's buffers, libraries' heaps)\n",
+            (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
+            (double)m.anon_kb * mb);
+}
+
+/* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
+ * textures' load buffers are freed, later blocks of that size come from the heap, and freed
+ * there behind live blocks they stay resident. A fixed threshold keeps every large buffer in a
+ * mapping of its own, returned to the system when freed (8 MB off a 1080p render's peak). */
+static void keep_large_blocks_mapped(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
 }
 
 /* Output paths are checked before any work: the right extension, not a folder, a folder that
@@ -145,6 +175,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         fputs(usage, stdout);
         return HFR_OK;
     }
+    keep_large_blocks_mapped();
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
@@ -175,5 +206,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         hfr_render_frame_free(&frame);
     }
     hfr_cl_runtime_close(&ctx);
+    if (err->status == HFR_OK && args.verbose)
+        print_memory();
     return err->status;
 }

@@ -2,6 +2,7 @@
 #include "render.h"
 #include "clock.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -22,15 +23,47 @@ typedef struct FrameDevice {
     HfrFrameBuffers buffers;
 } FrameDevice;
 
-static HfrStatus upload(cl_context context, const HfrImage *img, const char *what, cl_mem *buf,
-                        HfrError *err)
+/* Each host array is freed as soon as the device has its copy: the device's copies are all the
+ * render needs, and at most one texture is held twice at a time (on a CPU device, both copies in
+ * host memory). */
+static HfrStatus upload_image(cl_context context, HfrImage *img, const char *what, cl_mem *buf,
+                              HfrError *err)
 {
     size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
-    return hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
-                                img->pixels, what, buf, err);
+    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
+                                        img->pixels, what, buf, err);
+    hfr_image_free(img);
+    return st;
 }
 
-static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t pixels,
+static HfrStatus upload_textures(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                                 HfrError *err)
+{
+    if (upload_image(context, &tex->height, "height map", &b->height, err) ||
+        upload_image(context, &tex->albedo, "albedo", &b->albedo, err) ||
+        upload_image(context, &tex->normal, "normal map", &b->normal, err))
+        return err->status;
+    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                                        (size_t)tex->pyramid.params.total * sizeof(float),
+                                        tex->pyramid.values, "height pyramid", &b->pyramid, err);
+    hfr_height_pyramid_free(&tex->pyramid);
+    return st;
+}
+
+/* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place. */
+static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *frame,
+                               HfrFrameBuffers *b, HfrError *err)
+{
+    if (hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                             pixels * sizeof(HfrHit), frame->hits, "hit buffer", &b->hits, err) ||
+        hfr_cl_launch_buffer(context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
+                             pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &b->rgba, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Kernels, then the textures (their host copies are freed on the way), then the frame. */
+static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels,
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
@@ -44,16 +77,8 @@ static HfrStatus device_setup(HfrClContext *ctx, const HfrTextures *tex, size_t 
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
         hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_march", &d->march, err) ||
         hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_shade", &d->shade, err) ||
-        upload(ctx->context, &tex->height, "height map", &d->buffers.height, err) ||
-        upload(ctx->context, &tex->albedo, "albedo", &d->buffers.albedo, err) ||
-        upload(ctx->context, &tex->normal, "normal map", &d->buffers.normal, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                             (size_t)tex->pyramid.params.total * sizeof(float), tex->pyramid.values,
-                             "height pyramid", &d->buffers.pyramid, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_READ_WRITE, pixels * sizeof(HfrHit), NULL,
-                             "hit buffer", &d->buffers.hits, err) ||
-        hfr_cl_launch_buffer(ctx->context, CL_MEM_WRITE_ONLY, pixels * 4 * sizeof(float), NULL,
-                             "colour buffer", &d->buffers.rgba, err))
+        upload_textures(ctx->context, tex, &d->buffers, err) ||
+        frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
 }
@@ -142,18 +167,51 @@ static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRender
     return err->status;
 }
 
-static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrFrame *frame,
-                           HfrError *err)
+/* The kernels wrote into the frame's own memory (CL_MEM_USE_HOST_PTR). A blocking map makes it
+ * current on the host: no copy on a CPU device, which used it in place, and one transfer on a
+ * device with memory of its own. For a buffer made over host memory the map returns that memory
+ * (OpenCL 1.2, 5.4.2), so once unmapped the frame's arrays hold the result. */
+static HfrStatus sync_to_host(HfrClContext *ctx, cl_mem buffer, size_t bytes, const char *what,
+                              HfrError *err)
 {
-    cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.hits, CL_TRUE, 0,
-                                    pixels * sizeof(HfrHit), frame->hits, 0, NULL, NULL);
-    if (rc != CL_SUCCESS)
-        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(hit buffer)", rc);
-    rc = clEnqueueReadBuffer(ctx->queue, d->buffers.rgba, CL_TRUE, 0, pixels * 4 * sizeof(float),
-                             frame->rgba, 0, NULL, NULL);
-    if (rc != CL_SUCCESS)
-        return hfr_cl_errors_fail(err, "clEnqueueReadBuffer(colour buffer)", rc);
+    char call[96];
+    cl_int rc;
+    void *mapped = clEnqueueMapBuffer(ctx->queue, buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0, NULL,
+                                      NULL, &rc);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueMapBuffer(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
+    rc = clEnqueueUnmapMemObject(ctx->queue, buffer, mapped, 0, NULL, NULL);
+    if (rc == CL_SUCCESS)
+        rc = clFinish(ctx->queue);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueUnmapMemObject(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
     return HFR_OK;
+}
+
+static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrError *err)
+{
+    if (sync_to_host(ctx, d->buffers.hits, pixels * sizeof(HfrHit), "hit buffer", err) ||
+        sync_to_host(ctx, d->buffers.rgba, pixels * 4 * sizeof(float), "colour buffer", err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Aligned for the device (CL_DEVICE_MEM_BASE_ADDR_ALIGN, at least a page) so that a CPU device
+ * takes the frame's arrays as its buffers as they are, instead of allocating and copying.
+ * posix_memalign's memory is released with free(), like the native renderer's malloc'd frame. */
+static void *frame_array(const HfrClContext *ctx, size_t bytes)
+{
+    cl_uint bits = 0;
+    size_t align = 4096;
+    if (clGetDeviceInfo(ctx->device.device, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof bits, &bits,
+                        NULL) == CL_SUCCESS && bits / 8 > align)
+        align = bits / 8;
+    void *p = NULL;
+    return posix_memalign(&p, align, bytes) == 0 ? p : NULL;
 }
 
 /* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
@@ -169,7 +227,8 @@ static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *sc
                          4ull * tex->albedo.width * tex->albedo.height +
                          4ull * tex->normal.width * tex->normal.height);
     unsigned long long need = hits + rgba + textures;
-    /* A CPU device's memory is the host's, which also holds the frame's read-back copy. */
+    /* A CPU device's memory is the host's, shared with the rest of the process (libraries, the
+     * textures' host copies while they upload, the outputs): a frame may take half of it. */
     unsigned long long cap = opt->memory_cap ? opt->memory_cap
                            : (unsigned long long)ctx->device.global_mem /
                                  ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
@@ -187,6 +246,20 @@ static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *sc
                              "allocation of %.1f MiB (render smaller)", scene->path, scene->camera.width,
                              scene->camera.height, (double)biggest / mib, (double)ctx->device.max_alloc / mib);
     return HFR_OK;
+}
+
+static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
+                                  const HfrRenderOptions *opt, const HfrRenderParams *params,
+                                  HfrTextures *tex, FrameDevice *d, HfrFrame *frame, HfrError *err)
+{
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    if (device_setup(ctx, tex, pixels, opt, d, frame, err) != HFR_OK)
+        return err->status;
+    if ((!is_tessellation(params) ||
+         hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
+        render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
+        read_back(ctx, d, pixels, err);
+    return err->status;
 }
 
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
@@ -208,16 +281,13 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
-    frame->rgba = malloc(pixels * 4 * sizeof(float));
-    frame->hits = malloc(pixels * sizeof(HfrHit));
+    frame->rgba = frame_array(ctx, pixels * 4 * sizeof(float));
+    frame->hits = frame_array(ctx, pixels * sizeof(HfrHit));
     if (!frame->rgba || !frame->hits)
         hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
                       frame->width, frame->height);
-    else if (device_setup(ctx, &tex, pixels, opt, &d, frame, err) == HFR_OK &&
-             (!is_tessellation(&params) ||
-              hfr_tess_render_hits(ctx, scene, &params, &d.buffers, opt, frame, err) == HFR_OK) &&
-             render_tiles(ctx, &d, &params, opt, frame, err) == HFR_OK)
-        read_back(ctx, &d, pixels, frame, err);
+    else
+        render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
     frame->device_bytes = device_bytes(&d);
     device_release(&d);
     hfr_textures_free(&tex);
