@@ -32,6 +32,7 @@ add_library(hfr_core STATIC
   render_output.c
   stage_primary.c
   stage_march.c
+  frame_pool.c
   kernel_variant.c
   stage_shade.c
   textures.c

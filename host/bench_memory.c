@@ -16,15 +16,45 @@
 
 #define MAX_CHILD_ARGS 32
 
-/* In the child: stdout (the paths render prints) goes to /dev/null, stderr stays so that a
- * failing render's one-line error reaches the user. Only async-signal-safe calls here. */
-static void exec_child(char *const argv[])
+/* In the child: stdout (the paths render prints) goes to /dev/null, stderr to the pipe the
+ * parent reads. Only async-signal-safe calls here. */
+static void exec_child(char *const argv[], int pipe_read, int pipe_write)
 {
     int devnull = open("/dev/null", O_WRONLY);
     if (devnull >= 0)
         dup2(devnull, STDOUT_FILENO);
+    close(pipe_read);
+    dup2(pipe_write, STDERR_FILENO);
     execv("/proc/self/exe", argv);
     _exit(127);
+}
+
+/* Reads the child's stderr to its end, keeping the first sizeof text - 1 bytes. */
+static void read_all(int fd, char *text, size_t size)
+{
+    size_t used = 0;
+    char chunk[4096];
+    for (;;) {
+        ssize_t got = read(fd, chunk, sizeof chunk);
+        if (got < 0 && errno == EINTR)
+            continue;
+        if (got <= 0)
+            break;
+        size_t take = (size_t)got < size - 1 - used ? (size_t)got : size - 1 - used;
+        memcpy(text + used, chunk, take);
+        used += take;
+    }
+    text[used] = '\0';
+}
+
+/* The child's own peak from its --verbose memory line (hfr render's print_memory), or -1. */
+static long verbose_peak_kb(const char *text)
+{
+    const char *line = strstr(text, "memory: peak ");
+    double mb = 0.0;
+    if (!line || sscanf(line, "memory: peak %lf MB resident (VmHWM)", &mb) != 1)
+        return -1;
+    return (long)(mb * 1e6 / 1024.0 + 0.5);
 }
 
 HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *child, HfrError *err)
@@ -36,13 +66,22 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
         argv[n++] = (char *)args[i]; /* execv takes char *const[]; it does not write them */
     argv[n] = NULL;
     memset(child, 0, sizeof *child);
+    int fds[2];
+    if (pipe(fds) != 0)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: pipe: %s", strerror(errno));
     fflush(NULL); /* or the child would inherit, and repeat, our buffered output */
     double start = hfr_clock_seconds();
     pid_t pid = fork();
-    if (pid < 0)
+    if (pid < 0) {
+        close(fds[0]), close(fds[1]);
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: fork: %s", strerror(errno));
+    }
     if (pid == 0)
-        exec_child(argv);
+        exec_child(argv, fds[0], fds[1]);
+    close(fds[1]);
+    static char text[65536];
+    read_all(fds[0], text, sizeof text);
+    close(fds[0]);
     int status = 0;
     struct rusage ru;
     memset(&ru, 0, sizeof ru);
@@ -53,10 +92,13 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
     if (got < 0)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: wait4: %s", strerror(errno));
     child->max_rss_kb = ru.ru_maxrss;
+    child->peak_kb = verbose_peak_kb(text);
     child->exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (child->exit_status != 0)
+    if (child->exit_status != 0) {
+        fputs(text, stderr); /* the render's own one-line error */
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: `hfr %s %s ...` exited with status %d",
                              args[0], args[1] ? args[1] : "", child->exit_status);
+    }
     return HFR_OK;
 }
 

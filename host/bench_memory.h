@@ -7,7 +7,9 @@
 
 typedef struct HfrBenchChild {
     double wall_s;   /* fork to exit */
-    long max_rss_kb; /* the child's peak resident set (ru_maxrss, KiB on Linux) */
+    long max_rss_kb; /* wait4's ru_maxrss (KiB): Linux folds in the forked image of this
+                      * process, which the child held until its exec */
+    long peak_kb;    /* the child's own peak (VmHWM, KiB) from its --verbose memory line; -1 */
     int exit_status;
 } HfrBenchChild;
 
@@ -19,13 +21,15 @@ typedef struct HfrBenchProcess {
     double render_wall_s[HFR_BENCH_MAX_CHILD_RUNS];
     double render_median_s;
     int render_width, render_height;            /* 0: the scene's own size */
-    long peak_rss_kb;                           /* the render at peak_width x peak_height */
+    long peak_rss_kb;                           /* the render at peak_width x peak_height: its VmHWM */
+    long peak_wait4_kb;                         /* the same render's wait4 ru_maxrss */
     int peak_width, peak_height;
     long self_peak_kb;                          /* the bench process itself */
 } HfrBenchProcess;
 
 /* Runs this same executable (/proc/self/exe) with args (NULL-terminated, args[0] the command
- * name such as "render"), stdout to /dev/null; fails when it cannot start or exits non-zero. */
+ * name such as "render"), stdout to /dev/null, stderr read (and shown only when it fails);
+ * fails when it cannot start or exits non-zero. */
 HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *child, HfrError *err);
 /* This process's peak resident set in KiB: VmHWM from /proc/self/status, else getrusage. */
 long hfr_bench_memory_self_peak_kb(void);

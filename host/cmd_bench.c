@@ -108,7 +108,8 @@ static HfrStatus run_case(HfrClContext *ctx, const BenchArgs *a, const HfrBenchP
     return HFR_OK;
 }
 
-/* argv of a child `hfr render` writing into dir, optionally at w x h. */
+/* argv of a child `hfr render` writing into dir, optionally at w x h; --verbose, so that its
+ * last line gives its own peak memory (bench_memory.c reads it). */
 static int render_args(const BenchArgs *a, const char *dir, int w, int h, char bufs[4][4200],
                        const char *args[16])
 {
@@ -117,7 +118,8 @@ static int render_args(const BenchArgs *a, const char *dir, int w, int h, char b
     args[n++] = a->scene;
     snprintf(bufs[0], sizeof bufs[0], "%s/render.png", dir);
     snprintf(bufs[1], sizeof bufs[1], "%s/render.exr", dir);
-    args[n++] = "-o", args[n++] = bufs[0], args[n++] = "--exr", args[n++] = bufs[1], args[n++] = "-q";
+    args[n++] = "-o", args[n++] = bufs[0], args[n++] = "--exr", args[n++] = bufs[1],
+    args[n++] = "--verbose";
     if (w > 0) {
         snprintf(bufs[2], sizeof bufs[2], "%d", w);
         snprintf(bufs[3], sizeof bufs[3], "%d", h);
@@ -154,7 +156,10 @@ static HfrStatus run_process(const BenchArgs *a, const HfrBenchPlan *plan, const
     render_args(a, dir, p->peak_width, p->peak_height, bufs, args);
     if (hfr_bench_memory_run_child(args, &child, err) != HFR_OK)
         return err->status;
-    p->peak_rss_kb = child.max_rss_kb;
+    /* the child's VmHWM: wait4's ru_maxrss also counts this process's image, forked into
+     * the child before its exec */
+    p->peak_rss_kb = child.peak_kb > 0 ? child.peak_kb : child.max_rss_kb;
+    p->peak_wait4_kb = child.max_rss_kb;
     remove(bufs[0]);
     remove(bufs[1]);
     return HFR_OK;

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "frame_pool.h"
 #include "render_params.h"
 #include "shared/hfr_pixel.h"
 #include "textures.h"
@@ -83,8 +84,8 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
     HfrTextures tex;
     if (hfr_textures_load(scene, &tex, err) != HFR_OK)
         return err->status;
-    frame->rgba = malloc(pixels * 4 * sizeof(float));
-    frame->hits = malloc(pixels * sizeof(HfrHit));
+    frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
+    frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
     if (!frame->rgba || !frame->hits) {
         hfr_textures_free(&tex);
         hfr_render_frame_free(frame);

@@ -10,6 +10,7 @@
 #include "cl_build.h"
 #include "cl_errors.h"
 #include "cl_launch.h"
+#include "frame_pool.h"
 #include "kernel_variant.h"
 #include "progress.h"
 #include "render_params.h"
@@ -201,8 +202,8 @@ static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixel
 }
 
 /* Aligned for the device (CL_DEVICE_MEM_BASE_ADDR_ALIGN, at least a page) so that a CPU device
- * takes the frame's arrays as its buffers as they are, instead of allocating and copying.
- * posix_memalign's memory is released with free(), like the native renderer's malloc'd frame. */
+ * takes the frame's arrays as its buffers as they are, instead of allocating and copying. From
+ * the frame pool: a later frame of the same size reuses them (frame_pool.h). */
 static void *frame_array(const HfrClContext *ctx, size_t bytes)
 {
     cl_uint bits = 0;
@@ -210,8 +211,7 @@ static void *frame_array(const HfrClContext *ctx, size_t bytes)
     if (clGetDeviceInfo(ctx->device.device, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof bits, &bits,
                         NULL) == CL_SUCCESS && bits / 8 > align)
         align = bits / 8;
-    void *p = NULL;
-    return posix_memalign(&p, align, bytes) == 0 ? p : NULL;
+    return hfr_frame_pool_take(bytes, align);
 }
 
 /* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
@@ -299,8 +299,9 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
 
 void hfr_render_frame_free(HfrFrame *frame)
 {
-    free(frame->rgba);
-    free(frame->hits);
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    hfr_frame_pool_give(frame->rgba, pixels * 4 * sizeof(float));
+    hfr_frame_pool_give(frame->hits, pixels * sizeof(HfrHit));
     frame->rgba = NULL;
     frame->hits = NULL;
 }

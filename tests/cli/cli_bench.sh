@@ -60,7 +60,7 @@ for t in d["targets"]:
     assert t["result"] in ("PASS", "MISS", "not measured"), t
 p = d["process"]
 assert p["render"]["runs"] == 2 and len(p["render"]["wall_s"]) == 2
-assert p["peak_host_memory"]["max_rss_kib"] > 0
+assert p["peak_host_memory"]["peak_kib"] > 0 and p["peak_host_memory"]["wait4_max_rss_kib"] > 0
 PY
 
 check "the markdown has the cases, scaling, targets and environment"
