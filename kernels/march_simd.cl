@@ -9,7 +9,6 @@
  * The hits equal hfr_march's (tests/opencl/test_march_simd.c). */
 #include "shared/hfr_exact_simd.h"
 #include "shared/hfr_march_simd_ray.h"
-#include "shared/hfr_pixel.h"
 
 /* The kernel's parameters by reference: copying them into an HfrPixelScene per work-item
  * costs PoCL a 600-byte copy per packet, a large part of a packet that misses the quad. */
@@ -132,15 +131,27 @@ static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR
     packet_store(&p, &h, &counts, hits);
 }
 
-/* parallax variants (a single fetch: nothing to gain from lanes): pixel by pixel. */
-static void packet_scalar(const HfrPixelScene *s, const HfrPixelMaps *m, const SimdBlock *b,
-                          __global HfrHit *hits)
+/* parallax, parallax-limited (hfr_march_parallax_offset per lane): one fetch at the reference
+ * plane's depth, scaled by k (1, or N.V / min_cos past the grazing clamp; N.V for offset
+ * limiting). */
+static void packet_parallax(const SimdScene *s, const HfrHeightField *hf, const SimdBlock *b,
+                            __global HfrHit *hits)
 {
-    for (int y = b->y0; y < b->y0 + HFR_SIMD_ROWS && y < b->y_end; y++)
-        for (int x = b->x0; x < b->x0 + HFR_SIMD_COLUMNS && x < b->x_end; x++) {
-            HfrHit base = hfr_primary_hit(&s->cam, &s->surf, s->tech.reference_plane, x, y);
-            hits[y * s->cam.width + x] = hfr_pixel_march(s, m, base, x, y);
-        }
+    const HfrTechniqueParams *t = s->tech;
+    SimdPacket p;
+    if (!packet_load(s, b, &p, hits))
+        return;
+    hfr_vf cos_view = p.rays.r.cos_view;
+    hfr_vf k = t->id == HFR_TECHNIQUE_PARALLAX_LIMITED
+                   ? cos_view
+                   : select((hfr_vf)1.0f, cos_view / t->parallax_min_cos, cos_view < t->parallax_min_cos);
+    float d_ref = 1.0f - t->reference_plane;
+    hfr_vf stored = hfr_simd_sample1(hf, p.rays.r.u0 + d_ref * p.rays.r.du, p.rays.r.v0 + d_ref * p.rays.r.dv);
+    hfr_vf depth = 1.0f - (hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - stored : stored);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d_ref + (depth - d_ref) * k, s->surf, t);
+    HfrSimdSearch counts; /* one fetch, one step (packet_store writes only the active lanes) */
+    counts.fetches = counts.steps = (hfr_vi)1;
+    packet_store(&p, &h, &counts, hits);
 }
 
 __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
@@ -160,15 +171,8 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
         packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
         return;
     }
-    if (tech.id != HFR_TECHNIQUE_STEEP && tech.id != HFR_TECHNIQUE_POM && tech.id != HFR_TECHNIQUE_RELIEF) {
-        HfrPixelScene ps;
-        ps.cam = cam;
-        ps.surf = surf;
-        ps.mat = mat;
-        ps.tech = tech;
-        ps.pyramid = pyramid_params;
-        HfrPixelMaps m = {height_map, 0, 0, pyramid};
-        packet_scalar(&ps, &m, &b, hits);
+    if (tech.id == HFR_TECHNIQUE_PARALLAX || tech.id == HFR_TECHNIQUE_PARALLAX_LIMITED) {
+        packet_parallax(&s, &hf, &b, hits);
         return;
     }
     packet_search(&s, &hf, &b, hits);
