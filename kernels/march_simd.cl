@@ -52,16 +52,13 @@ static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits)
 /* 0: no lane meets the quad (most of a frame's sky); the misses are written then. */
 static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __global HfrHit *hits)
 {
-    int x[HFR_SIMD_LANES], y[HFR_SIMD_LANES], inside[HFR_SIMD_LANES];
-    for (int k = 0; k < HFR_SIMD_LANES; k++) {
-        x[k] = b->x0 + k % HFR_SIMD_COLUMNS;
-        y[k] = b->y0 + k / HFR_SIMD_COLUMNS;
-        inside[k] = x[k] < b->x_end && y[k] < b->y_end ? -1 : 0;
-        p->index[k] = inside[k] ? y[k] * s->cam->width + x[k] : -1;
-    }
-    HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, hfr_vload(0, x), hfr_vload(0, y));
+    hfr_vi lane = HFR_SIMD_LANE_IDS;
+    hfr_vi x = b->x0 + lane % HFR_SIMD_COLUMNS, y = b->y0 + lane / HFR_SIMD_COLUMNS;
+    hfr_vi inside = (x < b->x_end) & (y < b->y_end);
+    hfr_vstore(select((hfr_vi)(-1), y * s->cam->width + x, inside), 0, p->index);
+    HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, x, y);
     HfrSimdBase base = hfr_simd_primary_hit(s->cam, s->surf, dir);
-    p->active = base.hit & hfr_vload(0, inside);
+    p->active = base.hit & inside;
     if (!any(p->active)) {
         packet_store_misses(p, hits);
         return 0;

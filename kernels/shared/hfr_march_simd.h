@@ -31,6 +31,7 @@ typedef int16 hfr_vi;
 #define hfr_vf_from_i convert_float16
 #define hfr_vload vload16
 #define hfr_vstore vstore16
+#define HFR_SIMD_LANE_IDS ((hfr_vi)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 /* Per-lane scalar loads assembled into a vector (LLVM turns them into a gather). */
 #define HFR_SIMD_GATHER(t, i)                                                                   \
     ((hfr_vf)(t[i.s0], t[i.s1], t[i.s2], t[i.s3], t[i.s4], t[i.s5], t[i.s6], t[i.s7], t[i.s8], \
@@ -42,6 +43,7 @@ typedef int8 hfr_vi;
 #define hfr_vf_from_i convert_float8
 #define hfr_vload vload8
 #define hfr_vstore vstore8
+#define HFR_SIMD_LANE_IDS ((hfr_vi)(0, 1, 2, 3, 4, 5, 6, 7))
 #define HFR_SIMD_GATHER(t, i) \
     ((hfr_vf)(t[i.s0], t[i.s1], t[i.s2], t[i.s3], t[i.s4], t[i.s5], t[i.s6], t[i.s7]))
 #else
