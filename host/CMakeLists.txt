@@ -35,6 +35,7 @@ add_library(hfr_core STATIC
   frame_pool.c
   kernel_variant.c
   stage_shade.c
+  texture_cache.c
   textures.c
   progress.c
   proc_memory.c

@@ -1,6 +1,7 @@
 #include "bench_run.h"
 
 #include "cl_build.h"
+#include "texture_cache.h"
 
 #include <stddef.h>
 #include <stdio.h>
@@ -87,13 +88,15 @@ static void take_counts(HfrBenchMeasure *m, const HfrFrame *f)
 
 static int clamp_runs(int runs) { return runs < 1 ? 1 : runs > HFR_BENCH_MAX_RUNS ? HFR_BENCH_MAX_RUNS : runs; }
 
-/* Each frame builds its programs from the disk cache, as a new process would: the context's
- * kept programs (an earlier frame's, cl_build.c) are forgotten first, so build_ms measures the
- * warm disk cache and no frame gets its program for free. */
+/* Each frame loads its textures and builds its programs as a new process would: what the
+ * context kept from an earlier frame (programs, cl_build.c; textures, texture_cache.c) is
+ * forgotten first, so build_ms measures the warm disk cache and every frame's wall time
+ * includes loading its textures. */
 static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, HfrFrame *f, HfrError *err)
 {
     HfrRenderOptions opt = {.quiet = 1}; /* the cache on, as users run it; quiet */
     hfr_cl_build_forget(ctx);
+    hfr_texture_cache_forget(ctx);
     return hfr_render_frame(ctx, scene, &opt, f, err);
 }
 

@@ -2,6 +2,7 @@
 #include "cl_runtime.h"
 
 #include "cl_build.h"
+#include "texture_cache.h"
 
 #include <ctype.h>
 #include <stdlib.h>
@@ -187,6 +188,7 @@ HfrStatus hfr_cl_runtime_open(const char *selector, HfrClContext *ctx, HfrError 
 void hfr_cl_runtime_close(HfrClContext *ctx)
 {
     hfr_cl_build_forget(ctx);
+    hfr_texture_cache_forget(ctx);
     if (ctx->queue)
         clReleaseCommandQueue(ctx->queue);
     if (ctx->context)

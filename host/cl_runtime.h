@@ -34,6 +34,7 @@ typedef struct HfrClContext {
     cl_context context;
     cl_command_queue queue; /* in-order, with profiling enabled */
     HfrClProgramSlot programs[HFR_CL_PROGRAM_SLOTS];
+    struct HfrTextureCache *textures; /* the last frame's textures (host/texture_cache.c) */
 } HfrClContext;
 
 /* Lists every device of every platform; *devices is malloc'd. */

@@ -10,6 +10,7 @@
 #include "proc_memory.h"
 #include "render.h"
 #include "render_output.h"
+#include "texture_cache.h"
 #include "scene.h"
 
 static const char *usage =
@@ -197,6 +198,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                                 .force_progress = args.progress, .memory_cap = args.memory_cap};
         hfr_render_frame(&ctx, &scene, &opt, &frame, err);
+        hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
     }
     if (err->status == HFR_OK) {
         if (args.verbose)

@@ -16,12 +16,14 @@
 #include "render_params.h"
 #include "stages.h"
 #include "tess_render.h"
+#include "texture_cache.h"
 #include "textures.h"
 
 typedef struct FrameDevice {
     cl_program program;
     cl_kernel primary, march, shade;
     HfrFrameBuffers buffers;
+    int textures_kept; /* buffers.height .. pyramid came from the context (texture_cache.h) */
 } FrameDevice;
 
 /* Each host array is freed as soon as the device has its copy: the device's copies are all the
@@ -78,7 +80,7 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
         hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_march", &d->march, err) ||
         hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_shade", &d->shade, err) ||
-        upload_textures(ctx->context, tex, &d->buffers, err) ||
+        (!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
         frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
@@ -273,9 +275,14 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     HfrTextures tex;
     FrameDevice d;
     memset(&d, 0, sizeof d);
-    if (hfr_textures_load(scene, &tex, err) != HFR_OK)
+    char key[3 * HFR_SCENE_PATH_MAX + 256]; /* the textures' identity (texture_cache.h) */
+    int keyed = !opt->no_cache && hfr_texture_cache_key(scene, key, sizeof key);
+    d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
+    if (!d.textures_kept && hfr_textures_load(scene, &tex, err) != HFR_OK)
         return err->status;
+    HfrTextures meta = tex; /* sizes and flags, for the cache: the upload frees tex */
     if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
+        device_release(&d);
         hfr_textures_free(&tex);
         return err->status;
     }
@@ -289,6 +296,9 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     else
         render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
     frame->device_bytes = device_bytes(&d);
+    frame->textures_kept = d.textures_kept;
+    if (err->status == HFR_OK && keyed && !d.textures_kept)
+        hfr_texture_cache_put(ctx, key, &meta, &d.buffers);
     device_release(&d);
     hfr_textures_free(&tex);
     if (err->status != HFR_OK)

@@ -33,6 +33,7 @@ typedef struct HfrFrame {
     double seconds;      /* wall time from texture load to read-back */
     double build_seconds;
     int build_from_cache;
+    int textures_kept; /* the textures were the context's, kept from an earlier frame */
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
     unsigned long long device_bytes; /* the frame's device buffers: textures, pyramid, hits, colour */
     HfrTessStats tess;

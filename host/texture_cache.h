@@ -1,0 +1,27 @@
+/* The textures of a context's last frame, kept on the device for the next frame that uses the
+ * same files (same paths, sizes and modification times) with the same address mode and height
+ * convention (the max-mipmap depends on both). Loading and decoding a 1024^2 scene's maps and
+ * building its pyramid costs ~60-80 ms per frame, which `hfr compare` and `hfr grid` otherwise
+ * pay for every configuration of one map. The device buffers are held by reference; nothing is
+ * copied, so a single render's memory does not change. */
+#ifndef HFR_TEXTURE_CACHE_H
+#define HFR_TEXTURE_CACHE_H
+
+#include "cl_runtime.h"
+#include "scene.h"
+#include "stages.h"
+#include "textures.h"
+
+/* The scene's texture identity into key (0 when a map cannot be stat'ed: no caching then,
+ * loading reports the error). */
+int hfr_texture_cache_key(const HfrScene *scene, char *key, size_t size);
+/* 1 and the kept textures' sizes and flags (no host pixels) with retained buffers in
+ * b->height, albedo, normal, pyramid, when the context holds textures of this key. */
+int hfr_texture_cache_get(HfrClContext *ctx, const char *key, HfrTextures *meta, HfrFrameBuffers *b);
+/* Keeps the frame's texture buffers (retained) and their sizes and flags under key. */
+void hfr_texture_cache_put(HfrClContext *ctx, const char *key, const HfrTextures *meta,
+                           const HfrFrameBuffers *b);
+/* Releases what the context kept. */
+void hfr_texture_cache_forget(HfrClContext *ctx);
+
+#endif
