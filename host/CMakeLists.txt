@@ -28,7 +28,6 @@ add_library(hfr_core STATIC
   program_cache.c
   kernel_assembly.c
   ${HFR_KERNEL_SOURCES_C}
-  quad_bounds.c
   render.c
   render_output.c
   stage_primary.c

@@ -1,7 +1,6 @@
 #include "cl_errors.h"
 #include "cl_launch.h"
 #include "kernel_variant.h"
-#include "quad_bounds.h"
 #include "stages.h"
 
 HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
@@ -21,12 +20,7 @@ HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err))
         return err->status;
-    if (simd) {
-        cl_int box[4];
-        hfr_quad_bounds(&p->camera, &p->surface, box);
-        if (hfr_cl_launch_arg(kernel, name, 12, sizeof box, box, err))
-            return err->status;
+    if (simd)
         return hfr_kernel_variant_launch_simd(queue, kernel, name, 8, origin, size, event, err);
-    }
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

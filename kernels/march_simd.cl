@@ -5,8 +5,7 @@
  * before it (host/render.c). Same arguments as hfr_march, plus the pixels
  * [x_begin, x_end) x [y_begin, y_end) of the launch: work-item (i, j) takes the block at
  * (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
- * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS); and quad_box, the pixels where the quad can
- * appear (host/quad_bounds.c): a block outside it is written as sky without casting its rays.
+ * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
  * The hits equal hfr_march's (tests/opencl/test_march_simd.c). */
 #include "shared/hfr_exact_simd.h"
 #include "shared/hfr_march_simd_ray.h"
@@ -48,22 +47,6 @@ static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits)
     for (int k = 0; k < HFR_SIMD_LANES; k++)
         if (p->index[k] >= 0 && !act[k])
             hits[p->index[k]] = simd_miss();
-}
-
-/* 1 when the whole block lies outside quad_box {x_min, x_max, y_min, y_max}, the pixels where
- * the quad can appear (host/quad_bounds.c): no lane's ray can meet it. */
-static int packet_outside(const SimdBlock *b, int4 quad_box)
-{
-    return b->x0 + HFR_SIMD_COLUMNS - 1 < quad_box.x || b->x0 > quad_box.y ||
-           b->y0 + HFR_SIMD_ROWS - 1 < quad_box.z || b->y0 > quad_box.w;
-}
-
-/* The miss record to every pixel of a block of sky. */
-static void packet_store_sky(const SimdBlock *b, int width, __global HfrHit *hits)
-{
-    for (int y = b->y0; y < b->y0 + HFR_SIMD_ROWS && y < b->y_end; y++)
-        for (int x = b->x0; x < b->x0 + HFR_SIMD_COLUMNS && x < b->x_end; x++)
-            hits[y * width + x] = simd_miss();
 }
 
 /* 0: no lane meets the quad (most of a frame's sky); the misses are written then. */
@@ -172,17 +155,13 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
                              HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
                              __global HfrHit *hits, __global const float *height_map,
                              __global const float *pyramid, int x_begin, int x_end, int y_begin,
-                             int y_end, int4 quad_box)
+                             int y_end)
 {
     SimdBlock b = {x_begin + (int)get_global_id(0) * HFR_SIMD_COLUMNS,
                    y_begin + (int)get_global_id(1) * HFR_SIMD_ROWS, min(x_end, cam.width),
                    min(y_end, cam.height)};
     if (b.x0 >= b.x_end || b.y0 >= b.y_end)
         return;
-    if (packet_outside(&b, quad_box)) {
-        packet_store_sky(&b, cam.width, hits);
-        return;
-    }
     SimdScene s = {&cam, &surf, &mat, &tech};
     HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
     if (tech.id == HFR_TECHNIQUE_EXACT) {
