@@ -39,6 +39,7 @@ static cJSON *measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int 
     }
     cJSON_AddNumberToObject(o, "runs", m->runs);
     add_sample(cJSON_AddObjectToObject(o, "median"), &m->median);
+    add_sample(cJSON_AddObjectToObject(o, "fastest"), &m->fastest);
     cJSON *samples = cJSON_AddArrayToObject(o, "samples");
     for (int i = 0; i < m->runs; i++) {
         cJSON *s = cJSON_CreateObject();
@@ -89,8 +90,10 @@ static cJSON *case_json(const HfrBenchResult *r)
     }
     cJSON_AddItemToObject(o, "native", measure_json(&r->native, c, 0));
     cJSON *sp = cJSON_AddObjectToObject(o, "speedup"); /* native time / OpenCL time */
-    int ok = r->cl.available && r->native.available && r->cl.median.march_ms > 0.0;
-    ok ? cJSON_AddNumberToObject(sp, "march", r->native.median.march_ms / r->cl.median.march_ms)
+    /* ray set-up + march on both sides: a CPU device's packet march does the set-up itself */
+    const HfrBenchSample *nat = &r->native.median, *ocl = &r->cl.median;
+    int ok = r->cl.available && r->native.available && ocl->march_ms > 0.0;
+    ok ? cJSON_AddNumberToObject(sp, "march", (nat->primary_ms + nat->march_ms) / (ocl->primary_ms + ocl->march_ms))
        : cJSON_AddNullToObject(sp, "march");
     ok ? cJSON_AddNumberToObject(sp, "frame", r->native.median.wall_ms / r->cl.median.wall_ms)
        : cJSON_AddNullToObject(sp, "frame");

@@ -47,7 +47,7 @@ static HfrBenchSample sample_of(const HfrFrame *f)
     return s;
 }
 
-/* The fields of HfrBenchSample that are medians (every double in it). */
+/* The fields of HfrBenchSample that are summarised (every double in it). */
 static const size_t sample_fields[] = {
     offsetof(HfrBenchSample, primary_ms),    offsetof(HfrBenchSample, march_ms),
     offsetof(HfrBenchSample, shade_ms),      offsetof(HfrBenchSample, tessellate_ms),
@@ -64,6 +64,10 @@ static void take_medians(HfrBenchMeasure *m)
         for (int i = 0; i < m->runs; i++)
             v[i] = *field(&m->samples[i], sample_fields[f]);
         *field(&m->median, sample_fields[f]) = hfr_bench_run_median(v, m->runs);
+        double least = v[0];
+        for (int i = 1; i < m->runs; i++)
+            least = v[i] < least ? v[i] : least;
+        *field(&m->fastest, sample_fields[f]) = least;
     }
     m->median.build_from_cache = 1;
     for (int i = 0; i < m->runs; i++)

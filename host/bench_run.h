@@ -26,6 +26,8 @@ typedef struct HfrBenchMeasure {
     int runs;
     HfrBenchSample samples[HFR_BENCH_MAX_RUNS];
     HfrBenchSample median; /* each field the median of its own samples */
+    HfrBenchSample fastest; /* each field the least of its samples: the scaling fits' y (timing
+                             * noise on a shared machine only ever adds time) */
     double fetches;        /* height fetches summed over the hit buffer (the same every run) */
     double micro_triangles; /* tessellation: micro-triangles in the frame; 0 otherwise */
     double device_bytes;   /* frame buffers + the most micro-geometry held at once; 0 native */

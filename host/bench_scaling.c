@@ -9,8 +9,10 @@ static double pixels(const HfrBenchResult *r) { return (double)r->c.width * (dou
 static double steps(const HfrBenchResult *r) { return (double)r->c.steps; }
 static double triangles(const HfrBenchResult *r) { return r->cl.micro_triangles; }
 static double fetches(const HfrBenchResult *r) { return r->cl.fetches; }
-static double kernels_ms(const HfrBenchResult *r) { return r->cl.median.kernels_ms; }
-static double march_ms(const HfrBenchResult *r) { return r->cl.median.march_ms; }
+/* The fastest run of each case: noise only adds time, and on a shared machine the medians'
+ * spread (a few ms) is of the order of what a step sweep adds to a march (bench/README.md). */
+static double kernels_ms(const HfrBenchResult *r) { return r->cl.fastest.kernels_ms; }
+static double march_ms(const HfrBenchResult *r) { return r->cl.fastest.march_ms; }
 
 typedef struct SeriesSpec {
     int sweep;

@@ -152,6 +152,11 @@ static HfrBenchResult fake(const HfrBenchCase *c, double kernels_ms, double marc
     r.cl.median.wall_ms = kernels_ms + 10.0;
     r.cl.median.build_ms = 5.0;
     r.cl.median.build_from_cache = 1;
+    /* the fits read the fastest runs: the medians carry noise that would spoil the exact
+     * slopes the test expects */
+    r.cl.fastest = r.cl.median;
+    r.cl.median.kernels_ms += c->width == 512 ? 0.8 : 0.0; /* not at 1080p: the targets' */
+    r.cl.median.march_ms += c->steps == 8 || c->steps == 16 ? 1.3 : 0.0;
     r.cl.fetches = 1000.0 * c->steps;
     return r;
 }
@@ -170,7 +175,7 @@ static void test_scaling_and_targets(void)
             snprintf(results[i].cl.note, sizeof results[i].cl.note, "not available: test");
         }
         if (strcmp(c->key, "exact") == 0) /* 3x pom 32's kernel time (same size) */
-            results[i].cl.median.kernels_ms = 3.0 * (2e-5 * px + 3.0);
+            results[i].cl.median.kernels_ms = 3.0 * results[i].cl.median.kernels_ms;
         if (c->native) {
             results[i].native = results[i].cl;
             results[i].native.median.march_ms = 5.0 * results[i].cl.median.march_ms;
