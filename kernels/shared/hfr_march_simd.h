@@ -61,6 +61,13 @@ typedef struct HfrSimdSearch {
     hfr_vi fetches, steps;
 } HfrSimdSearch;
 
+/* clamp(x, lo, hi) for int lanes and scalar bounds, as min(max(x, lo), hi) (its definition):
+ * Oclgrind 21.10's clamp(intN, int, int) returns garbage lanes (docs/hardening.md). */
+HFR_SIMD_INLINE hfr_vi hfr_simd_clamp_i(hfr_vi x, int lo, int hi)
+{
+    return min(max(x, (hfr_vi)lo), (hfr_vi)hi);
+}
+
 /* i mod n in [0, n) for a wrapped axis, equal to hfr_texel_index's i % n (+ n): for a power
  * of two the low bits; otherwise a float estimate of the quotient, corrected exactly in
  * integers (two rounds bring any int32 to within one period, the last selects fix it). */
@@ -79,8 +86,8 @@ HFR_SIMD_INLINE hfr_vi hfr_simd_wrap(hfr_vi i, int n)
 HFR_SIMD_INLINE void hfr_simd_axis(hfr_vi i, int n, int address, hfr_vi *i0, hfr_vi *i1)
 {
     if (address == HFR_ADDRESS_CLAMP_MODE) {
-        *i0 = clamp(i, 0, n - 1);
-        *i1 = clamp(i + 1, 0, n - 1);
+        *i0 = hfr_simd_clamp_i(i, 0, n - 1);
+        *i1 = hfr_simd_clamp_i(i + 1, 0, n - 1);
         return;
     }
     *i0 = hfr_simd_wrap(i, n);
@@ -136,7 +143,7 @@ HFR_SIMD_INLINE hfr_vi hfr_simd_step_count(int min_steps, int max_steps, hfr_vf 
 {
     hfr_vf n = mix((hfr_vf)((float)max_steps), (hfr_vf)((float)min_steps), clamp(cos_view, 0.0f, 1.0f));
     hfr_vi steps = hfr_vi_from_f(n + 0.5f);
-    return clamp(steps, 1, HFR_MAX_LINEAR_STEPS);
+    return hfr_simd_clamp_i(steps, 1, HFR_MAX_LINEAR_STEPS);
 }
 
 /* hfr_march_linear for the lanes in `active`: sample i of a lane is at d = i / n (d = 1 for
@@ -151,7 +158,9 @@ HFR_SIMD_INLINE HfrSimdSearch hfr_simd_linear(const HfrHeightField *hf, const Hf
     s.steps -= active;
     hfr_vi searching = active & ~(s.gap_above >= 0.0f); /* else: entered at a peak */
     hfr_vf step = 1.0f / hfr_vf_from_i(n);
-    for (int i = 1; any(searching); i++) {
+    /* i <= the cap: n is clamped to it, so this never ends a search early; it bounds the loop
+     * even where a driver got n wrong (Oclgrind 21.10, docs/hardening.md) */
+    for (int i = 1; any(searching) && i <= HFR_MAX_LINEAR_STEPS; i++) {
         hfr_vi last = (hfr_vi)i == n;
         hfr_vf d = select((hfr_vf)(float)i * step, (hfr_vf)1.0f, last);
         hfr_vf gap = hfr_simd_gap(hf, r, d, searching, &s.fetches);

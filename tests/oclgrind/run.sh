@@ -7,18 +7,22 @@
 # --skip-unavailable: a technique this build does not have yet exits 77 (ctest SKIP).
 # --no-uninitialized: leave out the uninitialised-read check where Oclgrind 21.10 reports
 #   false positives (docs/hardening.md): it does not count clEnqueueFillBuffer as initialising.
-# The march runs as the plain (one pixel per work-item, GPU-shaped) kernel: hfr_march_simd
-# cannot run under Oclgrind 21.10 (docs/hardening.md, "Known gaps").
+# --packet: the CPU packet kernels (hfr_march_simd, hfr_shade_simd) instead of the plain ones,
+#   from a copy of kernels/ whose HFR_SIMD_INLINE is plain `static inline`: Oclgrind 21.10
+#   cannot create kernels whose helpers are always_inline (docs/hardening.md, "Known gaps").
+# Otherwise march and shade run as the plain (one pixel per work-item, GPU-shaped) kernels.
 source "$(dirname "$0")/../cli/lib.sh"
 cli_init "$1" "$2" "$3"
 shift 3
 FIXTURE=$SRC/tests/oclgrind
 SKIP_UNAVAILABLE=0
+PACKET=0
 UNINIT=(--uninitialized)
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case "$1" in
     --skip-unavailable) SKIP_UNAVAILABLE=1 ;;
     --no-uninitialized) UNINIT=() ;;
+    --packet) PACKET=1 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 1 ;;
     esac
     shift
@@ -34,6 +38,14 @@ export HFR_CACHE_DIR=$SCRATCH/cache
 # device, and selecting it fails loudly instead of silently testing PoCL.
 export HFR_DEVICE=Oclgrind
 export HFR_KERNEL_VARIANT=plain
+if [ "$PACKET" -eq 1 ]; then
+    cp -r "$SRC/kernels" "$SCRATCH/kernels"
+    inline='#define HFR_SIMD_INLINE inline __attribute__((always_inline))'
+    grep -qF "$inline" "$SCRATCH/kernels/shared/hfr_march_simd.h" ||
+        fail "HFR_SIMD_INLINE's definition not found in hfr_march_simd.h (update run.sh)"
+    sed -i "s|$inline|#define HFR_SIMD_INLINE static inline|" "$SCRATCH/kernels/shared/hfr_march_simd.h"
+    export HFR_KERNEL_DIR=$SCRATCH/kernels HFR_KERNEL_VARIANT=simd
+fi
 # -cl-opt-disable: Oclgrind 21.10 cannot run the optimiser's output (clCreateKernel fails on
 # "Undefined external function: llvm.experimental.noalias.scope.decl", and its uninitialised
 # plugin segfaults in memcpy on optimised kernels). Unoptimised IR keeps every private load and

@@ -26,6 +26,17 @@ set(_og_scene FIXTURE/scene.json --no-cache -o out.png --exr out.exr)
 foreach(t flat normal parallax parallax-limited steep pom relief exact)
   hfr_add_oclgrind_test(oclgrind_render_${t} -- render ${_og_scene} --technique ${t})
 endforeach()
+# The CPU packet kernels (run.sh --packet): the packet march (parallax, linear search with
+# secant and binary refinement, the exact walk; clamp addressing and the depth convention) and
+# the packet shade with hard, exact and soft shadows, a normal map and a point light.
+foreach(t parallax pom relief exact)
+  hfr_add_oclgrind_test(oclgrind_packet_${t} --packet -- render ${_og_scene} --technique ${t})
+endforeach()
+hfr_add_oclgrind_test(oclgrind_packet_steep_clamp_depth --packet --
+  render ${_og_scene} --technique steep --set surface.address=clamp --set material.convention=depth)
+hfr_add_oclgrind_test(oclgrind_packet_soft_point --packet --
+  render ${_og_scene} --technique parallax-limited --set technique.shadows=soft
+  --set material.normal_map=normal.png --set light.type=point --set "light.position=[0.5,1.5,0.5]")
 # The normal map from a file (the others derive it from the height map).
 hfr_add_oclgrind_test(oclgrind_render_normal_map --
   render ${_og_scene} --technique normal --set material.normal_map=normal.png)
