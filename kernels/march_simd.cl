@@ -143,8 +143,7 @@ static void packet_parallax(const SimdScene *s, const HfrHeightField *hf, const 
                    ? cos_view
                    : select((hfr_vf)1.0f, cos_view / t->parallax_min_cos, cos_view < t->parallax_min_cos);
     float d_ref = 1.0f - t->reference_plane;
-    hfr_vf stored = hfr_simd_sample1(hf, p.rays.r.u0 + d_ref * p.rays.r.du, p.rays.r.v0 + d_ref * p.rays.r.dv);
-    hfr_vf depth = 1.0f - (hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - stored : stored);
+    hfr_vf depth = hfr_simd_relief_depth(hf, p.rays.r.u0 + d_ref * p.rays.r.du, p.rays.r.v0 + d_ref * p.rays.r.dv);
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d_ref + (depth - d_ref) * k, s->surf, t);
     HfrSimdSearch counts; /* one fetch, one step (packet_store writes only the active lanes) */
     counts.fetches = counts.steps = (hfr_vi)1;

@@ -128,14 +128,19 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_sample1(const HfrHeightField *hf, hfr_vf u, hfr_
     return mix(top, bottom, t.fy);
 }
 
+/* hfr_relief_depth per lane (the fetch is the caller's to count): 1 - elevation at (u, v). */
+HFR_SIMD_INLINE hfr_vf hfr_simd_relief_depth(const HfrHeightField *hf, hfr_vf u, hfr_vf v)
+{
+    hfr_vf s = hfr_simd_sample1(hf, u, v);
+    return 1.0f - (hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - s : s);
+}
+
 /* hfr_relief_gap per lane; `live` lanes count the fetch. */
 HFR_SIMD_INLINE hfr_vf hfr_simd_gap(const HfrHeightField *hf, const HfrSimdRay *r, hfr_vf d, hfr_vi live,
                                hfr_vi *fetches)
 {
-    hfr_vf s = hfr_simd_sample1(hf, r->u0 + d * r->du, r->v0 + d * r->dv);
-    hfr_vf elevation = hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - s : s;
     *fetches -= live; /* live is -1 per counting lane */
-    return d - (1.0f - elevation);
+    return d - hfr_simd_relief_depth(hf, r->u0 + d * r->du, r->v0 + d * r->dv);
 }
 
 /* hfr_march_step_count per lane. */

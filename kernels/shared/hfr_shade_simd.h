@@ -168,8 +168,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixel
         return (hfr_vf)1.0f;
     /* hfr_relief_depth: a linear search's hit lies up to a step below the surface and would
      * shadow itself, so the shadow ray ends on the surface under the hit */
-    hfr_vf stored = hfr_simd_sample1(hf, u, v);
-    hfr_vf d_hit = 1.0f - (hf->convention == HFR_CONVENTION_DEPTH ? 1.0f - stored : stored);
+    hfr_vf d_hit = hfr_simd_relief_depth(hf, u, v);
     /* hfr_shadow_ray: the descending light ray ending at (u, v, d_hit) */
     hfr_vf lx = hfr_simd_dot(to_light, surf->tangent), ly = hfr_simd_dot(to_light, surf->bitangent);
     hfr_vf lz = hfr_simd_dot(to_light, surf->normal);
