@@ -13,6 +13,7 @@
 #include "height_pyramid.h"
 #include "kernel_variant.h"
 #include "render_params.h"
+#include "simd_test_scene.h"
 #include "stages.h"
 #include "test_util.h"
 
@@ -38,7 +39,7 @@ typedef struct Maps {
     HfrHeightPyramid pyramid;
 } Maps;
 
-/* Smooth waves plus a step: both the refinements' easy and hard cases. */
+/* The height pattern of simd_test_scene.h and its max-mipmap. */
 static void make_maps(Maps *m, int w, int h, int address, int convention)
 {
     m->w = w;
@@ -46,8 +47,7 @@ static void make_maps(Maps *m, int w, int h, int address, int convention)
     m->height = malloc(sizeof(float) * (size_t)(w * h));
     for (int j = 0; j < h; j++)
         for (int i = 0; i < w; i++)
-            m->height[j * w + i] = (float)(0.45 + 0.2 * sin(2 * M_PI * i / w) * cos(4 * M_PI * j / h) +
-                                           ((i / 8 + j / 8) % 2 ? 0.3 : 0.0));
+            m->height[j * w + i] = simd_test_height(i, j, w, h);
     HfrError err;
     hfr_error_clear(&err);
     CHECK(hfr_height_pyramid_build(m->height, w, h, address, convention, &m->pyramid, &err) == HFR_OK);
@@ -55,20 +55,7 @@ static void make_maps(Maps *m, int w, int h, int address, int convention)
 
 static void make_scene(HfrScene *s, const Case *c, int technique)
 {
-    memset(s, 0, sizeof *s);
-    float pos[3] = {0.3f, c->cam_y, c->cam_z}, up[3] = {0, 1, 0};
-    memcpy(s->camera.position, pos, sizeof pos);
-    memcpy(s->camera.up, up, sizeof up);
-    s->camera.fov_y_deg = 50.0f;
-    s->camera.width = c->width;
-    s->camera.height = c->height;
-    s->surface.size[0] = s->surface.size[1] = 2.0f;
-    s->surface.normal[1] = 1.0f;
-    s->surface.tangent[0] = 1.0f;
-    s->surface.uv_tiling[0] = s->surface.uv_tiling[1] = 2.0f;
-    s->surface.address = c->address;
-    s->material.depth_scale = 0.15f;
-    s->material.convention = c->convention;
+    simd_test_scene(s, c->width, c->height, c->cam_y, c->cam_z, c->address, c->convention);
     s->technique.id = (HfrTechniqueId)technique;
     s->technique.min_steps = 8;
     s->technique.max_steps = 32;

@@ -10,6 +10,7 @@
 #include "render_output.h"
 #include "scene.h"
 #include "test_util.h"
+#include "test_temp_dir.h"
 
 static char dir[1024];
 
@@ -138,11 +139,7 @@ static void render_and_check(ClFixture *fx, const char *technique, int known)
 
 int main(void)
 {
-    const char *tmp = getenv("HFR_TEST_TMP");
-    snprintf(dir, sizeof dir, "%s/render-exr-%d", tmp ? tmp : "/tmp", (int)getpid());
-    char cmd[3000];
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_make(dir, sizeof dir, "render-exr"));
     write_height_map();
     ClFixture fx;
     if (!cl_fixture_open(&fx))
@@ -151,7 +148,6 @@ int main(void)
     render_and_check(&fx, "normal", 1);
     render_and_check(&fx, "relief", 0); /* marched: fetches and iterations vary per pixel */
     cl_fixture_close(&fx);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_remove(dir));
     return test_report("test_render_exr");
 }

@@ -12,6 +12,7 @@
 #include "cl_fixture.h"
 #include "height_pyramid.h"
 #include "render_params.h"
+#include "simd_test_scene.h"
 #include "stages.h"
 #include "test_util.h"
 
@@ -64,8 +65,7 @@ static void make_maps(Maps *m, const Case *c)
     t->height = (HfrImage){w, h, 1, malloc(sizeof(float) * (size_t)(w * h))};
     for (int j = 0; j < h; j++)
         for (int i = 0; i < w; i++)
-            t->height.pixels[j * w + i] = (float)(0.45 + 0.2 * sin(2 * M_PI * i / w) * cos(4 * M_PI * j / h) +
-                                                  ((i / 8 + j / 8) % 2 ? 0.3 : 0.0));
+            t->height.pixels[j * w + i] = simd_test_height(i, j, w, h);
     t->has_height = c->height_map;
     /* albedo and normal maps of other sizes than the height map's */
     t->albedo = (HfrImage){w + 3, h + 5, 4, make_rgba(w + 3, h + 5, 0)};
@@ -79,20 +79,7 @@ static void make_maps(Maps *m, const Case *c)
 
 static void make_scene(HfrScene *s, const Case *c)
 {
-    memset(s, 0, sizeof *s);
-    float pos[3] = {0.3f, 0.9f, 1.8f}, up[3] = {0, 1, 0};
-    memcpy(s->camera.position, pos, sizeof pos);
-    memcpy(s->camera.up, up, sizeof up);
-    s->camera.fov_y_deg = 50.0f;
-    s->camera.width = c->width;
-    s->camera.height = c->height;
-    s->surface.size[0] = s->surface.size[1] = 2.0f;
-    s->surface.normal[1] = 1.0f;
-    s->surface.tangent[0] = 1.0f;
-    s->surface.uv_tiling[0] = s->surface.uv_tiling[1] = 2.0f;
-    s->surface.address = c->address;
-    s->material.depth_scale = 0.15f;
-    s->material.convention = c->convention;
+    simd_test_scene(s, c->width, c->height, 0.9f, 1.8f, c->address, c->convention);
     float albedo[3] = {0.7f, 0.5f, 0.3f};
     memcpy(s->material.albedo_color, albedo, sizeof albedo);
     s->material.specular = 0.3f;

@@ -11,6 +11,7 @@
 #include "render.h"
 #include "scene.h"
 #include "test_util.h"
+#include "test_temp_dir.h"
 
 enum { W = 80, H = 60 };
 static const double cam[3] = {0.0, 0.6, 1.6}, at[3] = {0.3, 0.0, 0.2}, depth = 0.3;
@@ -41,14 +42,10 @@ static int inside_at(int x, int y, double h)
 
 int main(void)
 {
-    const char *tmp = getenv("HFR_TEST_TMP");
     char dir[1024], scene_path[1200], map_path[1200];
-    snprintf(dir, sizeof dir, "%s/silhouette-%d", tmp ? tmp : "/tmp", (int)getpid());
+    CHECK(test_temp_dir_make(dir, sizeof dir, "silhouette"));
     snprintf(scene_path, sizeof scene_path, "%s/scene.json", dir);
     snprintf(map_path, sizeof map_path, "%s/zero.png", dir);
-    char cmd[1300];
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
-    CHECK(system(cmd) == 0);
     float zero[16] = {0};
     HfrImage img = {4, 4, 1, zero};
     HfrError err;
@@ -84,7 +81,6 @@ int main(void)
     if (frame.hits)
         hfr_render_frame_free(&frame);
     cl_fixture_close(&fx);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_remove(dir));
     return test_report("test_silhouette");
 }

@@ -16,6 +16,7 @@
 #include "tess_plan.h"
 #include "tess_stages.h"
 #include "test_util.h"
+#include "test_temp_dir.h"
 #include "textures.h"
 
 static ClFixture fx;
@@ -284,12 +285,10 @@ static void check_convergence(void)
 
 int main(void)
 {
-    const char *tmp = getenv("HFR_TEST_TMP"), *src = getenv("HFR_TEST_SOURCE");
-    char dir[1024], cmd[1100];
-    snprintf(dir, sizeof dir, "%s/tess-render-%d", tmp ? tmp : "/tmp", (int)getpid());
+    const char *src = getenv("HFR_TEST_SOURCE");
+    char dir[1024];
     snprintf(sine_scene, sizeof sine_scene, "%s/../assets/scenes/sine.json", src ? src : "tests");
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_make(dir, sizeof dir, "tess-render"));
     if (!cl_fixture_open(&fx))
         return 1;
     if (hfr_tess_kernels_create(&fx.ctx, 1, &kernels, NULL, &fx.err) != HFR_OK) {
@@ -302,7 +301,6 @@ int main(void)
     check_convergence();
     hfr_tess_kernels_release(&kernels);
     cl_fixture_close(&fx);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_remove(dir));
     return test_report("test_tess_render");
 }

@@ -12,6 +12,7 @@
 #include "render.h"
 #include "scene.h"
 #include "test_util.h"
+#include "test_temp_dir.h"
 #include "texture_cache.h"
 
 static char dir[1024];
@@ -66,11 +67,7 @@ static int same_frame(const HfrFrame *a, const HfrFrame *b)
 
 int main(void)
 {
-    const char *tmp = getenv("HFR_TEST_TMP");
-    snprintf(dir, sizeof dir, "%s/texture-cache-%d", tmp ? tmp : "/tmp", (int)getpid());
-    char cmd[3000];
-    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_make(dir, sizeof dir, "texture-cache"));
     write_scene();
     write_height_map(0.5f, 1000000000);
     ClFixture fx;
@@ -104,7 +101,6 @@ int main(void)
     hfr_render_frame_free(&first);
     hfr_render_frame_free(&changed);
     cl_fixture_close(&fx);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-    CHECK(system(cmd) == 0);
+    CHECK(test_temp_dir_remove(dir));
     return test_report("test_texture_cache");
 }
