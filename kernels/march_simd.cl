@@ -59,7 +59,7 @@ static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __
     HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, x, y);
     HfrSimdBase base = hfr_simd_primary_hit(s->cam, s->surf, dir);
     p->active = base.hit & inside;
-    if (!any(p->active)) {
+    if (!hfr_simd_any(p->active)) {
         packet_store_misses(p, hits);
         return 0;
     }

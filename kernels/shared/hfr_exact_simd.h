@@ -61,9 +61,9 @@ HFR_SIMD_INLINE hfr_vi hfr_simd_floor_div(hfr_vi c, const HfrSimdExactAxis *a)
 {
     if (a->shift >= 0)
         return c >> a->shift;
-    hfr_vi q = hfr_vi_from_f(floor(hfr_vf_from_i(c) * a->inv));
+    hfr_vi q = hfr_vi_from_f(hfr_simd_floor(hfr_vf_from_i(c) * a->inv));
     hfr_vi r = c - q * a->n;
-    hfr_vi q2 = hfr_vi_from_f(floor(hfr_vf_from_i(r) * a->inv));
+    hfr_vi q2 = hfr_vi_from_f(hfr_simd_floor(hfr_vf_from_i(r) * a->inv));
     q += q2;
     r -= q2 * a->n;
     q = select(q, q - 1, r < 0);
@@ -80,7 +80,7 @@ HFR_SIMD_INLINE HfrSimdExactRay hfr_simd_exact_ray_setup(const HfrSimdRay *ray, 
 {
     HfrSimdExactRay r;
     hfr_vf x0 = ray->u0 * (float)w - 0.5f, y0 = ray->v0 * (float)h - 0.5f;
-    hfr_vf fx = floor(x0), fy = floor(y0);
+    hfr_vf fx = hfr_simd_floor(x0), fy = hfr_simd_floor(y0);
     r.ox = hfr_vi_from_f(fx);
     r.oy = hfr_vi_from_f(fy);
     r.fx = x0 - fx;
@@ -96,7 +96,7 @@ HFR_SIMD_INLINE HfrSimdExactRay hfr_simd_exact_ray_setup(const HfrSimdRay *ray, 
 HFR_SIMD_INLINE hfr_vi hfr_simd_exact_cell_at(hfr_vi o, hfr_vf f, hfr_vf dir, hfr_vf d)
 {
     hfr_vf x = f + d * dir;
-    hfr_vf c = floor(x);
+    hfr_vf c = hfr_simd_floor(x);
     c = select(c, c - 1.0f, (dir < 0.0f) & (x == c));
     return o + hfr_vi_from_f(clamp(c, -536870912.0f, 536870912.0f));
 }
@@ -223,7 +223,7 @@ HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
     res.d = (hfr_vf)0.0f;
     res.found = res.fetches = res.visits = (hfr_vi)0;
     /* every iteration adds a visit to each live lane, which stops at the limit: bounded */
-    while (any(live)) {
+    while (hfr_simd_any(live)) {
         res.visits -= live; /* live is -1 per walking lane */
         hfr_vi xlo, xhi, ylo, yhi;
         hfr_vi lw = hfr_simd_level_size(w, level), lh = hfr_simd_level_size(h, level);
@@ -240,15 +240,15 @@ HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
         hfr_vi descend = pass & (level > 0), solve = pass & ~descend;
         /* descent: nothing to hit above the node's highest point, advance to it */
         hfr_vi advance = descend & (d < min_depth);
-        if (any(advance)) {
+        if (hfr_simd_any(advance)) {
             d = select(d, min_depth, advance);
             cx = select(cx, hfr_simd_exact_follow(cx, xlo, xhi, r.ox, r.fx, r.dx, d), advance);
             cy = select(cy, hfr_simd_exact_follow(cy, ylo, yhi, r.oy, r.fy, r.dy, d), advance);
         }
         level += descend; /* -1 per descending lane */
-        if (any(descend))
+        if (hfr_simd_any(descend))
             offset -= select((hfr_vi)0, hfr_simd_level_size(w, level) * hfr_simd_level_size(h, level), descend);
-        if (any(solve)) {
+        if (hfr_simd_any(solve)) {
             hfr_vf tau = hfr_simd_exact_cell_root(hf, &r, cx, cy, d, d_out, solve);
             res.fetches += select((hfr_vi)0, (hfr_vi)4, solve);
             hfr_vi hit = solve & (tau >= 0.0f);
@@ -261,7 +261,7 @@ HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
         res.d = select(res.d, (hfr_vf)1.0f, miss);
         live &= ~miss;
         stepping &= ~miss;
-        if (any(stepping)) {
+        if (hfr_simd_any(stepping)) {
             /* hfr_exact_step: the crossed axis by an integer step, the other re-located */
             hfr_vi nx = select(hfr_simd_exact_follow(cx, xlo, xhi, r.ox, r.fx, r.dx, d_out),
                                select(xlo - 1, xhi, r.dx > 0.0f), ex <= ey);

@@ -61,6 +61,30 @@ typedef struct HfrSimdSearch {
     hfr_vi fetches, steps;
 } HfrSimdSearch;
 
+/* any(m): whether some lane's sign bit is set, as one OR of the lanes and one test (LLVM makes
+ * it a vector OR reduction). PoCL's any() on int16 tests the lanes in eight separate branches,
+ * a third of a search step's instructions. */
+HFR_SIMD_INLINE int hfr_simd_any(hfr_vi m)
+{
+#if HFR_SIMD_LANES == 16
+    return (m.s0 | m.s1 | m.s2 | m.s3 | m.s4 | m.s5 | m.s6 | m.s7 | m.s8 | m.s9 | m.sa | m.sb |
+            m.sc | m.sd | m.se | m.sf) < 0;
+#else
+    return (m.s0 | m.s1 | m.s2 | m.s3 | m.s4 | m.s5 | m.s6 | m.s7) < 0;
+#endif
+}
+
+/* floor(x) per lane, exactly (signed zeros, infinities and NaNs included): PoCL's vector
+ * floor is a long software sequence. Below 2^23 in magnitude a float converts to int exactly
+ * after truncation, and truncation is floor plus one for negative non-integers; from 2^23 on
+ * (and for zeros, infinities and NaNs) x is its own floor. */
+HFR_SIMD_INLINE hfr_vf hfr_simd_floor(hfr_vf x)
+{
+    hfr_vf t = hfr_vf_from_i(hfr_vi_from_f(x));
+    t = select(t, t - 1.0f, t > x);
+    return select(x, t, (fabs(x) < 0x1p23f) & (x != 0.0f));
+}
+
 /* clamp(x, lo, hi) for int lanes and scalar bounds, as min(max(x, lo), hi) (its definition):
  * Oclgrind 21.10's clamp(intN, int, int) returns garbage lanes (docs/hardening.md). */
 HFR_SIMD_INLINE hfr_vi hfr_simd_clamp_i(hfr_vi x, int lo, int hi)
@@ -76,8 +100,8 @@ HFR_SIMD_INLINE hfr_vi hfr_simd_wrap(hfr_vi i, int n)
     if ((n & (n - 1)) == 0)
         return i & (n - 1);
     float inv = 1.0f / (float)n;
-    hfr_vi r = i - hfr_vi_from_f(floor(hfr_vf_from_i(i) * inv)) * n;
-    r = r - hfr_vi_from_f(floor(hfr_vf_from_i(r) * inv)) * n;
+    hfr_vi r = i - hfr_vi_from_f(hfr_simd_floor(hfr_vf_from_i(i) * inv)) * n;
+    r = r - hfr_vi_from_f(hfr_simd_floor(hfr_vf_from_i(r) * inv)) * n;
     r = select(r, r + n, r < 0);
     return select(r, r - n, r >= n);
 }
@@ -104,7 +128,7 @@ HFR_SIMD_INLINE HfrSimdBilinear hfr_simd_bilinear(int w, int h, int address, hfr
 {
     HfrSimdBilinear t;
     hfr_vf x = u * (float)w - 0.5f, y = v * (float)h - 0.5f;
-    hfr_vf x0 = floor(x), y0 = floor(y);
+    hfr_vf x0 = hfr_simd_floor(x), y0 = hfr_simd_floor(y);
     t.fx = x - x0;
     t.fy = y - y0;
     hfr_vi i0, i1, j0, j1;
@@ -165,7 +189,7 @@ HFR_SIMD_INLINE HfrSimdSearch hfr_simd_linear(const HfrHeightField *hf, const Hf
     hfr_vf step = 1.0f / hfr_vf_from_i(n);
     /* i <= the cap: n is clamped to it, so this never ends a search early; it bounds the loop
      * even where a driver got n wrong (Oclgrind 21.10, docs/hardening.md) */
-    for (int i = 1; any(searching) && i <= HFR_MAX_LINEAR_STEPS; i++) {
+    for (int i = 1; hfr_simd_any(searching) && i <= HFR_MAX_LINEAR_STEPS; i++) {
         hfr_vi last = (hfr_vi)i == n;
         hfr_vf d = select((hfr_vf)(float)i * step, (hfr_vf)1.0f, last);
         hfr_vf gap = hfr_simd_gap(hf, r, d, searching, &s.fetches);
@@ -202,7 +226,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_refine(const HfrHeightField *hf, const HfrSimdRa
     /* the scalar test's exact negation (NaNs go the same way) */
     hfr_vi refining = active & ~(s->d_below <= s->d_above) & ~(s->gap_below == 0.0f);
     int n = estimates < 1 ? 1 : (estimates > HFR_MAX_REFINE_STEPS ? HFR_MAX_REFINE_STEPS : estimates);
-    for (int k = 0; k < n && any(refining); k++) {
+    for (int k = 0; k < n && hfr_simd_any(refining); k++) {
         hfr_vf est = kind == HFR_REFINE_SECANT ? hfr_simd_secant_point(s)
                                                : 0.5f * (s->d_above + s->d_below);
         d = select(d, est, refining);

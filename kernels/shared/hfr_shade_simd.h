@@ -124,7 +124,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_shadow_hard(const HfrHeightField *hf, const HfrS
     n = n < 1 ? 1 : (n > HFR_MAX_SHADOW_STEPS ? HFR_MAX_SHADOW_STEPS : n);
     hfr_vf visibility = (hfr_vf)1.0f;
     hfr_vi fetches = (hfr_vi)0; /* shadow fetches are not counted */
-    for (int j = 0; j < n && any(live); j++) {
+    for (int j = 0; j < n && hfr_simd_any(live); j++) {
         hfr_vf d = d_hit * (float)j / (float)n;
         hfr_vi blocked = live & (hfr_simd_gap(hf, r, d, live, &fetches) > 1e-3f);
         visibility = select(visibility, (hfr_vf)0.0f, blocked);

@@ -1,6 +1,8 @@
-# The SIMD (packet) march and shade for CPU devices: parity with the per-pixel kernels, and a bench.
+# The SIMD (packet) march and shade for CPU devices: parity with the per-pixel kernels, their lane
+# helpers against C, and a bench.
 hfr_add_c_test(test_march_simd opencl hfr_core opencl/test_march_simd.c)
 hfr_add_c_test(test_shade_simd opencl hfr_core opencl/test_shade_simd.c)
+hfr_add_c_test(test_simd_lanes opencl hfr_core opencl/test_simd_lanes.c)
 # Not a test: timings (bench/simd_notes.md). Run it from the build folder with
 # HFR_TEST_SOURCE=<repo>/tests tests/test_march_simd_bench pom 7
 add_executable(test_march_simd_bench opencl/test_march_simd_bench.c)

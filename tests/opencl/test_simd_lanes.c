@@ -1,0 +1,114 @@
+/* The packet kernels' lane helpers against independent answers: hfr_simd_floor equals C's floor
+ * bit for bit (signed zeros, infinities, NaNs, halves, integers, values past 2^23 and 2^31), and
+ * hfr_simd_any is true exactly when some lane's sign bit is set. */
+#include <float.h>
+#include <stdint.h>
+
+#include "cl_fixture.h"
+#include "shared/hfr_march_simd_lanes.h"
+#include "test_util.h"
+
+enum { PACKETS = 64, COUNT = PACKETS * HFR_SIMD_LANES };
+
+static uint32_t bits_of(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+/* Edge cases first, then a spread of magnitudes around every integer scale up to 2^40. */
+static void floor_inputs(float *v)
+{
+    const float edges[] = {0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 0.999999940f, -0.999999940f,
+                           1.5f, -1.5f, 2.5f, -2.5f, 8388607.5f, -8388607.5f, 8388608.0f,
+                           -8388608.0f, 8388609.0f, 16777216.0f, 2147483520.0f, -2147483648.0f,
+                           4294967296.0f, -4294967296.0f, 1e30f, -1e30f, FLT_MIN, -FLT_MIN,
+                           1e-45f, -1e-45f, INFINITY, -INFINITY, NAN, -NAN};
+    int n = (int)(sizeof edges / sizeof edges[0]), i = 0;
+    for (; i < n; i++)
+        v[i] = edges[i];
+    uint32_t state = 12345u;
+    for (; i < COUNT; i++) {
+        state = state * 1664525u + 1013904223u;
+        float unit = (float)(state >> 8) / 16777216.0f;          /* [0, 1) */
+        float scale = ldexpf(1.0f, (int)(state % 41u) - 1);      /* 2^-1 .. 2^39 */
+        v[i] = (state & 1u ? -1.0f : 1.0f) * unit * scale;
+    }
+}
+
+static void check_floor(ClFixture *fx, cl_program program)
+{
+    static float in[COUNT], out[COUNT];
+    floor_inputs(in);
+    cl_int rc;
+    cl_kernel k = clCreateKernel(program, "test_simd_floor", &rc);
+    cl_mem a = cl_fixture_buffer(fx, sizeof in, in), b = cl_fixture_buffer(fx, sizeof out, NULL);
+    size_t global = PACKETS;
+    CHECK(rc == CL_SUCCESS && a && b);
+    if (rc != CL_SUCCESS || !a || !b)
+        return;
+    clSetKernelArg(k, 0, sizeof a, &a);
+    clSetKernelArg(k, 1, sizeof b, &b);
+    CHECK(clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &global, NULL, 0, NULL, NULL) == CL_SUCCESS);
+    CHECK(cl_fixture_read(fx, b, sizeof out, out));
+    int differ = 0;
+    for (int i = 0; i < COUNT; i++) {
+        float want = floorf(in[i]);
+        int same = isnan(want) ? isnan(out[i]) : bits_of(out[i]) == bits_of(want);
+        if (!same && differ++ < 5)
+            fprintf(stderr, "floor(%.9g) = %.9g, hfr_simd_floor gave %.9g\n", in[i], want, out[i]);
+    }
+    CHECK(differ == 0);
+    clReleaseMemObject(a);
+    clReleaseMemObject(b);
+    clReleaseKernel(k);
+}
+
+/* Packet p: no lane set, one lane (p % lanes) negative, or mixed positives. */
+static void check_any(ClFixture *fx, cl_program program)
+{
+    static int in[COUNT], out[PACKETS], want[PACKETS];
+    for (int p = 0; p < PACKETS; p++) {
+        int kind = p % 4;
+        for (int k = 0; k < HFR_SIMD_LANES; k++)
+            in[p * HFR_SIMD_LANES + k] = kind == 0 ? 0 : (kind == 1 ? 0x7fffffff : k + p);
+        if (kind >= 2) /* a mask lane (-1) or just the sign bit, at a lane that moves */
+            in[p * HFR_SIMD_LANES + p % HFR_SIMD_LANES] = kind == 2 ? -1 : INT32_MIN;
+        want[p] = 0;
+        for (int k = 0; k < HFR_SIMD_LANES; k++)
+            want[p] |= in[p * HFR_SIMD_LANES + k] < 0;
+    }
+    cl_int rc;
+    cl_kernel k = clCreateKernel(program, "test_simd_any", &rc);
+    cl_mem a = cl_fixture_buffer(fx, sizeof in, in), b = cl_fixture_buffer(fx, sizeof out, NULL);
+    size_t global = PACKETS;
+    CHECK(rc == CL_SUCCESS && a && b);
+    if (rc != CL_SUCCESS || !a || !b)
+        return;
+    clSetKernelArg(k, 0, sizeof a, &a);
+    clSetKernelArg(k, 1, sizeof b, &b);
+    CHECK(clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &global, NULL, 0, NULL, NULL) == CL_SUCCESS);
+    CHECK(cl_fixture_read(fx, b, sizeof out, out));
+    for (int p = 0; p < PACKETS; p++)
+        CHECK((out[p] != 0) == want[p]);
+    clReleaseMemObject(a);
+    clReleaseMemObject(b);
+    clReleaseKernel(k);
+}
+
+int main(void)
+{
+    ClFixture fx;
+    if (!cl_fixture_open(&fx))
+        return 1;
+    cl_program program = cl_fixture_build_test_file(&fx, "test_simd_lanes.cl");
+    CHECK(program != NULL);
+    if (program) {
+        check_floor(&fx, program);
+        check_any(&fx, program);
+        clReleaseProgram(program);
+    }
+    cl_fixture_close(&fx);
+    return test_report("test_simd_lanes");
+}
