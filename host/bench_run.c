@@ -116,48 +116,70 @@ static HfrStatus not_available(HfrBenchMeasure *m, const HfrScene *scene, HfrErr
     return HFR_OK;
 }
 
-HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
-                               HfrBenchMeasure *m, HfrError *err)
+/* One measured OpenCL frame into m->samples[i] (i = -1: the warm-up, which absorbs the program
+ * build on a cache miss and the driver's compilation at the first enqueue of each kernel and
+ * work size). */
+static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, HfrBenchMeasure *m, int i,
+                               HfrError *err)
 {
-    memset(m, 0, sizeof *m);
-    m->runs = clamp_runs(runs);
     HfrFrame f;
-    /* The warm-up absorbs the program build (cache miss) and the driver's compilation at the
-     * first enqueue of each kernel and work size. */
     if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
-        return not_available(m, scene, err);
-    hfr_render_frame_free(&f);
-    for (int i = 0; i < m->runs; i++) {
-        if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
-            return not_available(m, scene, err);
+        return err->status;
+    if (i >= 0)
         m->samples[i] = sample_of(&f);
-        if (i == 0)
-            take_counts(m, &f);
-        hfr_render_frame_free(&f);
-    }
-    m->available = 1;
-    take_medians(m);
+    if (i == 0)
+        take_counts(m, &f);
+    hfr_render_frame_free(&f);
     return HFR_OK;
 }
 
-HfrStatus hfr_bench_run_native(const HfrScene *scene, int runs, HfrBenchMeasure *m, HfrError *err)
+/* The same for the native renderer (its warm-up: OpenMP's thread pool, the textures' page cache). */
+static HfrStatus native_sample(const HfrScene *scene, HfrBenchMeasure *m, int i, HfrError *err)
+{
+    HfrFrame f;
+    if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
+        return err->status;
+    if (i >= 0)
+        m->samples[i] = sample_of(&f);
+    if (i == 0)
+        m->fetches = fetch_sum(&f);
+    hfr_render_frame_free(&f);
+    return HFR_OK;
+}
+
+static void measure_begin(HfrBenchMeasure *m, int runs)
 {
     memset(m, 0, sizeof *m);
     m->runs = clamp_runs(runs);
-    HfrFrame f;
-    /* Warm-up: OpenMP's thread pool and the page cache of the textures. */
-    if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
-        return err->status;
-    hfr_render_frame_free(&f);
-    for (int i = 0; i < m->runs; i++) {
-        if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
-            return err->status;
-        m->samples[i] = sample_of(&f);
-        if (i == 0)
-            m->fetches = fetch_sum(&f);
-        hfr_render_frame_free(&f);
-    }
+}
+
+static void measure_end(HfrBenchMeasure *m)
+{
     m->available = 1;
     take_medians(m);
+}
+
+HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
+                               HfrBenchMeasure *m, HfrError *err)
+{
+    measure_begin(m, runs);
+    for (int i = -1; i < m->runs; i++)
+        if (opencl_sample(ctx, scene, m, i, err) != HFR_OK)
+            return not_available(m, scene, err);
+    measure_end(m);
+    return HFR_OK;
+}
+
+HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, int runs,
+                               HfrBenchMeasure *cl, HfrBenchMeasure *native, HfrError *err)
+{
+    measure_begin(cl, runs);
+    measure_begin(native, runs);
+    for (int i = -1; i < cl->runs; i++)
+        if (opencl_sample(ctx, scene, cl, i, err) != HFR_OK ||
+            native_sample(scene, native, i, err) != HFR_OK)
+            return err->status;
+    measure_end(cl);
+    measure_end(native);
     return HFR_OK;
 }

@@ -1,5 +1,6 @@
 /* Timing one bench case: a warm-up frame, then N measured frames, and the median of each
- * measurement; the same for the native C renderer of the same shared code. */
+ * measurement; the same for the native C renderer of the same shared code, its frames
+ * alternating with the OpenCL ones. */
 #ifndef HFR_BENCH_RUN_H
 #define HFR_BENCH_RUN_H
 
@@ -42,7 +43,10 @@ typedef struct HfrBenchResult {
  * any other failure is returned. */
 HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
                                HfrBenchMeasure *m, HfrError *err);
-HfrStatus hfr_bench_run_native(const HfrScene *scene, int runs, HfrBenchMeasure *m, HfrError *err);
+/* A case with a native run: OpenCL and native frames alternate (after a warm-up of each), so
+ * both sides of the ratio see the same load on a shared machine, not two stretches of it. */
+HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, int runs,
+                               HfrBenchMeasure *cl, HfrBenchMeasure *native, HfrError *err);
 /* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
 double hfr_bench_run_median(const double *v, int n);
 

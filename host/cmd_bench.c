@@ -94,9 +94,8 @@ static HfrStatus run_case(HfrClContext *ctx, const BenchArgs *a, const HfrBenchP
     memset(r, 0, sizeof *r);
     r->c = *c;
     if (hfr_scene_load(a->scene, sets, n, &scene, err) != HFR_OK ||
-        hfr_bench_run_opencl(ctx, &scene, plan->runs, &r->cl, err) != HFR_OK)
-        return err->status;
-    if (c->native && hfr_bench_run_native(&scene, plan->runs, &r->native, err) != HFR_OK)
+        (c->native ? hfr_bench_run_paired(ctx, &scene, plan->runs, &r->cl, &r->native, err)
+                   : hfr_bench_run_opencl(ctx, &scene, plan->runs, &r->cl, err)) != HFR_OK)
         return err->status;
     if (a->quiet)
         return HFR_OK;

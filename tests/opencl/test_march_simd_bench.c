@@ -1,8 +1,9 @@
 /* Bench (not a ctest): the march stage at 1080p on the default scene, three ways measured
- * back to back in one process, several times, medians printed:
+ * back to back in one process, several times, medians and fastest runs printed (each device
+ * run starts with the hit buffer out of cache):
  *   native: hfr_pixel_march over the frame with OpenMP on every core (as --device host);
  *   plain:  the per-pixel kernel hfr_march (march.cl) on the OpenCL device;
- *   simd:   the packet kernel hfr_march_simd (march_simd.cl).
+ *   simd:   the packet kernel hfr_march_simd (march_simd.cl), with no primary pass before it.
  * Kernel times are the summed profiling events of the same 256-pixel tiles hfr render uses.
  * The machine is shared, so each run's process CPU time (all threads: OpenMP's or PoCL's) is
  * printed too: under contention it tracks the work better than wall time (run with
@@ -53,6 +54,14 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+static double fastest(const double *v, int n)
+{
+    double m = v[0];
+    for (int i = 1; i < n; i++)
+        m = v[i] < m ? v[i] : m;
+    return m;
+}
+
 static double median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_double);
@@ -74,10 +83,12 @@ static void set_technique(HfrScene *s, const char *name)
     t->refine_steps = t->id == HFR_TECH_RELIEF ? 6 : 1;
 }
 
-/* Runs primary and (march != NULL) march over the frame tile by tile as hfr render does (so a
+/* Runs primary (unless the march is the packet kernel, which computes the base hits itself, as
+ * in hfr render) and march (!= NULL) over the frame tile by tile as hfr render does (so a
  * tile's base hits are still in cache when it is marched); returns the summed march event ms. */
 static double run_tiles(Bench *bn, cl_kernel march)
 {
+    int fused = march == bn->simd;
     double ms = 0.0;
     for (int ty = 0; ty < bn->h; ty += HFR_RENDER_DEFAULT_TILE)
         for (int tx = 0; tx < bn->w; tx += HFR_RENDER_DEFAULT_TILE) {
@@ -85,7 +96,7 @@ static double run_tiles(Bench *bn, cl_kernel march)
             size_t size[2] = {(size_t)(bn->w - tx < HFR_RENDER_DEFAULT_TILE ? bn->w - tx : HFR_RENDER_DEFAULT_TILE),
                               (size_t)(bn->h - ty < HFR_RENDER_DEFAULT_TILE ? bn->h - ty : HFR_RENDER_DEFAULT_TILE)};
             cl_event ev = NULL;
-            if (hfr_stage_primary_enqueue(bn->fx.ctx.queue, bn->primary, &bn->p, &bn->b, origin, size, NULL, &bn->fx.err) ||
+            if ((!fused && hfr_stage_primary_enqueue(bn->fx.ctx.queue, bn->primary, &bn->p, &bn->b, origin, size, NULL, &bn->fx.err)) ||
                 (march && hfr_stage_march_enqueue(bn->fx.ctx.queue, march, &bn->p, &bn->b, origin, size, &ev, &bn->fx.err))) {
                 fprintf(stderr, "%s\n", bn->fx.err.message);
                 exit(1);
@@ -99,12 +110,26 @@ static double run_tiles(Bench *bn, cl_kernel march)
     return ms;
 }
 
+/* Writes a buffer larger than the last-level cache, so the next march finds the hit buffer out
+ * of cache as a frame's march does in hfr render (the shading of the frame before passed since). */
+static void evict_caches(void)
+{
+    static unsigned char *junk;
+    static unsigned char round;
+    size_t bytes = (size_t)512 << 20;
+    if (!junk && !(junk = malloc(bytes)))
+        return;
+    memset(junk, ++round, bytes);
+}
+
 /* Marches the frame with kernel k into out; *cpu: the process CPU ms of the march alone
- * (primary's measured separately and taken off). */
+ * (primary's measured separately and taken off; the packet kernel runs without it). */
 static double run_device(Bench *bn, cl_kernel k, HfrHit *out, double *cpu)
 {
+    evict_caches();
     double c0 = cpu_ms();
-    run_tiles(bn, NULL);
+    if (k != bn->simd)
+        run_tiles(bn, NULL);
     double c1 = cpu_ms();
     double ms = run_tiles(bn, k);
     double c2 = cpu_ms();
@@ -183,6 +208,7 @@ int main(int argc, char **argv)
     run_device(&bn, bn.simd, bn.dev_simd, &ignored);
     for (int r = 0; r < reps; r++) {
         double c0 = cpu_ms();
+        cp[r] = 0.0; /* simd_only leaves it so */
         tn[r] = simd_only ? 1.0 : run_native(&bn);
         cn[r] = cpu_ms() - c0;
         tp[r] = simd_only ? 1.0 : run_device(&bn, bn.plain, bn.dev_plain, &cp[r]);
@@ -210,6 +236,9 @@ int main(int argc, char **argv)
         }
     printf("%s steps: %.0f per frame in lanes, %.0f lane slots iterated (%.0f%% busy)\n", technique,
            lane_sum, block_sum, block_sum > 0 ? 100.0 * lane_sum / block_sum : 0.0);
+    printf("%s fastest: native %.1f ms, plain %.1f ms, simd %.1f ms; cpu time: native %.0f ms, "
+           "plain %.0f ms, simd %.0f ms\n", technique, fastest(tn, reps), fastest(tp, reps),
+           fastest(ts, reps), fastest(cn, reps), fastest(cp, reps), fastest(cs, reps));
     double mn = median(tn, reps), mp = median(tp, reps), ms = median(ts, reps);
     double xn = median(cn, reps), xp = median(cp, reps), xs = median(cs, reps);
     printf("%s cpu time medians: native %.0f ms, plain %.0f ms, simd %.0f ms; native/simd %.2fx\n",
