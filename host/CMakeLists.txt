@@ -1,13 +1,13 @@
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/version.h @ONLY)
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedKernels.cmake)
 
-# hfr_io: plain C/C++ with no OpenCL (errors, files, images, scenes): the host test tier links it.
-add_library(hfr_io STATIC
+# hfr_base: plain C with no OpenCL and no OpenImageIO (errors, files, EXR, scenes, memory).
+add_library(hfr_base STATIC
   error.c
   clock.c
   file_util.c
-  image_io_oiio.cpp
   exr_io.c
+  proc_memory.c
   scene.c
   scene_override.c
   scene_checks.c
@@ -15,11 +15,22 @@ add_library(hfr_io STATIC
   scene_messages.c
   scene_describe.c
 )
-target_include_directories(hfr_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels
+target_include_directories(hfr_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels
                            ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(hfr_io PUBLIC PkgConfig::OIIO PkgConfig::OPENEXR PkgConfig::CJSON ${MATH_LIBRARY})
+target_link_libraries(hfr_base PUBLIC PkgConfig::OPENEXR PkgConfig::CJSON ${MATH_LIBRARY})
 
-add_library(hfr_core STATIC
+# image_io.h's OpenImageIO half, two ways: in process (the tests, the fuzzers, the helper), and
+# as requests to the helper process hfr-image (hfr itself: DESIGN.md, "Image I/O in a helper").
+add_library(hfr_image_oiio STATIC image_io_oiio.cpp)
+target_link_libraries(hfr_image_oiio PUBLIC hfr_base PkgConfig::OIIO)
+add_library(hfr_image_client STATIC image_io_client.c image_wire.c)
+target_link_libraries(hfr_image_client PUBLIC hfr_base)
+
+# hfr_io: hfr_base with images in process; the host test tier links it.
+add_library(hfr_io INTERFACE)
+target_link_libraries(hfr_io INTERFACE hfr_base hfr_image_oiio)
+
+add_library(hfr_core_base STATIC
   cl_errors.c
   cl_runtime.c
   cl_build.c
@@ -38,19 +49,21 @@ add_library(hfr_core STATIC
   texture_cache.c
   textures.c
   progress.c
-  proc_memory.c
   cli_args.c
   cmd_render.c
   cmd_devices.c
   cmd_grid.c
   native_render.c
 )
-target_include_directories(hfr_core PUBLIC
+target_include_directories(hfr_core_base PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/kernels
   ${PROJECT_BINARY_DIR}/generated)
-target_compile_definitions(hfr_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
-target_link_libraries(hfr_core PUBLIC hfr_io OpenCL::OpenCL OpenMP::OpenMP_C)
+target_compile_definitions(hfr_core_base PUBLIC CL_TARGET_OPENCL_VERSION=120)
+target_link_libraries(hfr_core_base PUBLIC hfr_base OpenCL::OpenCL OpenMP::OpenMP_C)
+# hfr_core: the library with images in process, for the tests; hfr links the helper client.
+add_library(hfr_core INTERFACE)
+target_link_libraries(hfr_core INTERFACE hfr_core_base hfr_image_oiio)
 
 include(gen.cmake)
 include(bench.cmake OPTIONAL)
@@ -60,4 +73,7 @@ include(report.cmake OPTIONAL)
 include(exact.cmake OPTIONAL)
 
 add_executable(hfr main.c)
-target_link_libraries(hfr PRIVATE hfr_core)
+target_link_libraries(hfr PRIVATE hfr_core_base hfr_image_client)
+add_executable(hfr-image image_helper_main.c image_wire.c)
+target_link_libraries(hfr-image PRIVATE hfr_image_oiio)
+add_dependencies(hfr hfr-image) # hfr starts it from its own folder

@@ -1,5 +1,5 @@
 # Sources of `hfr bench` (bench/README.md): sweep, timing, fits, memory, environment, report.
-target_sources(hfr_core PRIVATE cmd_bench.c bench_cases.c bench_run.c bench_fit.c bench_memory.c
+target_sources(hfr_core_base PRIVATE cmd_bench.c bench_cases.c bench_run.c bench_fit.c bench_memory.c
                                 bench_markdown.c
                                 bench_env.c bench_scaling.c bench_targets.c bench_report.c)
 

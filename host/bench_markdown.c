@@ -147,8 +147,10 @@ static void process_section(Text *t, const HfrBenchReport *r)
     put(t, ", median of %d runs after a warm-up: %.3f s (", p->render_runs, p->render_median_s);
     for (int i = 0; i < p->render_runs; i++)
         put(t, "%s%.3f", i ? ", " : "", p->render_wall_s[i]);
-    put(t, ")\n- peak host memory of `hfr render` at %dx%d: %.1f MB (its own VmHWM; wait4's "
-           "ru_maxrss, which also counts this process's image forked into the child, %.1f MB)\n",
+    put(t, ")\n- peak host memory of `hfr render` at %dx%d: %.1f MB (its image helper's included: "
+           "the larger of its own VmHWM and its resident size while a helper ran plus the helper's "
+           "peak; wait4's ru_maxrss, which also counts this process's image forked into the child, "
+           "%.1f MB)\n",
         p->peak_width, p->peak_height, (double)p->peak_rss_kb * 1024.0 / 1e6,
         (double)p->peak_wait4_kb * 1024.0 / 1e6);
     put(t, "- peak host memory of this bench process: %.1f MB\n\n", (double)p->self_peak_kb * 1024.0 / 1e6);

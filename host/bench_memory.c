@@ -47,12 +47,13 @@ static void read_all(int fd, char *text, size_t size)
     text[used] = '\0';
 }
 
-/* The child's own peak from its --verbose memory line (hfr render's print_memory), or -1. */
+/* The child's peak, its image helper's included, from its --verbose memory line (hfr render's
+ * print_memory), or -1. */
 static long verbose_peak_kb(const char *text)
 {
     const char *line = strstr(text, "memory: peak ");
     double mb = 0.0;
-    if (!line || sscanf(line, "memory: peak %lf MB resident (VmHWM)", &mb) != 1)
+    if (!line || sscanf(line, "memory: peak %lf MB resident", &mb) != 1)
         return -1;
     return (long)(mb * 1e6 / 1024.0 + 0.5);
 }

@@ -9,7 +9,7 @@ typedef struct HfrBenchChild {
     double wall_s;   /* fork to exit */
     long max_rss_kb; /* wait4's ru_maxrss (KiB): Linux folds in the forked image of this
                       * process, which the child held until its exec */
-    long peak_kb;    /* the child's own peak (VmHWM, KiB) from its --verbose memory line; -1 */
+    long peak_kb;    /* the child's peak with its image helper's (KiB), from its --verbose memory line; -1 */
     int exit_status;
 } HfrBenchChild;
 
@@ -21,7 +21,7 @@ typedef struct HfrBenchProcess {
     double render_wall_s[HFR_BENCH_MAX_CHILD_RUNS];
     double render_median_s;
     int render_width, render_height;            /* 0: the scene's own size */
-    long peak_rss_kb;                           /* the render at peak_width x peak_height: its VmHWM */
+    long peak_rss_kb;                           /* the render at peak_width x peak_height: its peak, helper's included */
     long peak_wait4_kb;                         /* the same render's wait4 ru_maxrss */
     int peak_width, peak_height;
     long self_peak_kb;                          /* the bench process itself */

@@ -174,7 +174,7 @@ static cJSON *process_json(const HfrBenchProcess *p)
     cJSON *m = cJSON_AddObjectToObject(o, "peak_host_memory");
     cJSON_AddNumberToObject(m, "width", p->peak_width);
     cJSON_AddNumberToObject(m, "height", p->peak_height);
-    cJSON_AddNumberToObject(m, "peak_kib", (double)p->peak_rss_kb); /* the child's VmHWM */
+    cJSON_AddNumberToObject(m, "peak_kib", (double)p->peak_rss_kb); /* the child's peak, its image helper's included */
     cJSON_AddNumberToObject(m, "wait4_max_rss_kib", (double)p->peak_wait4_kb);
     cJSON_AddNumberToObject(o, "bench_peak_rss_kib", (double)p->self_peak_kb);
     return o;

@@ -78,7 +78,7 @@ static void process_targets(const HfrBenchProcess *proc, HfrBenchTarget *out, in
     char name[64];
     snprintf(name, sizeof name, "peak host memory of a %dx%d render", proc->peak_width, proc->peak_height);
     t = target(&out[(*n)++], name, 300.0, 1, "MB",
-               "the child `hfr render`'s own peak resident set (VmHWM; 1 MB = 10^6 bytes)");
+               "the child `hfr render`'s peak resident set, its image helper's included (1 MB = 10^6 bytes)");
     measure(t, proc->peak_rss_kb > 0, (double)proc->peak_rss_kb * 1024.0 / 1e6, 300.0, 1);
 }
 

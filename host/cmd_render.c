@@ -74,21 +74,26 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
                 f->tess.raster_ms, f->tess.resolve_ms);
 }
 
-/* Where a render's memory went, for --verbose, once everything is written. The peak is what
- * getrusage's ru_maxrss (and so hfr bench) reports. File-backed pages are the libraries' code and
- * data, mapped from their files (OpenImageIO's dependencies and PoCL's LLVM make most of them);
- * anonymous pages are hfr's own buffers plus the libraries' heaps. */
+/* Where a render's memory went, for --verbose, once everything is written. The peak counts
+ * the image helper too (image_io.h): the larger of hfr's own VmHWM (what getrusage's ru_maxrss
+ * reports) and what hfr held while a helper ran plus that helper's peak; hfr bench reads it.
+ * File-backed pages are the libraries' code and data, mapped from their files (PoCL's LLVM
+ * makes most of them in hfr, OpenImageIO's dependencies in the helper); anonymous pages are
+ * hfr's own buffers plus the libraries' heaps. */
 static void print_memory(void)
 {
     HfrProcMemory m;
     if (!hfr_proc_memory_read(&m))
         return;
+    long beside = hfr_image_io_peak_beside_kb();
+    long peak = beside > m.peak_kb ? beside : m.peak_kb;
     const double mb = 1024.0 / 1e6;
     fprintf(stderr,
-            "memory: peak %.1f MB resident (VmHWM); at exit %.1f MB: %.1f MB file-backed "
-            "(libraries' code and data), %.1f MB anonymous (hfr's buffers, libraries' heaps)\n",
-            (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
-            (double)m.anon_kb * mb);
+            "memory: peak %.1f MB resident, the image helper's included (hfr alone %.1f MB VmHWM, "
+            "hfr + helper at most %.1f MB); at exit %.1f MB: %.1f MB file-backed (libraries' code "
+            "and data), %.1f MB anonymous (hfr's buffers, libraries' heaps)\n",
+            (double)peak * mb, (double)m.peak_kb * mb, (double)beside * mb, (double)m.rss_kb * mb,
+            (double)m.file_kb * mb, (double)m.anon_kb * mb);
 }
 
 /* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
@@ -135,19 +140,23 @@ static void name_final_file(HfrError *err, const char *tmp, const char *final_pa
     snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
 }
 
-static HfrStatus write_outputs(const char *png, const char *exr, const HfrFrame *frame,
+/* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written by
+ * the image helper (image_io.h), which so never runs beside the whole frame. */
+static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame,
                                const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
 {
     char png_tmp[4096] = "", exr_tmp[4096] = "";
     int tracked = 0;
-    if (png && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
-        hfr_file_track_temp(png_tmp), tracked++;
-        hfr_render_output_png(png_tmp, frame, err);
-    }
-    if (exr && err->status == HFR_OK && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
+    if (exr && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
         hfr_file_track_temp(exr_tmp), tracked++;
         hfr_render_output_exr(exr_tmp, frame, scene, meta, err);
     }
+    hfr_render_frame_drop_hits(frame);
+    if (png && err->status == HFR_OK && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
+        hfr_file_track_temp(png_tmp), tracked++;
+        hfr_render_output_png(png_tmp, frame, err);
+    }
+    hfr_image_io_release();
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
         png_tmp[0] = '\0';
     if (err->status == HFR_OK && exr && hfr_file_commit(exr_tmp, exr, err) == HFR_OK)
@@ -188,6 +197,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         return err->status;
     if (png && exr && strcmp(png, exr) == 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
+    hfr_image_io_prepare(); /* the image helper loads while the device opens */
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;

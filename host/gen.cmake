@@ -1,5 +1,5 @@
 # Sources of `hfr gen` (procedural assets).
-target_sources(hfr_core PRIVATE cmd_gen.c gen_patterns.c gen_device.c gen_output.c)
+target_sources(hfr_core_base PRIVATE cmd_gen.c gen_patterns.c gen_device.c gen_output.c)
 
 # Regenerates the committed assets (textures and docs/gallery) from `hfr gen`/`hfr render`.
 add_custom_target(hfr_assets

@@ -219,70 +219,75 @@ HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err
     return HFR_OK;
 }
 
-HfrStatus check_png_args(const char *path, const HfrImage *img, int channels, int bits,
+HfrStatus check_png_args(const char *path, int width, int height, int channels, int bits,
                          HfrError *err)
 {
     if (bits != 8 && bits != 16)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG bit depth must be 8 or 16, not %d",
                              path, bits);
-    if (!img || !img->pixels || img->width <= 0 || img->height <= 0)
+    if (width <= 0 || height <= 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: no pixels to write", path);
     if (channels < 1 || channels > 4)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG needs 1 to 4 channels, not %d", path,
                              channels);
-    if (channels > img->channels)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %d channels asked of a %d-channel image",
-                             path, channels, img->channels);
     return HFR_OK;
 }
 
-/* The first nch channels of each pixel: clamp (NaN goes to 0), encode colour channels if asked,
- * round to nearest code. Reading through the image's own stride spares a float copy. */
+/* Rows of floats, `channels` a pixel: clamp (NaN goes to 0), encode colour channels if asked,
+ * round to nearest code. */
 template <typename T>
-std::vector<T> quantise(const HfrImage *img, size_t nch, bool srgb)
+void quantise(const float *src, size_t count, size_t nch, bool srgb, T *out)
 {
     const double max = (double)std::numeric_limits<T>::max();
-    const size_t stride = (size_t)img->channels;
     const size_t alpha = (nch == 2 || nch == 4) ? nch - 1 : nch;
-    const size_t pixels = (size_t)img->width * img->height;
-    std::vector<T> out(pixels * nch);
-    for (size_t p = 0; p < pixels; p++)
-        for (size_t c = 0; c < nch; c++) {
-            double v = img->pixels[p * stride + c];
-            v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
-            if (srgb && c != alpha)
-                v = srgb_oetf(v);
-            out[p * nch + c] = (T)(v * max + 0.5);
-        }
-    return out;
+    for (size_t i = 0; i < count; i++) {
+        double v = src[i];
+        v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+        if (srgb && i % nch != alpha)
+            v = srgb_oetf(v);
+        out[i] = (T)(v * max + 0.5);
+    }
 }
 
-HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int channels,
-                     int bits, int srgb, HfrError *err)
+/* Rows are asked for and written a band at a time: the whole image is never held, as floats
+ * or as codes. */
+enum { PNG_BAND_ROWS = 32 };
+
+template <typename T>
+bool write_bands(OIIO::ImageOutput &out, OIIO::TypeDesc type, int width, int height, int channels,
+                 bool srgb, HfrImageFillRows fill, void *user)
+{
+    size_t row = (size_t)width * (size_t)channels;
+    std::vector<float> band(row * PNG_BAND_ROWS);
+    std::vector<T> codes(band.size());
+    for (int y = 0; y < height; y += PNG_BAND_ROWS) {
+        int rows = height - y < PNG_BAND_ROWS ? height - y : PNG_BAND_ROWS;
+        if (!fill(user, y, rows, band.data()))
+            return false;
+        quantise<T>(band.data(), row * (size_t)rows, (size_t)channels, srgb, codes.data());
+        if (!out.write_scanlines(y, y + rows, 0, type, codes.data()))
+            return false;
+    }
+    return true;
+}
+
+HfrStatus write_file(const char *path, const char *tmp, int width, int height, int channels,
+                     int bits, int srgb, HfrImageFillRows fill, void *user, HfrError *err)
 {
     OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-    OIIO::ImageSpec spec(img->width, img->height, channels, type);
+    OIIO::ImageSpec spec(width, height, channels, type);
     /* Our values are straight alpha: stop OIIO from un-premultiplying them on the way out. */
     spec.attribute("oiio:UnassociatedAlpha", 1);
     if (srgb)
         spec.attribute("oiio:ColorSpace", "sRGB");
-
-    std::vector<uint8_t> q8;
-    std::vector<uint16_t> q16;
-    const void *data;
-    if (bits == 8) {
-        q8 = quantise<uint8_t>(img, (size_t)channels, srgb != 0);
-        data = q8.data();
-    } else {
-        q16 = quantise<uint16_t>(img, (size_t)channels, srgb != 0);
-        data = q16.data();
-    }
-
     auto out = OIIO::ImageOutput::create(tmp);
     if (!out)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO has no PNG writer (%s)",
                              path, one_line(OIIO::geterror()).c_str());
-    bool ok = out->open(tmp, spec) && out->write_image(type, data);
+    bool ok = out->open(tmp, spec);
+    if (ok)
+        ok = bits == 8 ? write_bands<uint8_t>(*out, type, width, height, channels, srgb != 0, fill, user)
+                       : write_bands<uint16_t>(*out, type, width, height, channels, srgb != 0, fill, user);
     ok = out->close() && ok;
     if (!ok)
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write PNG (%s)", path,
@@ -290,10 +295,10 @@ HfrStatus write_file(const char *path, const char *tmp, const HfrImage *img, int
     return HFR_OK;
 }
 
-HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bits, int srgb,
-                    HfrError *err)
+HfrStatus write_png_rows(const char *path, int width, int height, int channels, int bits, int srgb,
+                         HfrImageFillRows fill, void *user, HfrError *err)
 {
-    if (check_png_args(path, img, channels, bits, err) != HFR_OK)
+    if (check_png_args(path, width, height, channels, bits, err) != HFR_OK)
         return err->status;
     if (hfr_file_check_writable_dir(path, err) != HFR_OK)
         return err->status;
@@ -302,8 +307,9 @@ HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bit
         return err->status;
     hfr_file_track_temp(tmp);
     /* Guarded here too so that an exception still removes the temp file. */
-    HfrStatus st =
-        guarded(path, err, [&] { return write_file(path, tmp, img, channels, bits, srgb, err); });
+    HfrStatus st = guarded(path, err, [&] {
+        return write_file(path, tmp, width, height, channels, bits, srgb, fill, user, err);
+    });
     if (st == HFR_OK)
         st = hfr_file_commit(tmp, path, err);
     else
@@ -311,6 +317,38 @@ HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bit
     hfr_file_track_temp(NULL);
     return st;
 }
+
+/* The first `channels` of each pixel of an image in memory, read through its own stride. */
+struct ImageRows {
+    const HfrImage *img;
+    int channels;
+};
+
+int fill_from_image(void *user, int y, int rows, float *dst)
+{
+    const ImageRows *r = static_cast<const ImageRows *>(user);
+    const size_t stride = (size_t)r->img->channels, nch = (size_t)r->channels;
+    const size_t first = (size_t)y * (size_t)r->img->width, n = (size_t)rows * (size_t)r->img->width;
+    for (size_t p = 0; p < n; p++)
+        for (size_t c = 0; c < nch; c++)
+            dst[p * nch + c] = r->img->pixels[(first + p) * stride + c];
+    return 1;
+}
+
+HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bits, int srgb,
+                    HfrError *err)
+{
+    int held = img && img->pixels; /* the checks in their order: depth, pixels, channels */
+    if (check_png_args(path, held ? img->width : 0, held ? img->height : 0, channels, bits, err))
+        return err->status;
+    if (channels > img->channels)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %d channels asked of a %d-channel image",
+                             path, channels, img->channels);
+    ImageRows rows = {img, channels};
+    return write_png_rows(path, img->width, img->height, channels, bits, srgb, fill_from_image,
+                          &rows, err);
+}
+
 /* Labels use $HFR_FONT, else DejaVu Sans (Debian: fonts-dejavu-core). */
 std::string label_font()
 {
@@ -349,6 +387,11 @@ extern "C" HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImag
     return guarded(path, err, [&] { return load(path, kind, out, err); });
 }
 
+/* In process there is no helper to end. */
+extern "C" void hfr_image_io_release(void) {}
+extern "C" void hfr_image_io_prepare(void) {}
+extern "C" long hfr_image_io_peak_beside_kb(void) { return 0; }
+
 extern "C" void hfr_image_free(HfrImage *img)
 {
     if (!img)
@@ -369,6 +412,15 @@ extern "C" HfrStatus hfr_image_write_png_channels(const char *path, const HfrIma
                                                   int channels, int bits, int srgb, HfrError *err)
 {
     return guarded(path, err, [&] { return write_png(path, img, channels, bits, srgb, err); });
+}
+
+extern "C" HfrStatus hfr_image_write_png_rows(const char *path, int width, int height,
+                                              int channels, int bits, int srgb,
+                                              HfrImageFillRows fill, void *user, HfrError *err)
+{
+    return guarded(path, err, [&] {
+        return write_png_rows(path, width, height, channels, bits, srgb, fill, user, err);
+    });
 }
 
 extern "C" HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,

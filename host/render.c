@@ -315,3 +315,9 @@ void hfr_render_frame_free(HfrFrame *frame)
     frame->rgba = NULL;
     frame->hits = NULL;
 }
+
+void hfr_render_frame_drop_hits(HfrFrame *frame)
+{
+    free(frame->hits);
+    frame->hits = NULL;
+}

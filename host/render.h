@@ -42,5 +42,8 @@ typedef struct HfrFrame {
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err);
 void hfr_render_frame_free(HfrFrame *frame);
+/* Frees the hit buffer now, its memory back to the system (not to the frame pool): for a
+ * one-frame command whose outputs from here on need only the colour. */
+void hfr_render_frame_drop_hits(HfrFrame *frame);
 
 #endif

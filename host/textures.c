@@ -45,6 +45,8 @@ static void clamp_unit(HfrImage *img)
     }
 }
 
+/* Decodes one map as stored (its channels reshaped later), or a placeholder where the scene
+ * names none. */
 static HfrStatus load_one(const HfrScene *scene, const char *field, const char *path,
                           HfrImageKind kind, int channels, HfrImage *img, int *present,
                           HfrError *err)
@@ -57,11 +59,11 @@ static HfrStatus load_one(const HfrScene *scene, const char *field, const char *
     hfr_error_clear(&inner);
     if (hfr_image_load(path, kind, img, &inner) != HFR_OK)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: %s", scene->path, field, inner.message);
-    if (!reshape(img, channels))
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
     return HFR_OK;
 }
 
+/* All three maps are decoded first and the image helper released before any is reshaped: the
+ * helper never runs beside more than the decoded maps (image_io.h). */
 HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
 {
     memset(tex, 0, sizeof *tex);
@@ -72,6 +74,10 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
                  &tex->has_albedo, err) == HFR_OK)
         load_one(scene, "material.normal_map", m->normal_map, HFR_IMAGE_DATA, 4, &tex->normal,
                  &tex->has_normal, err);
+    hfr_image_io_release();
+    if (err->status == HFR_OK &&
+        (!reshape(&tex->height, 1) || !reshape(&tex->albedo, 4) || !reshape(&tex->normal, 4)))
+        hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
     if (err->status != HFR_OK) {
         hfr_textures_free(tex);
         return err->status;

@@ -128,13 +128,16 @@ grep -qE '^device: .+' "$ERR_FILE" || fail "--verbose: no 'device:' line"
 grep -qE '^scene: .*default_scene\.json.*64x48' "$ERR_FILE" || fail "--verbose: no 'scene: ... 64x48' line"
 grep -qE '^kernel build: [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no 'kernel build: N s' line"
 grep -qE '^kernels: .*frame [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no kernel timing line"
-# The memory line: the peak (what ru_maxrss reports) and, at exit, what is resident: file-backed
-# plus anonymous (plus shared memory, which the line leaves out; rounding to 0.1 MB each).
-mem_re='^memory: peak ([0-9.]+) MB resident \(VmHWM\); at exit ([0-9.]+) MB: ([0-9.]+) MB file-backed .*, ([0-9.]+) MB anonymous'
+# The memory line: the peak, the image helper's included (the larger of hfr's own VmHWM and
+# hfr + helper, which ran: the textures and the PNG go through it), and, at exit, what is
+# resident: file-backed plus anonymous (plus shared memory, which the line leaves out; rounding
+# to 0.1 MB each).
+mem_re='^memory: peak ([0-9.]+) MB resident, the image helper.s included \(hfr alone ([0-9.]+) MB VmHWM, hfr \+ helper at most ([0-9.]+) MB\); at exit ([0-9.]+) MB: ([0-9.]+) MB file-backed .*, ([0-9.]+) MB anonymous'
 grep -qE "$mem_re" "$ERR_FILE" || fail "--verbose: no 'memory: peak N MB ...' line"
-grep -E "$mem_re" "$ERR_FILE" | sed -E "s/$mem_re.*/\1 \2 \3 \4/" |
-    awk '{ exit !($1 >= $2 && $3 > 0 && $4 > 0 && $3 + $4 <= $2 + 0.2) }' ||
-    fail "--verbose: memory figures do not add up (peak >= at exit >= file-backed + anonymous)"
+grep -E "$mem_re" "$ERR_FILE" | sed -E "s/$mem_re.*/\1 \2 \3 \4 \5 \6/" |
+    awk '{ top = $2 > $3 ? $2 : $3
+           exit !($1 == top && $3 > 0 && $2 >= $4 && $5 > 0 && $6 > 0 && $5 + $6 <= $4 + 0.2) }' ||
+    fail "--verbose: memory figures do not add up (peak = max(hfr alone, hfr + helper), hfr alone >= at exit >= file-backed + anonymous)"
 
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
