@@ -140,6 +140,19 @@ static void name_final_file(HfrError *err, const char *tmp, const char *final_pa
     snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
 }
 
+/* A frame whose buffers (48 bytes a pixel) take at most this keeps one image helper from its
+ * textures to its PNG: a second helper start (~0.2 s) is most of a small render's time, and
+ * with a frame this small hfr and the helper stay under ~300 MB together with the 1024² maps
+ * of the shipped scenes (the default 640x480 scene: see the README's memory paragraph).
+ * Larger frames end the helper before the frame exists (image_io.h). */
+#define KEEP_HELPER_FRAME_BYTES ((size_t)16 << 20)
+
+static int small_frame(const HfrScene *s)
+{
+    size_t pixels = (size_t)s->camera.width * (size_t)s->camera.height;
+    return pixels * (sizeof(HfrHit) + 4 * sizeof(float)) <= KEEP_HELPER_FRAME_BYTES;
+}
+
 /* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written by
  * the image helper (image_io.h), which so never runs beside the whole frame. */
 static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame,
@@ -156,6 +169,7 @@ static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame
         hfr_file_track_temp(png_tmp), tracked++;
         hfr_render_output_png(png_tmp, frame, err);
     }
+    hfr_image_io_keep(0);
     hfr_image_io_release();
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
         png_tmp[0] = '\0';
@@ -197,6 +211,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         return err->status;
     if (png && exr && strcmp(png, exr) == 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
+    hfr_image_io_keep(small_frame(&scene));
     hfr_image_io_prepare(); /* the image helper loads while the device opens */
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);

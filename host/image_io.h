@@ -53,6 +53,10 @@ HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char 
  * Release ends the helper (the next call starts another); call it before holding large buffers,
  * so the helper's ~120 MB of libraries are never resident beside them. */
 void hfr_image_io_release(void);
+/* keep = 1: release leaves the helper running until keep = 0 and a release (or exit): for a
+ * small job, one helper start instead of several (~0.2 s each). While kept, the peak counts
+ * hfr's own VmHWM beside the helper's. */
+void hfr_image_io_keep(int keep);
 /* Starts the helper ahead of the first call, so that its libraries load while hfr does other
  * work (a failure to start is reported by that call). */
 void hfr_image_io_prepare(void);

@@ -25,8 +25,12 @@ static struct {
     pid_t pid;
     int fd;             /* -1: no helper running */
     long hfr_rss_kb;    /* the most hfr held while this helper ran (sampled after each reply) */
-} helper = {0, -1, 0};
+    int kept;           /* it was kept across a release (hfr_image_io_keep) */
+} helper = {0, -1, 0, 0};
+static int keep_helper;     /* hfr_image_io_keep */
 static long peak_beside_kb; /* the most hfr + a helper held together, over the helpers so far */
+
+static void end_at_exit(void);
 
 static void sample_hfr_rss(void)
 {
@@ -81,7 +85,7 @@ static HfrStatus helper_start(const char *what, HfrError *err)
     sample_hfr_rss();
     static int reaped_at_exit;
     if (!reaped_at_exit)
-        reaped_at_exit = atexit(hfr_image_io_release) == 0;
+        reaped_at_exit = atexit(end_at_exit) == 0;
     return HFR_OK;
 }
 
@@ -91,6 +95,9 @@ static void helper_end(int answering, char *how, size_t cap)
 {
     uint32_t helper_kb = 0;
     sample_hfr_rss();
+    HfrProcMemory m; /* kept across hfr's own work: all of that may have run beside it */
+    if (helper.kept && hfr_proc_memory_read(&m) && m.peak_kb > helper.hfr_rss_kb)
+        helper.hfr_rss_kb = m.peak_kb;
     if (answering && hfr_wire_send_u32(helper.fd, HFR_WIRE_PEAK))
         hfr_wire_recv_u32(helper.fd, &helper_kb);
     close(helper.fd);
@@ -108,6 +115,7 @@ static void helper_end(int answering, char *how, size_t cap)
         snprintf(how, cap, "exited with status %d", WIFEXITED(status) ? WEXITSTATUS(status) : -1);
     helper.fd = -1;
     helper.pid = 0;
+    helper.kept = 0;
 }
 
 /* The helper stopped answering (it crashed on a file, or was killed): an error naming the file. */
@@ -248,11 +256,22 @@ HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char 
     return HFR_OK;
 }
 
+/* At exit whatever the keep setting: the helper is reaped and its peak booked. */
+static void end_at_exit(void)
+{
+    keep_helper = 0;
+    hfr_image_io_release();
+}
+
 void hfr_image_io_release(void)
 {
-    if (helper.fd >= 0)
+    if (helper.fd >= 0 && keep_helper)
+        helper.kept = 1;
+    else if (helper.fd >= 0)
         helper_end(1, NULL, 0);
 }
+
+void hfr_image_io_keep(int keep) { keep_helper = keep != 0; }
 
 void hfr_image_io_prepare(void)
 {

@@ -390,6 +390,7 @@ extern "C" HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImag
 /* In process there is no helper to end. */
 extern "C" void hfr_image_io_release(void) {}
 extern "C" void hfr_image_io_prepare(void) {}
+extern "C" void hfr_image_io_keep(int) {}
 extern "C" long hfr_image_io_peak_beside_kb(void) { return 0; }
 
 extern "C" void hfr_image_free(HfrImage *img)
