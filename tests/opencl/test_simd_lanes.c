@@ -37,32 +37,40 @@ static void floor_inputs(float *v)
     }
 }
 
+/* Runs kernel `name` over `packets` work-items from in to out; 1 when it ran. */
+static int run_lanes(ClFixture *fx, cl_program program, const char *name, const void *in,
+                     size_t in_bytes, void *out, size_t out_bytes, size_t packets)
+{
+    cl_int rc;
+    cl_kernel k = clCreateKernel(program, name, &rc);
+    cl_mem a = cl_fixture_buffer(fx, in_bytes, in), b = cl_fixture_buffer(fx, out_bytes, NULL);
+    int ok = rc == CL_SUCCESS && a && b && clSetKernelArg(k, 0, sizeof a, &a) == CL_SUCCESS &&
+             clSetKernelArg(k, 1, sizeof b, &b) == CL_SUCCESS &&
+             clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &packets, NULL, 0, NULL, NULL) == CL_SUCCESS &&
+             cl_fixture_read(fx, b, out_bytes, out);
+    if (a)
+        clReleaseMemObject(a);
+    if (b)
+        clReleaseMemObject(b);
+    if (rc == CL_SUCCESS)
+        clReleaseKernel(k);
+    return ok;
+}
+
 static void check_floor(ClFixture *fx, cl_program program)
 {
     static float in[COUNT], out[COUNT];
     floor_inputs(in);
-    cl_int rc;
-    cl_kernel k = clCreateKernel(program, "test_simd_floor", &rc);
-    cl_mem a = cl_fixture_buffer(fx, sizeof in, in), b = cl_fixture_buffer(fx, sizeof out, NULL);
-    size_t global = PACKETS;
-    CHECK(rc == CL_SUCCESS && a && b);
-    if (rc != CL_SUCCESS || !a || !b)
-        return;
-    clSetKernelArg(k, 0, sizeof a, &a);
-    clSetKernelArg(k, 1, sizeof b, &b);
-    CHECK(clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &global, NULL, 0, NULL, NULL) == CL_SUCCESS);
-    CHECK(cl_fixture_read(fx, b, sizeof out, out));
+    int ran = run_lanes(fx, program, "test_simd_floor", in, sizeof in, out, sizeof out, PACKETS);
+    CHECK(ran);
     int differ = 0;
-    for (int i = 0; i < COUNT; i++) {
+    for (int i = 0; ran && i < COUNT; i++) {
         float want = floorf(in[i]);
         int same = isnan(want) ? isnan(out[i]) : bits_of(out[i]) == bits_of(want);
         if (!same && differ++ < 5)
             fprintf(stderr, "floor(%.9g) = %.9g, hfr_simd_floor gave %.9g\n", in[i], want, out[i]);
     }
     CHECK(differ == 0);
-    clReleaseMemObject(a);
-    clReleaseMemObject(b);
-    clReleaseKernel(k);
 }
 
 /* Packet p: no lane set, one lane (p % lanes) negative, or mixed positives. */
@@ -79,22 +87,10 @@ static void check_any(ClFixture *fx, cl_program program)
         for (int k = 0; k < HFR_SIMD_LANES; k++)
             want[p] |= in[p * HFR_SIMD_LANES + k] < 0;
     }
-    cl_int rc;
-    cl_kernel k = clCreateKernel(program, "test_simd_any", &rc);
-    cl_mem a = cl_fixture_buffer(fx, sizeof in, in), b = cl_fixture_buffer(fx, sizeof out, NULL);
-    size_t global = PACKETS;
-    CHECK(rc == CL_SUCCESS && a && b);
-    if (rc != CL_SUCCESS || !a || !b)
-        return;
-    clSetKernelArg(k, 0, sizeof a, &a);
-    clSetKernelArg(k, 1, sizeof b, &b);
-    CHECK(clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &global, NULL, 0, NULL, NULL) == CL_SUCCESS);
-    CHECK(cl_fixture_read(fx, b, sizeof out, out));
-    for (int p = 0; p < PACKETS; p++)
+    int ran = run_lanes(fx, program, "test_simd_any", in, sizeof in, out, sizeof out, PACKETS);
+    CHECK(ran);
+    for (int p = 0; ran && p < PACKETS; p++)
         CHECK((out[p] != 0) == want[p]);
-    clReleaseMemObject(a);
-    clReleaseMemObject(b);
-    clReleaseKernel(k);
 }
 
 int main(void)
