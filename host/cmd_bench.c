@@ -12,6 +12,7 @@
 #include "clock.h"
 #include "commands.h"
 #include "file_util.h"
+#include "image_io.h"
 
 static const char *usage =
     "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D] [--quiet]\n"
@@ -247,5 +248,11 @@ HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
     hfr_bench_cases_make(a.quick, &plan);
     if (a.runs > 0)
         plan.runs = a.runs;
-    return run_bench(&a, &plan, err);
+    /* One image helper for all the frames: like loading PoCL's libraries, starting it is a cost
+     * per process, not per frame (the `hfr render` children pay it, in their end-to-end time). */
+    hfr_image_io_keep(1);
+    run_bench(&a, &plan, err);
+    hfr_image_io_keep(0);
+    hfr_image_io_release();
+    return err->status;
 }
