@@ -21,9 +21,9 @@ target_link_libraries(hfr_base PUBLIC PkgConfig::OPENEXR PkgConfig::CJSON ${MATH
 
 # image_io.h's OpenImageIO half, two ways: in process (the tests, the fuzzers, the helper), and
 # as requests to the helper process hfr-image (hfr itself: DESIGN.md, "Image I/O in a helper").
-add_library(hfr_image_oiio STATIC image_io_oiio.cpp)
+add_library(hfr_image_oiio STATIC image_io_oiio.cpp image_png.c)
 target_link_libraries(hfr_image_oiio PUBLIC hfr_base PkgConfig::OIIO)
-add_library(hfr_image_client STATIC image_io_client.c image_wire.c)
+add_library(hfr_image_client STATIC image_io_client.c image_wire.c image_png.c)
 target_link_libraries(hfr_image_client PUBLIC hfr_base)
 
 # hfr_io: hfr_base with images in process; the host test tier links it.

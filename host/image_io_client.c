@@ -153,16 +153,9 @@ HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImage *out, Hfr
     return err->status;
 }
 
-void hfr_image_free(HfrImage *img)
-{
-    if (!img)
-        return;
-    free(img->pixels);
-    memset(img, 0, sizeof *img);
-}
-
-/* The helper checks the arguments as the in-process writer does and asks for the rows band by
- * band (image_wire.h): neither process holds a second copy of the image. */
+/* The helper checks the arguments (image_png.h) and asks for the rows band by band
+ * (image_wire.h): neither process holds a second copy of the image. The whole-image writers
+ * on top of this are image_png.c's. */
 HfrStatus hfr_image_write_png_rows(const char *path, int width, int height, int channels,
                                    int bits, int srgb, HfrImageFillRows fill, void *user,
                                    HfrError *err)
@@ -195,40 +188,6 @@ HfrStatus hfr_image_write_png_rows(const char *path, int width, int height, int 
         return helper_lost(path, err);
     sample_hfr_rss();
     return err->status;
-}
-
-/* The first `channels` of each pixel of an image in memory, read through its own stride. */
-typedef struct ImageRows {
-    const HfrImage *img;
-    int channels;
-} ImageRows;
-
-static int fill_from_image(void *user, int y, int rows, float *dst)
-{
-    const ImageRows *r = user;
-    size_t w = (size_t)r->img->width, stride = (size_t)r->img->channels, nch = (size_t)r->channels;
-    const float *src = r->img->pixels + (size_t)y * w * stride;
-    for (size_t p = 0; p < (size_t)rows * w; p++)
-        for (size_t c = 0; c < nch; c++)
-            dst[p * nch + c] = src[p * stride + c];
-    return 1;
-}
-
-HfrStatus hfr_image_write_png_channels(const char *path, const HfrImage *img, int channels,
-                                       int bits, int srgb, HfrError *err)
-{
-    int held = img && img->pixels;
-    if (held && channels > img->channels) /* would read past its pixels */
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %d channels asked of a %d-channel image",
-                             path, channels, img->channels);
-    ImageRows rows = {img, channels};
-    return hfr_image_write_png_rows(path, held ? img->width : 0, held ? img->height : 0, channels,
-                                    bits, srgb, fill_from_image, &rows, err);
-}
-
-HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb, HfrError *err)
-{
-    return hfr_image_write_png_channels(path, img, img ? img->channels : 0, bits, srgb, err);
 }
 
 HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,

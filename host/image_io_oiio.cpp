@@ -7,6 +7,7 @@ extern "C" {
 #include "file_util.h"
 }
 #include "image_io.h"
+#include "image_png.h"
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -219,20 +220,6 @@ HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err
     return HFR_OK;
 }
 
-HfrStatus check_png_args(const char *path, int width, int height, int channels, int bits,
-                         HfrError *err)
-{
-    if (bits != 8 && bits != 16)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG bit depth must be 8 or 16, not %d",
-                             path, bits);
-    if (width <= 0 || height <= 0)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: no pixels to write", path);
-    if (channels < 1 || channels > 4)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG needs 1 to 4 channels, not %d", path,
-                             channels);
-    return HFR_OK;
-}
-
 /* Rows of floats, `channels` a pixel: clamp (NaN goes to 0), encode colour channels if asked,
  * round to nearest code. */
 template <typename T>
@@ -298,7 +285,7 @@ HfrStatus write_file(const char *path, const char *tmp, int width, int height, i
 HfrStatus write_png_rows(const char *path, int width, int height, int channels, int bits, int srgb,
                          HfrImageFillRows fill, void *user, HfrError *err)
 {
-    if (check_png_args(path, width, height, channels, bits, err) != HFR_OK)
+    if (hfr_image_png_check(path, width, height, channels, bits, err) != HFR_OK)
         return err->status;
     if (hfr_file_check_writable_dir(path, err) != HFR_OK)
         return err->status;
@@ -316,37 +303,6 @@ HfrStatus write_png_rows(const char *path, int width, int height, int channels, 
         std::remove(tmp);
     hfr_file_track_temp(NULL);
     return st;
-}
-
-/* The first `channels` of each pixel of an image in memory, read through its own stride. */
-struct ImageRows {
-    const HfrImage *img;
-    int channels;
-};
-
-int fill_from_image(void *user, int y, int rows, float *dst)
-{
-    const ImageRows *r = static_cast<const ImageRows *>(user);
-    const size_t stride = (size_t)r->img->channels, nch = (size_t)r->channels;
-    const size_t first = (size_t)y * (size_t)r->img->width, n = (size_t)rows * (size_t)r->img->width;
-    for (size_t p = 0; p < n; p++)
-        for (size_t c = 0; c < nch; c++)
-            dst[p * nch + c] = r->img->pixels[(first + p) * stride + c];
-    return 1;
-}
-
-HfrStatus write_png(const char *path, const HfrImage *img, int channels, int bits, int srgb,
-                    HfrError *err)
-{
-    int held = img && img->pixels; /* the checks in their order: depth, pixels, channels */
-    if (check_png_args(path, held ? img->width : 0, held ? img->height : 0, channels, bits, err))
-        return err->status;
-    if (channels > img->channels)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %d channels asked of a %d-channel image",
-                             path, channels, img->channels);
-    ImageRows rows = {img, channels};
-    return write_png_rows(path, img->width, img->height, channels, bits, srgb, fill_from_image,
-                          &rows, err);
 }
 
 /* Labels use $HFR_FONT, else DejaVu Sans (Debian: fonts-dejavu-core). */
@@ -392,28 +348,6 @@ extern "C" void hfr_image_io_release(void) {}
 extern "C" void hfr_image_io_prepare(void) {}
 extern "C" void hfr_image_io_keep(int) {}
 extern "C" long hfr_image_io_peak_beside_kb(void) { return 0; }
-
-extern "C" void hfr_image_free(HfrImage *img)
-{
-    if (!img)
-        return;
-    std::free(img->pixels);
-    *img = HfrImage{0, 0, 0, nullptr};
-}
-
-extern "C" HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits,
-                                         int srgb, HfrError *err)
-{
-    return guarded(path, err, [&] {
-        return write_png(path, img, img ? img->channels : 0, bits, srgb, err);
-    });
-}
-
-extern "C" HfrStatus hfr_image_write_png_channels(const char *path, const HfrImage *img,
-                                                  int channels, int bits, int srgb, HfrError *err)
-{
-    return guarded(path, err, [&] { return write_png(path, img, channels, bits, srgb, err); });
-}
 
 extern "C" HfrStatus hfr_image_write_png_rows(const char *path, int width, int height,
                                               int channels, int bits, int srgb,
