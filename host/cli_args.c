@@ -9,7 +9,7 @@ static int takes_value(const char *opt)
     static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
                                              "--width", "--height", "--steps", "--refine",
                                              "--tess-level", "--tess-pixels", "--tess-memory",
-                                             "--memory-cap"};
+                                             "--memory-cap", "--tile"};
     for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
         if (strcmp(opt, with_value[i]) == 0)
             return 1;
@@ -69,6 +69,12 @@ static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char
         if (end == value || *end != '\0' || !(mib >= 1.0 && mib <= 1048576.0))
             return hfr_error_set(err, HFR_ERR_INPUT, "--memory-cap %s: expected MiB in [1, 1048576]", value);
         a->memory_cap = (unsigned long long)(mib * 1048576.0);
+    } else if (strcmp(opt, "--tile") == 0) {
+        char *end = NULL;
+        long side = strtol(value, &end, 10);
+        if (end == value || *end != '\0' || side < 1 || side > 65536)
+            return hfr_error_set(err, HFR_ERR_INPUT, "--tile %s: expected pixels in [1, 65536]", value);
+        a->tile = (int)side;
     } else if (strcmp(opt, "--tess-level") == 0)
         return add_derived(a, 5, "technique.tess_level", value, 0, err);
     else if (strcmp(opt, "--tess-pixels") == 0)

@@ -17,6 +17,7 @@ typedef struct HfrRenderArgs {
     char derived[HFR_CLI_SHORTHANDS][96]; /* the overrides made from the shorthands */
     int quiet, verbose, no_cache, progress, help;
     unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: none */
+    int tile; /* --tile N: N x N pixel tiles; 0: the device's default (hfr_render_tile_extent) */
 } HfrRenderArgs;
 
 HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *args, HfrError *err);

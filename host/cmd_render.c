@@ -17,7 +17,7 @@ static const char *usage =
     "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
     "                  [--steps N|MIN:MAX] [--refine none|secant:N|binary:N]\n"
     "                  [--width W --height H] [--device D|host] [--set key.path=value]...\n"
-    "                  [--memory-cap MiB] [--no-cache] [--progress] [--quiet|--verbose]\n";
+    "                  [--memory-cap MiB] [--tile N] [--no-cache] [--progress] [--quiet|--verbose]\n";
 
 /* Output paths: the command line wins over the scene; with neither, the scene's name with
  * .png and .exr in the current folder. */
@@ -221,7 +221,8 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         hfr_native_render_frame(&scene, &frame, err);
     } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
         HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
-                                .force_progress = args.progress, .memory_cap = args.memory_cap};
+                                .force_progress = args.progress, .memory_cap = args.memory_cap,
+                                .tile_size = args.tile};
         hfr_render_frame(&ctx, &scene, &opt, &frame, err);
         hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
     }

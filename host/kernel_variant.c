@@ -47,6 +47,19 @@ HfrKernelVariant hfr_kernel_variant_of(cl_kernel kernel)
                                                        : HFR_KERNEL_VARIANT_PLAIN;
 }
 
+/* The kernel's largest work-group on the queue's device; 1 (which every device takes) if the
+ * driver will not say. */
+static size_t work_group_limit(cl_command_queue queue, cl_kernel kernel)
+{
+    cl_device_id device = NULL;
+    size_t limit = 0;
+    if (clGetCommandQueueInfo(queue, CL_QUEUE_DEVICE, sizeof device, &device, NULL) != CL_SUCCESS ||
+        clGetKernelWorkGroupInfo(kernel, device, CL_KERNEL_WORK_GROUP_SIZE, sizeof limit, &limit,
+                                 NULL) != CL_SUCCESS || limit == 0)
+        return 1;
+    return limit;
+}
+
 HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kernel, const char *name,
                                          cl_uint bounds_arg, const size_t origin[2],
                                          const size_t size[2], cl_event *event, HfrError *err)
@@ -55,15 +68,19 @@ HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kerne
                         (cl_int)(origin[1] + size[1])};
     size_t blocks[2] = {(size[0] + HFR_SIMD_COLUMNS - 1) / HFR_SIMD_COLUMNS,
                         (size[1] + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS};
+    size_t limit = work_group_limit(queue, kernel);
     size_t zero[2] = {0, 0};
     for (cl_uint i = 0; i < 4; i++)
         if (hfr_cl_launch_arg(kernel, name, bounds_arg + i, sizeof bounds[i], &bounds[i], err))
             return err->status;
     /* One row of blocks per work-group: fine-grained enough to balance the cores (PoCL's own
-     * choice for a row-of-16 packet, 16x128 for a 256 tile, gave each core half of it). */
-    size_t local[2] = {blocks[0], 1};
-    int own = blocks[0] <= 256; /* within any device's work-group limit; else the driver's */
-    cl_int rc = clEnqueueNDRangeKernel(queue, kernel, 2, zero, blocks, own ? local : NULL, 0, NULL, event);
+     * choice for a row-of-16 packet, 16x128 for a 256 tile, gave each core half of it; for a
+     * frame-wide strip it picked work-groups of thousands whose private state overflowed the
+     * threads' stacks). A row wider than the kernel's work-group limit is split; the padding
+     * work-items find their block past x_end and return. */
+    size_t local[2] = {blocks[0] < limit ? blocks[0] : limit, 1};
+    size_t global[2] = {(blocks[0] + local[0] - 1) / local[0] * local[0], blocks[1]};
+    cl_int rc = clEnqueueNDRangeKernel(queue, kernel, 2, zero, global, local, 0, NULL, event);
     if (rc != CL_SUCCESS) {
         char what[96];
         snprintf(what, sizeof what, "clEnqueueNDRangeKernel(%s)", name);

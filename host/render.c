@@ -14,6 +14,7 @@
 #include "kernel_variant.h"
 #include "progress.h"
 #include "render_params.h"
+#include "shared/hfr_march_simd_lanes.h"
 #include "stages.h"
 #include "tess_render.h"
 #include "texture_cache.h"
@@ -150,19 +151,32 @@ static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderP
     return err->status;
 }
 
+void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_t extent[2])
+{
+    if (tile_size > 0 || !(type & CL_DEVICE_TYPE_CPU)) {
+        extent[0] = extent[1] = (size_t)(tile_size > 0 ? tile_size : HFR_RENDER_DEFAULT_TILE);
+        return;
+    }
+    size_t w = width > 0 ? (size_t)width : 1u;
+    size_t rows = (HFR_RENDER_CPU_STRIP_PIXELS + w - 1) / w;
+    extent[0] = w;
+    extent[1] = (rows + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS * HFR_SIMD_ROWS; /* whole blocks */
+}
+
 static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
                               const HfrRenderOptions *opt, HfrFrame *frame, HfrError *err)
 {
-    size_t tile = (size_t)(opt->tile_size > 0 ? opt->tile_size : HFR_RENDER_DEFAULT_TILE);
+    size_t tile[2];
+    hfr_render_tile_extent(ctx->device.type, frame->width, opt->tile_size, tile);
     size_t w = (size_t)frame->width, h = (size_t)frame->height;
-    int tiles_x = (int)((w + tile - 1) / tile), tiles_y = (int)((h + tile - 1) / tile);
+    int tiles_x = (int)((w + tile[0] - 1) / tile[0]), tiles_y = (int)((h + tile[1] - 1) / tile[1]);
     HfrProgress progress;
     hfr_progress_begin(&progress, "render", tiles_x * tiles_y, opt->quiet, opt->force_progress);
     for (int ty = 0; ty < tiles_y && err->status == HFR_OK; ty++)
         for (int tx = 0; tx < tiles_x && err->status == HFR_OK; tx++) {
-            size_t origin[2] = {(size_t)tx * tile, (size_t)ty * tile};
-            size_t size[2] = {w - origin[0] < tile ? w - origin[0] : tile,
-                              h - origin[1] < tile ? h - origin[1] : tile};
+            size_t origin[2] = {(size_t)tx * tile[0], (size_t)ty * tile[1]};
+            size_t size[2] = {w - origin[0] < tile[0] ? w - origin[0] : tile[0],
+                              h - origin[1] < tile[1] ? h - origin[1] : tile[1]};
             if (render_tile(ctx, d, p, origin, size, frame, err) == HFR_OK)
                 hfr_progress_update(&progress, ty * tiles_x + tx + 1);
         }

@@ -11,11 +11,19 @@ typedef struct HfrRenderOptions {
     int no_cache;  /* 1: build kernels from source, leave the cache alone */
     int quiet;     /* errors only */
     int force_progress;
-    int tile_size; /* pixels per tile side; 0: HFR_RENDER_DEFAULT_TILE */
+    int tile_size; /* pixels per tile side; 0: hfr_render_tile_extent's choice for the device */
     unsigned long long memory_cap; /* device bytes a frame may use; 0: the device's global memory */
 } HfrRenderOptions;
 
 #define HFR_RENDER_DEFAULT_TILE 256
+/* A CPU device's tiles: whole rows, at least this many pixels (a 1080p frame is one). */
+#define HFR_RENDER_CPU_STRIP_PIXELS (1 << 22)
+
+/* The tiles a frame of the given width is dispatched in, extent = {columns, rows}: tile_size
+ * squared when tile_size > 0; on a GPU HFR_RENDER_DEFAULT_TILE squared (short launches); on a
+ * CPU device whole-row strips of HFR_RENDER_CPU_STRIP_PIXELS, so that PoCL's threads meet once
+ * a frame rather than once per small tile (bench/simd_notes.md, "Launch size"). */
+void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_t extent[2]);
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
 typedef struct HfrTessStats {

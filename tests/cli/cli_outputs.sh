@@ -113,8 +113,9 @@ run "$HFR" render "$SCENE" "${SMALL[@]}" --progress -o "$SCRATCH/out/p.png" --ex
 expect_rc 0
 expect_stdout_exactly "$SCRATCH/out/p.png" "$SCRATCH/out/p.exr"
 progress_lines
-# A wide, short image spans several 256-pixel tiles, so there is more than one step.
-run "$HFR" render "$SCENE" --width 600 --height 8 --progress -o "$SCRATCH/out/p2.png"
+# A wide, short image in 256-pixel tiles spans three, so there is more than one step (a CPU
+# device's default is one frame-wide strip).
+run "$HFR" render "$SCENE" --width 600 --height 8 --tile 256 --progress -o "$SCRATCH/out/p2.png"
 expect_rc 0
 expect_stdout_exactly "$SCRATCH/out/p2.png"
 progress_lines
@@ -168,6 +169,17 @@ expect_stdout_empty
 expect_one_line_stderr "bogus"
 grep -qE 'did you mean|known:' "$ERR_FILE" || fail "no 'did you mean' or list of techniques"
 expect_no_file "$SCRATCH/out/bogus.png"
+
+check "--tile 16 gives the same pixels as the device's default tiles; --tile 0 -> exit 2"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --technique pom -o "$SCRATCH/out/strip.png"
+expect_rc 0
+run "$HFR" render "$SCENE" "${SMALL[@]}" --technique pom --tile 16 -o "$SCRATCH/out/tiles.png"
+expect_rc 0
+cmp -s "$SCRATCH/out/strip.png" "$SCRATCH/out/tiles.png" || fail "16-pixel tiles changed the image"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --tile 0 -o "$SCRATCH/out/tile0.png"
+expect_rc 2
+expect_one_line_stderr "--tile 0"
+expect_no_file "$SCRATCH/out/tile0.png"
 
 expect_no_temps "$SCRATCH/out"
 pass

@@ -4,7 +4,8 @@
  *   native: hfr_pixel_march over the frame with OpenMP on every core (as --device host);
  *   plain:  the per-pixel kernel hfr_march (march.cl) on the OpenCL device;
  *   simd:   the packet kernel hfr_march_simd (march_simd.cl), with no primary pass before it.
- * Kernel times are the summed profiling events of the same 256-pixel tiles hfr render uses.
+ * Kernel times are the summed profiling events of the same tiles hfr render uses
+ * (hfr_render_tile_extent; HFR_BENCH_TILE=N: N x N tiles instead).
  * The machine is shared, so each run's process CPU time (all threads: OpenMP's or PoCL's) is
  * printed too: under contention it tracks the work better than wall time (run with
  * OMP_WAIT_POLICY=passive so idle OpenMP threads do not spin into the next measurement).
@@ -84,17 +85,20 @@ static void set_technique(HfrScene *s, const char *name)
 }
 
 /* Runs primary (unless the march is the packet kernel, which computes the base hits itself, as
- * in hfr render) and march (!= NULL) over the frame tile by tile as hfr render does (so a
- * tile's base hits are still in cache when it is marched); returns the summed march event ms. */
+ * in hfr render) and march (!= NULL) over the frame tile by tile as hfr render does; returns
+ * the summed march event ms. */
 static double run_tiles(Bench *bn, cl_kernel march)
 {
     int fused = march == bn->simd;
+    const char *env = getenv("HFR_BENCH_TILE"); /* square tiles of that side, to compare */
+    size_t tile[2];
+    hfr_render_tile_extent(bn->fx.ctx.device.type, bn->w, env ? atoi(env) : 0, tile);
     double ms = 0.0;
-    for (int ty = 0; ty < bn->h; ty += HFR_RENDER_DEFAULT_TILE)
-        for (int tx = 0; tx < bn->w; tx += HFR_RENDER_DEFAULT_TILE) {
-            size_t origin[2] = {(size_t)tx, (size_t)ty};
-            size_t size[2] = {(size_t)(bn->w - tx < HFR_RENDER_DEFAULT_TILE ? bn->w - tx : HFR_RENDER_DEFAULT_TILE),
-                              (size_t)(bn->h - ty < HFR_RENDER_DEFAULT_TILE ? bn->h - ty : HFR_RENDER_DEFAULT_TILE)};
+    for (size_t ty = 0; ty < (size_t)bn->h; ty += tile[1])
+        for (size_t tx = 0; tx < (size_t)bn->w; tx += tile[0]) {
+            size_t origin[2] = {tx, ty};
+            size_t size[2] = {(size_t)bn->w - tx < tile[0] ? (size_t)bn->w - tx : tile[0],
+                              (size_t)bn->h - ty < tile[1] ? (size_t)bn->h - ty : tile[1]};
             cl_event ev = NULL;
             if ((!fused && hfr_stage_primary_enqueue(bn->fx.ctx.queue, bn->primary, &bn->p, &bn->b, origin, size, NULL, &bn->fx.err)) ||
                 (march && hfr_stage_march_enqueue(bn->fx.ctx.queue, march, &bn->p, &bn->b, origin, size, &ev, &bn->fx.err))) {
