@@ -73,12 +73,15 @@ HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kerne
     for (cl_uint i = 0; i < 4; i++)
         if (hfr_cl_launch_arg(kernel, name, bounds_arg + i, sizeof bounds[i], &bounds[i], err))
             return err->status;
-    /* One row of blocks per work-group: fine-grained enough to balance the cores (PoCL's own
-     * choice for a row-of-16 packet, 16x128 for a 256 tile, gave each core half of it; for a
-     * frame-wide strip it picked work-groups of thousands whose private state overflowed the
-     * threads' stacks). A row wider than the kernel's work-group limit is split; the padding
-     * work-items find their block past x_end and return. */
-    size_t local[2] = {blocks[0] < limit ? blocks[0] : limit, 1};
+    /* Work-groups of a few blocks: PoCL's CPU driver deals a launch's work-groups to its threads
+     * in runs of at least 32 per thread (pthread_scheduler.c), so with one row of blocks per
+     * work-group a run was a quarter of a 1080p frame and a thread the hypervisor paused
+     * mid-run held the frame up; runs of 8-block work-groups are a few rows (median march
+     * 15.5 -> 13.6 ms, bench/simd_notes.md). (PoCL, left to choose for a 1920x1080 launch,
+     * picked work-groups whose private state overflowed its threads' stacks.) The padding
+     * work-items of the last group in a row find their block past x_end and return. */
+    size_t group = HFR_SIMD_GROUP_BLOCKS < limit ? HFR_SIMD_GROUP_BLOCKS : limit;
+    size_t local[2] = {blocks[0] < group ? blocks[0] : group, 1};
     size_t global[2] = {(blocks[0] + local[0] - 1) / local[0] * local[0], blocks[1]};
     cl_int rc = clEnqueueNDRangeKernel(queue, kernel, 2, zero, global, local, 0, NULL, event);
     if (rc != CL_SUCCESS) {
