@@ -131,6 +131,15 @@ HFR_SIMD_INLINE HfrSimdBilinear hfr_simd_bilinear(int w, int h, int address, hfr
     hfr_vf x0 = hfr_simd_floor(x), y0 = hfr_simd_floor(y);
     t.fx = x - x0;
     t.fy = y - y0;
+    if (address != HFR_ADDRESS_CLAMP_MODE && (w & (w - 1)) == 0 && (h & (h - 1)) == 0) {
+        /* a wrapped power-of-two map: each index is its low bits, the row a shift, and the
+         * next row wraps within the map's w * h texels */
+        hfr_vi i0 = hfr_vi_from_f(x0) & (w - 1), i1 = (i0 + 1) & (w - 1);
+        hfr_vi r0 = (hfr_vi_from_f(y0) & (h - 1)) << (31 - clz(w));
+        hfr_vi r1 = (r0 + w) & (w * h - 1);
+        t.a = r0 + i0, t.b = r0 + i1, t.c = r1 + i0, t.e = r1 + i1;
+        return t;
+    }
     hfr_vi i0, i1, j0, j1;
     hfr_simd_axis(hfr_vi_from_f(x0), w, address, &i0, &i1);
     hfr_simd_axis(hfr_vi_from_f(y0), h, address, &j0, &j1);

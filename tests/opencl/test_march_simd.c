@@ -31,6 +31,7 @@ static const Case cases[] = {
     {83, 45, 60, 44, 33, 45, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_DEPTH, 1, 0.5f, 1.6f},
     {71, 53, 60, 44, 256, 256, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_HEIGHT, 0, 0.4f, 1.5f},
     {129, 37, 32, 48, 17, 19, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_DEPTH, 1, 1.6f, 0.9f},
+    {89, 57, 128, 32, 29, 57, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT, 1, 0.7f, 1.7f}, /* powers of two, not square */
 };
 
 typedef struct Maps {
