@@ -54,6 +54,7 @@ add_library(hfr_core_base STATIC
   cmd_devices.c
   cmd_grid.c
   native_render.c
+  cpu_affinity.c
 )
 target_include_directories(hfr_core_base PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

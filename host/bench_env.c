@@ -3,12 +3,14 @@
 
 #include <omp.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/utsname.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "bench_build.h"
+#include "cpu_affinity.h"
 
 const char *hfr_bench_env_source_dir(void) { return HFR_BENCH_SOURCE_DIR; }
 
@@ -90,6 +92,9 @@ void hfr_bench_env_collect(const HfrClContext *ctx, HfrBenchEnv *env)
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     env->cores = cores > 0 ? (int)cores : 0;
     env->omp_threads = omp_get_max_threads();
+    env->omp_pinned = hfr_cpu_affinity_pin_openmp(); /* what the native frames will run with */
+    const char *pocl_affinity = getenv("POCL_AFFINITY");
+    snprintf(env->pocl_affinity, sizeof env->pocl_affinity, "%s", pocl_affinity ? pocl_affinity : "");
     os_name(env->os, sizeof env->os);
     device_info(ctx, env);
     snprintf(env->build_type, sizeof env->build_type, "%s", HFR_BENCH_BUILD_TYPE);

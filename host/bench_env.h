@@ -9,6 +9,8 @@ typedef struct HfrBenchEnv {
     char cpu[256];           /* /proc/cpuinfo "model name" */
     int cores;               /* online processors */
     int omp_threads;         /* the native renderer's threads */
+    int omp_pinned;          /* of those, pinned one to a CPU (cpu_affinity.h) */
+    char pocl_affinity[16];  /* POCL_AFFINITY as PoCL saw it ("" unset; hfr sets 1 where safe) */
     char os[256];            /* uname: system, release, machine */
     char device[256], device_type[16], device_version[256], driver[256];
     char platform[256], platform_version[256]; /* PoCL's version is in platform_version */

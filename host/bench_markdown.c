@@ -162,8 +162,9 @@ static void env_section(Text *t, const HfrBenchReport *r)
     put(t, "## Environment\n\n");
     put(t, "- date: %s; total bench time %.1f s%s\n", e->date, r->total_seconds,
         r->plan->quick ? " (--quick: tiny sizes, a smoke test, not a measurement)" : "");
-    put(t, "- machine: %s, %d cores (native C: %d OpenMP threads); %s\n", e->cpu, e->cores,
-        e->omp_threads, e->os);
+    put(t, "- machine: %s, %d cores (native C: %d OpenMP threads, %d pinned; POCL_AFFINITY=%s); %s\n",
+        e->cpu, e->cores, e->omp_threads, e->omp_pinned, e->pocl_affinity[0] ? e->pocl_affinity : "unset",
+        e->os);
     put(t, "- device: %s (%s, %u compute units), %s, driver %s; platform %s, %s\n", e->device,
         e->device_type, e->compute_units, e->device_version, e->driver, e->platform, e->platform_version);
     put(t, "- build: %s, %s, flags `%s`; kernels `%s`\n", e->build_type, e->compiler, e->c_flags,

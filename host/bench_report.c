@@ -142,6 +142,8 @@ static cJSON *env_json(const HfrBenchEnv *e)
     cJSON_AddStringToObject(o, "cpu", e->cpu);
     cJSON_AddNumberToObject(o, "cores", e->cores);
     cJSON_AddNumberToObject(o, "omp_threads", e->omp_threads);
+    cJSON_AddNumberToObject(o, "omp_threads_pinned", e->omp_pinned);
+    cJSON_AddStringToObject(o, "pocl_affinity", e->pocl_affinity);
     cJSON_AddStringToObject(o, "os", e->os);
     cJSON *d = cJSON_AddObjectToObject(o, "device");
     cJSON_AddStringToObject(d, "name", e->device);

@@ -10,6 +10,7 @@
 #include <strings.h>
 
 #include "cl_errors.h"
+#include "cpu_affinity.h"
 
 #define NO_ICD_HINT \
     "no OpenCL platform found: install an OpenCL driver, e.g. `apt-get install pocl-opencl-icd` " \
@@ -72,6 +73,7 @@ HfrStatus hfr_cl_runtime_list(HfrClDevice **devices, int *count, HfrError *err)
     *devices = NULL;
     *count = 0;
     cl_uint np = 0;
+    hfr_cpu_affinity_pin_pocl(); /* before PoCL starts its threads (cpu_affinity.h) */
     cl_int rc = clGetPlatformIDs(0, NULL, &np);
     if (rc == -1001 /* CL_PLATFORM_NOT_FOUND_KHR: the ICD loader found no driver */ || np == 0)
         return hfr_error_set(err, HFR_ERR_OPENCL, NO_ICD_HINT);

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "cpu_affinity.h"
 #include "frame_pool.h"
 #include "render_params.h"
 #include "shared/hfr_pixel.h"
@@ -73,6 +74,7 @@ static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f
 
 HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrError *err)
 {
+    hfr_cpu_affinity_pin_openmp(); /* once per process, as PoCL's threads (cpu_affinity.h) */
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
     if (scene->technique.id == HFR_TECH_TESSELLATION)

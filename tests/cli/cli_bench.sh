@@ -27,7 +27,10 @@ def need(obj, keys, where):
 need(d, ["schema", "quick", "runs", "warmup_runs", "reference", "scene", "environment", "cases",
          "scaling", "targets", "process", "total_seconds"], "top level")
 assert d["schema"] == "hfr-bench/1" and d["quick"] is True and d["runs"] == 2
-need(d["environment"], ["date", "cpu", "cores", "os", "device", "build", "git_commit"], "environment")
+need(d["environment"], ["date", "cpu", "cores", "omp_threads", "omp_threads_pinned", "pocl_affinity", "os",
+                        "device", "build", "git_commit"], "environment")
+e = d["environment"]
+assert 0 <= e["omp_threads_pinned"] <= e["omp_threads"], "pinned threads out of range"
 need(d["environment"]["device"], ["name", "driver", "version", "platform_version"], "device")
 need(d["environment"]["build"], ["type", "compiler", "c_flags", "kernel_options"], "build")
 techniques = {c["technique"] for c in d["cases"]}

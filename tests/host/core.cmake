@@ -2,6 +2,7 @@
 hfr_add_c_test(test_shared_math host hfr_core host/test_shared_math.c)
 hfr_add_c_test(test_kernel_assembly host hfr_core host/test_kernel_assembly.c)
 hfr_add_c_test(test_frame_pool host hfr_core host/test_frame_pool.c)
+hfr_add_c_test(test_cpu_affinity host hfr_core host/test_cpu_affinity.c)
 hfr_add_c_test(test_march host hfr_core host/test_march.c)
 hfr_add_c_test(test_shadow host hfr_core host/test_shadow.c)
 hfr_add_c_test(test_scene_technique host hfr_io host/test_scene_technique.c)

@@ -22,6 +22,7 @@
 #include "cl_build.h"
 #include "cl_fixture.h"
 #include "cl_launch.h"
+#include "cpu_affinity.h"
 #include "render.h"
 #include "render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
@@ -163,6 +164,7 @@ static void setup(Bench *bn, const char *scene_path, const char *technique)
     const char *ov[] = {"camera.width=1920", "camera.height=1080"};
     HfrScene scene;
     HfrError *err = &bn->fx.err;
+    hfr_cpu_affinity_pin_openmp(); /* as --device host does (PoCL's: in cl_fixture_open) */
     if (!cl_fixture_open(&bn->fx) || hfr_scene_load(scene_path, ov, 2, &scene, err) ||
         hfr_textures_load(&scene, &bn->tex, err)) {
         fprintf(stderr, "%s\n", err->message);

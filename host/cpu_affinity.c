@@ -1,0 +1,60 @@
+#define _GNU_SOURCE
+#include "cpu_affinity.h"
+
+#include <omp.h>
+#include <pthread.h>
+#include <sched.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+static int is_set(const char *name)
+{
+    const char *v = getenv(name);
+    return v && *v;
+}
+
+/* Whether this process may run on CPUs 0..N-1, N the online CPUs, and on no others. */
+static int owns_every_cpu(void)
+{
+    cpu_set_t mask;
+    long online = sysconf(_SC_NPROCESSORS_ONLN);
+    if (online < 1 || online > CPU_SETSIZE || sched_getaffinity(0, sizeof mask, &mask) != 0)
+        return 0;
+    if (CPU_COUNT(&mask) != (int)online)
+        return 0;
+    for (long i = 0; i < online; i++)
+        if (!CPU_ISSET((int)i, &mask))
+            return 0;
+    return 1;
+}
+
+int hfr_cpu_affinity_pin_pocl(void)
+{
+    if (is_set("POCL_AFFINITY") || !owns_every_cpu())
+        return 0;
+    return setenv("POCL_AFFINITY", "1", 0) == 0;
+}
+
+int hfr_cpu_affinity_pin_openmp(void)
+{
+    static int pinned = -1;
+    if (pinned >= 0)
+        return pinned;
+    pinned = 0;
+    if (is_set("OMP_PROC_BIND") || is_set("OMP_PLACES") || is_set("GOMP_CPU_AFFINITY") ||
+        !owns_every_cpu())
+        return 0;
+    int cpus = (int)sysconf(_SC_NPROCESSORS_ONLN), count = 0;
+    /* libgomp keeps its team's threads from one parallel region to the next: pinned once, they
+     * stay pinned */
+#pragma omp parallel reduction(+ : count)
+    {
+        int i = omp_get_thread_num();
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(i % cpus, &one);
+        count += pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
+    }
+    pinned = count;
+    return pinned;
+}
