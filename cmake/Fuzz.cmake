@@ -13,3 +13,4 @@ endif()
 add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                     -fno-sanitize-recover=undefined -g)
 add_link_options(-fsanitize=address,undefined)
+add_compile_definitions(HFR_IMAGE_MAX_TEXELS=4194304LL) # textures of at most 2048² texels, so an input declaring a huge image is refused, not allocated

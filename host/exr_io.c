@@ -504,6 +504,30 @@ done:
     return st;
 }
 
+int hfr_exr_declared_size(const char *path, long long *width, long long *height)
+{
+    static const unsigned char magic[4] = {0x76, 0x2f, 0x31, 0x01};
+    unsigned char head[4];
+    FILE *f = fopen(path, "rb");
+    size_t got = f ? fread(head, 1, sizeof head, f) : 0;
+    if (f)
+        fclose(f);
+    if (got != sizeof head || memcmp(head, magic, sizeof magic) != 0)
+        return 0;
+    exr_context_initializer_t init = make_initializer();
+    exr_context_t ctxt = NULL;
+    exr_attr_box2i_t dw;
+    int ok = exr_start_read(&ctxt, path, &init) == EXR_ERR_SUCCESS &&
+             exr_get_data_window(ctxt, 0, &dw) == EXR_ERR_SUCCESS;
+    if (ctxt)
+        exr_finish(&ctxt);
+    if (!ok)
+        return 0;
+    *width = (long long)dw.max.x - dw.min.x + 1;
+    *height = (long long)dw.max.y - dw.min.y + 1;
+    return 1;
+}
+
 const float *hfr_exr_channel(const HfrExrImage *img, const char *name)
 {
     return output_for(img, name);

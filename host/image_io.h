@@ -21,8 +21,18 @@ typedef enum HfrImageKind {
     HFR_IMAGE_DATA   /* height or normal map: values kept as stored (8/16-bit scaled to [0,1]) */
 } HfrImageKind;
 
+/* The largest texture hfr loads: HFR_IMAGE_MAX_SIDE texels a side and HFR_IMAGE_MAX_TEXELS in
+ * all (16384², a 1 GiB float height map; 4 channels' worth of that for a file with more
+ * channels). A file declaring more is refused with one line
+ * before it is decoded: decoders size their tables and buffers by the declared size, and a
+ * 683-byte EXR header asked for gigabytes (docs/hardening.md). */
+#define HFR_IMAGE_MAX_SIDE 32768
+#ifndef HFR_IMAGE_MAX_TEXELS /* the fuzz build lowers it (cmake/Fuzz.cmake) */
+#define HFR_IMAGE_MAX_TEXELS (1ll << 28)
+#endif
+
 /* Loads any format OpenImageIO reads into floats. Fails cleanly (file named) on a missing,
- * truncated or non-image file. */
+ * truncated, oversized or non-image file. */
 HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err);
 void hfr_image_free(HfrImage *img);
 
@@ -110,6 +120,11 @@ typedef struct HfrExrImage {
 } HfrExrImage;
 
 HfrStatus hfr_exr_read(const char *path, HfrExrImage *out, HfrError *err);
+/* The size an EXR file's header declares for its first part (data window), read with
+ * OpenEXRCore and nothing else: 1 with *width and *height set, 0 when the file is not an EXR
+ * or its header cannot be read (the decoder then says why). Lets the texture loader refuse an
+ * oversized image before a decoder sizes its tables by it. */
+int hfr_exr_declared_size(const char *path, long long *width, long long *height);
 /* NULL when absent. */
 const float *hfr_exr_channel(const HfrExrImage *img, const char *name);
 const char *hfr_exr_attr(const HfrExrImage *img, const char *name);

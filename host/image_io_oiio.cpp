@@ -137,21 +137,33 @@ HfrStatus guarded(const char *path, HfrError *err, F body)
     }
 }
 
+HfrStatus check_size(const char *path, long long width, long long height, HfrError *err)
+{
+    if (width > HFR_IMAGE_MAX_SIDE || height > HFR_IMAGE_MAX_SIDE ||
+        width * height > HFR_IMAGE_MAX_TEXELS)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: image is %lldx%lld, over hfr's texture limit (%d texels a side, "
+                             "%lld in all)", path, width, height, HFR_IMAGE_MAX_SIDE,
+                             HFR_IMAGE_MAX_TEXELS);
+    return HFR_OK;
+}
+
 HfrStatus check_spec(const char *path, const OIIO::ImageSpec &spec, HfrError *err)
 {
     if (spec.width <= 0 || spec.height <= 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d", path, spec.width,
                              spec.height);
+    if (check_size(path, spec.width, spec.height, err) != HFR_OK)
+        return err->status;
     if (spec.depth > 1)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: volume images (depth %d) are not supported",
                              path, spec.depth);
     if (spec.nchannels <= 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: image has no channels", path);
-    /* Keep the float buffer's byte count well inside size_t and int strides. */
-    double bytes = (double)spec.width * spec.height * spec.nchannels * sizeof(float);
-    if (bytes > (double)(1ull << 40))
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image %dx%dx%d is too large", path,
-                             spec.width, spec.height, spec.nchannels);
+    if ((long long)spec.width * spec.height * spec.nchannels > 4 * HFR_IMAGE_MAX_TEXELS)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d with %d channels, over hfr's "
+                             "texture limit (%lld texel values)", path, spec.width, spec.height,
+                             spec.nchannels, 4 * HFR_IMAGE_MAX_TEXELS);
     return HFR_OK;
 }
 
@@ -190,6 +202,10 @@ HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err
     if (S_ISDIR(st.st_mode))
         return hfr_error_set(err, HFR_ERR_IO, "%s: is a directory, not an image", path);
 
+    long long declared_w = 0, declared_h = 0; /* an EXR's size, before OpenEXR sizes its tables */
+    if (hfr_exr_declared_size(path, &declared_w, &declared_h) &&
+        check_size(path, declared_w, declared_h, err) != HFR_OK)
+        return err->status;
     /* Straight (unassociated) values as stored: OIIO would otherwise premultiply PNG/TIFF alpha. */
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);

@@ -28,6 +28,22 @@ for f in truncated text empty; do
     [ ! -e "bad_$f.png" ] || fail "$f: output written"
 done
 
+check "a map over the texture limit (32768 a side): exit 2, one line naming it, refused before decoding"
+oiiotool --pattern constant:color=0.5 32769x1 1 -d half -o wide.exr
+tail -c +2 "$SRC/tests/fuzz/regressions/texture/openexr_wide_header_oom.bin" >header_only.exr
+for m in wide header_only; do
+    scene "big_$m" "$m.exr"
+    run "$HFR" render "big_$m.json" -o "big_$m.png"
+    [ "$RC" -eq 2 ] || fail "$m: exit $RC"
+    [ "$(wc -l <"$ERR_FILE")" -eq 1 ] && grep -q "$m.exr: image is .*, over hfr's texture limit" "$ERR_FILE" ||
+        fail "$m: not one line naming the file and the limit: $(cat "$ERR_FILE")"
+    [ ! -e "big_$m.png" ] || fail "$m: output written"
+done
+oiiotool --pattern constant:color=0.5 32768x1 1 -d half -o widest.exr
+scene widest widest.exr
+run "$HFR" render widest.json -o widest.png -q
+[ "$RC" -eq 0 ] || fail "a 32768x1 map (at the limit): exit $RC"
+
 check "odd but valid maps render with every technique"
 oiiotool --pattern constant:color=0.5 1x1 1 -d uint16 -o one.png
 oiiotool "$BRICKS" --resize 37x19 -d uint16 -o npot.png
