@@ -99,7 +99,8 @@ static int parse_include(const char *line, size_t len, char *name, size_t name_s
 
 static HfrStatus add_file(Assembly *a, const char *rel, const char *from, int depth, HfrError *err);
 
-/* Includes resolve against the including file's folder, then against kernels/. */
+/* Includes resolve against the including file's folder, then against kernels/; a file found in
+ * neither is reported by the first (the path the includer meant). */
 static HfrStatus add_include(Assembly *a, const char *includer, const char *name, int depth,
                              HfrError *err)
 {
@@ -107,7 +108,7 @@ static HfrStatus add_include(Assembly *a, const char *includer, const char *name
     const char *slash = strrchr(includer, '/');
     snprintf(rel, sizeof rel, "%.*s%s", slash ? (int)(slash - includer) + 1 : 0, includer, name);
     char *probe = load_file(a, rel);
-    if (!probe)
+    if (!probe && (probe = load_file(a, name)) != NULL)
         snprintf(rel, sizeof rel, "%s", name);
     free(probe);
     if (already_included(a, rel))

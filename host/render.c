@@ -71,10 +71,16 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
                               const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
                               HfrError *err)
 {
-    static const char *const files[] = {"primary.cl", "march.cl", "march_simd.cl", "shade.cl",
-                                         "shade_simd.cl"};
+    /* Only the device's variant of the march and shade kernels (kernel_variant.h): the program's
+     * size is what a warm build costs (PoCL parses all of its bitcode from the cache). */
+    HfrKernelVariant variant;
+    if (hfr_kernel_variant_choose(ctx->device.type, &variant, err))
+        return err->status;
+    int simd = variant == HFR_KERNEL_VARIANT_SIMD;
+    const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
+                           simd ? "shade_simd.cl" : "shade.cl"};
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 5, NULL, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;

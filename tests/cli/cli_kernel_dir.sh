@@ -24,9 +24,11 @@ sed -i "${line}i\\    int hfr_broken = ;" "$SCRATCH/broken/shade.cl"
 [ "$(sed -n "${line}p" "$SCRATCH/broken/shade.cl")" = "    int hfr_broken = ;" ] ||
     fail "could not insert the syntax error at shade.cl:$line"
 
+# shade.cl is the per-pixel variant: a render builds only its device's variant (render.c), so
+# the plain one is asked for (a CPU device would build shade_simd.cl instead).
 for cache in --no-cache ""; do
     check "broken shade.cl (${cache:-cache enabled}) -> exit 4, 'kernel build failed', $SCRATCH/broken/shade.cl:$line:"
-    run env HFR_KERNEL_DIR="$SCRATCH/broken" "$HFR" render "$SCENE" "${SMALL[@]}" $cache \
+    run env HFR_KERNEL_DIR="$SCRATCH/broken" HFR_KERNEL_VARIANT=plain "$HFR" render "$SCENE" "${SMALL[@]}" $cache \
         -o "$SCRATCH/broken.png" --exr "$SCRATCH/broken.exr"
     expect_rc 4
     expect_stdout_empty
