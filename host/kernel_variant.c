@@ -26,12 +26,9 @@ HfrStatus hfr_kernel_variant_choose(cl_device_type type, HfrKernelVariant *varia
     return HFR_OK;
 }
 
-HfrStatus hfr_kernel_variant_create(cl_program program, cl_device_type type, const char *name,
+HfrStatus hfr_kernel_variant_create(cl_program program, HfrKernelVariant variant, const char *name,
                                     cl_kernel *kernel, HfrError *err)
 {
-    HfrKernelVariant variant;
-    if (hfr_kernel_variant_choose(type, &variant, err))
-        return err->status;
     char full[64];
     snprintf(full, sizeof full, "%s%s", name, variant == HFR_KERNEL_VARIANT_SIMD ? "_simd" : "");
     return hfr_cl_build_kernel(program, full, kernel, err);

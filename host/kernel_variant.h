@@ -16,8 +16,8 @@ typedef enum HfrKernelVariant {
 
 /* The variant for a device of this type, or the one $HFR_KERNEL_VARIANT names. */
 HfrStatus hfr_kernel_variant_choose(cl_device_type type, HfrKernelVariant *variant, HfrError *err);
-/* Creates kernel `name` (plain) or `name`_simd from a program holding both. */
-HfrStatus hfr_kernel_variant_create(cl_program program, cl_device_type type, const char *name,
+/* Creates kernel `name` (plain) or `name`_simd, as `variant` says, from a program holding it. */
+HfrStatus hfr_kernel_variant_create(cl_program program, HfrKernelVariant variant, const char *name,
                                     cl_kernel *kernel, HfrError *err);
 /* The variant a kernel is (from its function name). */
 HfrKernelVariant hfr_kernel_variant_of(cl_kernel kernel);

@@ -85,8 +85,8 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
-        hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_march", &d->march, err) ||
-        hfr_kernel_variant_create(d->program, ctx->device.type, "hfr_shade", &d->shade, err) ||
+        hfr_kernel_variant_create(d->program, variant, "hfr_march", &d->march, err) ||
+        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err) ||
         (!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
         frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
