@@ -61,16 +61,17 @@ typedef struct HfrSimdSearch {
     hfr_vi fetches, steps;
 } HfrSimdSearch;
 
-/* any(m): whether some lane's sign bit is set, as one OR of the lanes and one test (LLVM makes
- * it a vector OR reduction). PoCL's any() on int16 tests the lanes in eight separate branches,
- * a third of a search step's instructions. */
+/* any(m): whether some lane's sign bit is set. The lanes' signs are narrowed to bytes (one
+ * vpmovdb) and tested as two 64-bit words: ~6 instructions. PoCL's any() on int16 tests the
+ * lanes in eight separate branches, and an OR of the 16 lanes (m.s0 | ... | m.sf) became ~25
+ * extracts and ORs, ~125 instructions of each iteration of the exact walk's five tests. */
 HFR_SIMD_INLINE int hfr_simd_any(hfr_vi m)
 {
 #if HFR_SIMD_LANES == 16
-    return (m.s0 | m.s1 | m.s2 | m.s3 | m.s4 | m.s5 | m.s6 | m.s7 | m.s8 | m.s9 | m.sa | m.sb |
-            m.sc | m.sd | m.se | m.sf) < 0;
+    ulong2 signs = as_ulong2(convert_char16(m >> 31)); /* byte k: -1 where lane k's sign is set */
+    return (signs.s0 | signs.s1) != 0;
 #else
-    return (m.s0 | m.s1 | m.s2 | m.s3 | m.s4 | m.s5 | m.s6 | m.s7) < 0;
+    return as_ulong(convert_char8(m >> 31)) != 0;
 #endif
 }
 
