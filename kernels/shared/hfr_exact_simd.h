@@ -5,20 +5,20 @@
  * PoCL runs it one pixel at a time, ~10x the time of a 32-step pom search in lanes. Here it is
  * a per-lane state machine: each lane holds its own level, cell and depth, and every iteration
  * of the loop makes one traversal step (one visit: a node test followed by a descent, a cell
- * solve or a step to the next node) in every lane still walking, with masks for what each
- * lane does. Lanes that are done idle until the packet's last lane finishes; the rays of a 4x4
- * block descend similar paths, so few iterations are wasted. The expensive cell solve (4
- * texel gathers, a square root, divisions) runs only when some lane is at level 0.
+ * solve or a step to the next node; two where a descent needs no advance) in every lane still
+ * walking, with masks for what each lane does. Lanes that are done idle until the packet's
+ * last lane finishes; the rays of a 4x4 block descend similar paths, so few iterations are
+ * wasted (78 % of the lane slots busy at 1080p). The expensive cell solve (4 texel gathers, a
+ * square root, divisions) runs only when some lane is at level 0.
  *
  * Every lane performs the scalar walk's operations in the scalar order, with the same float
  * expressions (so the same rounding and contractions): d, the fetch and the visit counts equal
  * hfr_exact_intersect's bit for bit (tests/opencl/test_march_simd.c). Integer divisions (node
- * tiles, texel wrap) are done without a divide instruction, exactly; per-level constants of
- * the pyramid come from a shuffle of the level arrays, one permute per lane vector.
- * The loop stays bounded: every walking lane counts one visit per iteration and stops at
- * HFR_EXACT_MAX_VISITS.
+ * tiles, texel wrap) are done without a divide instruction, exactly; a level's size is in
+ * closed form. The loop stays bounded: every walking lane counts a visit per iteration and
+ * stops at HFR_EXACT_MAX_VISITS.
  *
- * OpenCL C only (vector types, select, shuffle). */
+ * OpenCL C only (vector types, select). */
 #ifndef HFR_EXACT_SIMD_H
 #define HFR_EXACT_SIMD_H
 
@@ -203,6 +203,147 @@ typedef struct HfrSimdExact {
     hfr_vi fetches, visits;
 } HfrSimdExact;
 
+/* A packet's walk: each lane's cell, level, pyramid offset (pp->offset[level], kept up to date
+ * as the level moves by one: the layout's running sum of level sizes, so the same integers as
+ * the table) and depth; `live` marks the lanes still walking, whose result is not yet known.
+ *
+ * Why lanes that are done keep a state that moves: the cell, level and depth are updated in
+ * every lane by masks that do not depend on `live` (only the result does, and the tests of
+ * whether a branch has any work), so the next node's read does not wait on this visit's cell
+ * solve (gathers, a square root, divisions), and the two overlap. A finished lane's state stays
+ * a valid node of the pyramid (levels in [0, top], cells where the texel index is defined), so
+ * its reads stay inside the map; its result no longer changes. */
+typedef struct HfrSimdExactWalk {
+    HfrSimdExactRay r;
+    hfr_vi cx, cy, level, offset, live;
+    hfr_vf d;
+    HfrSimdExact res;
+} HfrSimdExactWalk;
+
+/* What one visit reads of the lane's node: its footprint, exit depth and minimum depth, and the
+ * minimum depth of its child under the cell (read with it, as the next visit of a lane that
+ * descends without moving needs it: the two reads do not wait on each other). */
+typedef struct HfrSimdExactVisit {
+    hfr_vi xlo, xhi, ylo, yhi, lw, lh, child_offset;
+    hfr_vf ex, ey, d_out, min_depth, child_min_depth;
+} HfrSimdExactVisit;
+
+/* The node of `level` holding cell (cx, cy): its index in the pyramid; lw, lh: the level's size. */
+HFR_SIMD_INLINE hfr_vi hfr_simd_exact_node_index(const HfrHeightField *hf, const HfrSimdExactAxis *ax,
+                                                 const HfrSimdExactAxis *ay, hfr_vi cx, hfr_vi cy,
+                                                 hfr_vi level, hfr_vi offset, hfr_vi lw, hfr_vi lh)
+{
+    hfr_vi lo, hi;
+    hfr_vi kx = hfr_simd_exact_node_axis(cx, ax, level, lw, hf->address, &lo, &hi);
+    hfr_vi ky = hfr_simd_exact_node_axis(cy, ay, level, lh, hf->address, &lo, &hi);
+    return offset + ky * lw + kx;
+}
+
+HFR_SIMD_INLINE HfrSimdExactVisit hfr_simd_exact_visit(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                                                       const HfrSimdExactAxis *ax, const HfrSimdExactAxis *ay,
+                                                       const HfrSimdExactWalk *k)
+{
+    HfrSimdExactVisit v;
+    const HfrSimdExactRay *r = &k->r;
+    v.lw = hfr_simd_level_size(hf->width, k->level);
+    v.lh = hfr_simd_level_size(hf->height, k->level);
+    hfr_vi kx = hfr_simd_exact_node_axis(k->cx, ax, k->level, v.lw, hf->address, &v.xlo, &v.xhi);
+    hfr_vi ky = hfr_simd_exact_node_axis(k->cy, ay, k->level, v.lh, hf->address, &v.ylo, &v.yhi);
+    hfr_vi index = k->offset + ky * v.lw + kx;
+    v.ex = hfr_simd_exact_exit(v.xlo, v.xhi, r->ox, r->fx, r->dx);
+    v.ey = hfr_simd_exact_exit(v.ylo, v.yhi, r->oy, r->fy, r->dy);
+    v.d_out = fmax(fmin(fmin(v.ex, v.ey), 1.0f), k->d);
+    hfr_vi below = max(k->level - 1, (hfr_vi)0);
+    hfr_vi clw = hfr_simd_level_size(hf->width, below), clh = hfr_simd_level_size(hf->height, below);
+    v.child_offset = k->offset - clw * clh;
+    hfr_vi child = hfr_simd_exact_node_index(hf, ax, ay, k->cx, k->cy, below, v.child_offset, clw, clh);
+    child = select(index, child, k->level > 0); /* level 0 has no child: its own node again */
+    v.min_depth = 1.0f - HFR_SIMD_GATHER(pyramid, index);
+    v.child_min_depth = 1.0f - HFR_SIMD_GATHER(pyramid, child);
+    return v;
+}
+
+/* The lanes in `descend` pass their node: they advance to its minimum depth when above it and
+ * go down a level. A lane that did not move and lies no higher than its child's minimum depth
+ * passes the child too (d_out >= d >= min_depth) and, above level 0, descends again without
+ * advancing: the scalar walk's next visit, made here from the child's read. */
+HFR_SIMD_INLINE void hfr_simd_exact_descend(const HfrSimdExactVisit *v, hfr_vi descend, int w, int h,
+                                            HfrSimdExactWalk *k)
+{
+    const HfrSimdExactRay *r = &k->r;
+    hfr_vi advance = descend & (k->d < v->min_depth);
+    if (hfr_simd_any(advance & k->live)) {
+        k->d = select(k->d, v->min_depth, advance);
+        k->cx = select(k->cx, hfr_simd_exact_follow(k->cx, v->xlo, v->xhi, r->ox, r->fx, r->dx, k->d), advance);
+        k->cy = select(k->cy, hfr_simd_exact_follow(k->cy, v->ylo, v->yhi, r->oy, r->fy, r->dy, k->d), advance);
+    }
+    k->level += descend; /* -1 per descending lane */
+    k->offset = select(k->offset, v->child_offset, descend);
+    hfr_vi again = descend & ~advance & (k->level > 0) & (v->child_min_depth <= k->d);
+    hfr_vi counted = again & k->live & (k->res.visits < HFR_EXACT_MAX_VISITS);
+    k->res.visits -= counted;
+    k->res.fetches -= counted;
+    k->level += again;
+    k->offset -= select((hfr_vi)0, hfr_simd_level_size(w, k->level) * hfr_simd_level_size(h, k->level), again);
+}
+
+/* hfr_exact_step for the lanes in `move`: into the next node through the face(s) crossed at
+ * d_out, the crossed axis by an integer step, the other re-located; up a level when the parent
+ * is left too. */
+HFR_SIMD_INLINE void hfr_simd_exact_move(const HfrSimdExactVisit *v, const HfrSimdExactAxis *ax,
+                                         const HfrSimdExactAxis *ay, int top, hfr_vi move,
+                                         HfrSimdExactWalk *k)
+{
+    const HfrSimdExactRay *r = &k->r;
+    hfr_vi nx = select(hfr_simd_exact_follow(k->cx, v->xlo, v->xhi, r->ox, r->fx, r->dx, v->d_out),
+                       select(v->xlo - 1, v->xhi, r->dx > 0.0f), v->ex <= v->ey);
+    hfr_vi ny = select(hfr_simd_exact_follow(k->cy, v->ylo, v->yhi, r->oy, r->fy, r->dy, v->d_out),
+                       select(v->ylo - 1, v->yhi, r->dy > 0.0f), v->ey <= v->ex);
+    hfr_vi up = k->level + 1;
+    hfr_vi same = (hfr_simd_exact_node_start(k->cx, ax, up) == hfr_simd_exact_node_start(nx, ax, up)) &
+                  (hfr_simd_exact_node_start(k->cy, ay, up) == hfr_simd_exact_node_start(ny, ay, up));
+    k->cx = select(k->cx, nx, move);
+    k->cy = select(k->cy, ny, move);
+    k->d = select(k->d, v->d_out, move);
+    hfr_vi climb = move & (k->level < top) & ~same;
+    k->offset += select((hfr_vi)0, v->lw * v->lh, climb);
+    k->level -= climb;
+}
+
+/* One visit in every live lane (two where a descent is chained), as hfr_exact_intersect's loop
+ * body: the node test, then by mask a descent, a step to the next node, or at level 0 the
+ * cell solve, which ends the walk on a root; a walk also ends past d = 1 or at the visit limit. */
+HFR_SIMD_INLINE void hfr_simd_exact_iterate(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                                            const HfrSimdExactAxis *ax, const HfrSimdExactAxis *ay,
+                                            int top, HfrSimdExactWalk *k)
+{
+    k->res.visits -= k->live; /* live is -1 per walking lane */
+    k->res.fetches -= k->live;
+    HfrSimdExactVisit v = hfr_simd_exact_visit(hf, pyramid, ax, ay, k);
+    hfr_vi pass = v.d_out >= v.min_depth;
+    hfr_vi descend = pass & (k->level > 0), solve = pass & ~descend;
+    hfr_vi leave = ~descend & (v.d_out >= 1.0f), move = ~descend & ~leave;
+    hfr_vf d_in = k->d; /* the cell solve's entry, before the state moves on */
+    hfr_vi cx_in = k->cx, cy_in = k->cy;
+    hfr_simd_exact_descend(&v, descend, hf->width, hf->height, k);
+    if (hfr_simd_any(move & k->live))
+        hfr_simd_exact_move(&v, ax, ay, top, move, k);
+    if (hfr_simd_any(solve & k->live)) {
+        hfr_vf tau = hfr_simd_exact_cell_root(hf, &k->r, cx_in, cy_in, d_in, v.d_out, solve);
+        k->res.fetches += select((hfr_vi)0, (hfr_vi)4, solve & k->live);
+        hfr_vi hit = solve & k->live & (tau >= 0.0f);
+        k->res.d = select(k->res.d, fmin(d_in + tau, v.d_out), hit);
+        k->res.found |= hit;
+        k->live &= ~hit;
+    }
+    hfr_vi miss = k->live & leave; /* HFR_EXACT_FLAG_MISS */
+    k->res.d = select(k->res.d, (hfr_vf)1.0f, miss);
+    k->live &= ~miss;
+    hfr_vi limit = k->live & (k->res.visits >= HFR_EXACT_MAX_VISITS); /* HFR_EXACT_FLAG_LIMIT */
+    k->res.d = select(k->res.d, k->d, limit);
+    k->live &= ~limit;
+}
+
 /* hfr_exact_intersect for the lanes in `active` (the others must hold a harmless ray). */
 HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
                                                       const HFR_GLOBAL float *pyramid,
@@ -211,77 +352,20 @@ HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
 {
     int w = hf->width, h = hf->height, top = pp->level_count - 1;
     HfrSimdExactAxis ax = hfr_simd_exact_axis(w), ay = hfr_simd_exact_axis(h);
-    HfrSimdExactRay r = hfr_simd_exact_ray_setup(ray, w, h);
-    hfr_vi cx = hfr_simd_exact_cell_at(r.ox, r.fx, r.dx, (hfr_vf)0.0f);
-    hfr_vi cy = hfr_simd_exact_cell_at(r.oy, r.fy, r.dy, (hfr_vf)0.0f);
-    hfr_vi level = (hfr_vi)top, live = active;
-    /* pp->offset[level] per lane, kept up to date as the lane's level moves by one: the
-     * layout's running sum of level sizes, so the same integers as the table */
-    hfr_vi offset = (hfr_vi)pp->offset[top];
-    hfr_vf d = (hfr_vf)0.0f;
-    HfrSimdExact res;
-    res.d = (hfr_vf)0.0f;
-    res.found = res.fetches = res.visits = (hfr_vi)0;
+    HfrSimdExactWalk k;
+    k.r = hfr_simd_exact_ray_setup(ray, w, h);
+    k.cx = hfr_simd_exact_cell_at(k.r.ox, k.r.fx, k.r.dx, (hfr_vf)0.0f);
+    k.cy = hfr_simd_exact_cell_at(k.r.oy, k.r.fy, k.r.dy, (hfr_vf)0.0f);
+    k.level = (hfr_vi)top;
+    k.offset = (hfr_vi)pp->offset[top];
+    k.live = active;
+    k.d = (hfr_vf)0.0f;
+    k.res.d = (hfr_vf)0.0f;
+    k.res.found = k.res.fetches = k.res.visits = (hfr_vi)0;
     /* every iteration adds a visit to each live lane, which stops at the limit: bounded */
-    while (hfr_simd_any(live)) {
-        res.visits -= live; /* live is -1 per walking lane */
-        hfr_vi xlo, xhi, ylo, yhi;
-        hfr_vi lw = hfr_simd_level_size(w, level), lh = hfr_simd_level_size(h, level);
-        hfr_vi kx = hfr_simd_exact_node_axis(cx, &ax, level, lw, hf->address, &xlo, &xhi);
-        hfr_vi ky = hfr_simd_exact_node_axis(cy, &ay, level, lh, hf->address, &ylo, &yhi);
-        hfr_vi index = offset + ky * lw + kx;
-        hfr_vf ex = hfr_simd_exact_exit(xlo, xhi, r.ox, r.fx, r.dx);
-        hfr_vf ey = hfr_simd_exact_exit(ylo, yhi, r.oy, r.fy, r.dy);
-        hfr_vf d_out = fmax(fmin(fmin(ex, ey), 1.0f), d);
-        index = select((hfr_vi)0, index, live);
-        hfr_vf min_depth = 1.0f - HFR_SIMD_GATHER(pyramid, index);
-        res.fetches -= live;
-        hfr_vi pass = live & (d_out >= min_depth);
-        hfr_vi descend = pass & (level > 0), solve = pass & ~descend;
-        /* descent: nothing to hit above the node's highest point, advance to it */
-        hfr_vi advance = descend & (d < min_depth);
-        if (hfr_simd_any(advance)) {
-            d = select(d, min_depth, advance);
-            cx = select(cx, hfr_simd_exact_follow(cx, xlo, xhi, r.ox, r.fx, r.dx, d), advance);
-            cy = select(cy, hfr_simd_exact_follow(cy, ylo, yhi, r.oy, r.fy, r.dy, d), advance);
-        }
-        level += descend; /* -1 per descending lane */
-        if (hfr_simd_any(descend))
-            offset -= select((hfr_vi)0, hfr_simd_level_size(w, level) * hfr_simd_level_size(h, level), descend);
-        if (hfr_simd_any(solve)) {
-            hfr_vf tau = hfr_simd_exact_cell_root(hf, &r, cx, cy, d, d_out, solve);
-            res.fetches += select((hfr_vi)0, (hfr_vi)4, solve);
-            hfr_vi hit = solve & (tau >= 0.0f);
-            res.d = select(res.d, fmin(d + tau, d_out), hit);
-            res.found |= hit;
-            live &= ~hit;
-        }
-        hfr_vi stepping = live & ~descend;
-        hfr_vi miss = stepping & (d_out >= 1.0f); /* HFR_EXACT_FLAG_MISS */
-        res.d = select(res.d, (hfr_vf)1.0f, miss);
-        live &= ~miss;
-        stepping &= ~miss;
-        if (hfr_simd_any(stepping)) {
-            /* hfr_exact_step: the crossed axis by an integer step, the other re-located */
-            hfr_vi nx = select(hfr_simd_exact_follow(cx, xlo, xhi, r.ox, r.fx, r.dx, d_out),
-                               select(xlo - 1, xhi, r.dx > 0.0f), ex <= ey);
-            hfr_vi ny = select(hfr_simd_exact_follow(cy, ylo, yhi, r.oy, r.fy, r.dy, d_out),
-                               select(ylo - 1, yhi, r.dy > 0.0f), ey <= ex);
-            hfr_vi up = level + 1;
-            hfr_vi same = (hfr_simd_exact_node_start(cx, &ax, up) == hfr_simd_exact_node_start(nx, &ax, up)) &
-                          (hfr_simd_exact_node_start(cy, &ay, up) == hfr_simd_exact_node_start(ny, &ay, up));
-            cx = select(cx, nx, stepping);
-            cy = select(cy, ny, stepping);
-            d = select(d, d_out, stepping);
-            hfr_vi climb = stepping & (level < top) & ~same;
-            offset += select((hfr_vi)0, lw * lh, climb);
-            level -= climb;
-        }
-        hfr_vi limit = live & (res.visits >= HFR_EXACT_MAX_VISITS); /* HFR_EXACT_FLAG_LIMIT */
-        res.d = select(res.d, d, limit);
-        live &= ~limit;
-    }
-    return res;
+    while (hfr_simd_any(k.live))
+        hfr_simd_exact_iterate(hf, pyramid, &ax, &ay, top, &k);
+    return k.res;
 }
 
 #endif
