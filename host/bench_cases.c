@@ -54,6 +54,7 @@ static void add_techniques(HfrBenchPlan *p, int quick)
     HfrBenchCase *exact = add(p, "exact", 0, "", w, h, t | HFR_BENCH_SWEEP_PIXELS);
     exact->native = 1;
     snprintf(exact->key, sizeof exact->key, "exact");
+    snprintf(exact->peer, sizeof exact->peer, "pom32");
     add_tessellation(p, 1.0f, t | HFR_BENCH_SWEEP_DICING);
 }
 

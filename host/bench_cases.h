@@ -24,6 +24,8 @@ typedef struct HfrBenchCase {
     int sweeps;         /* HFR_BENCH_SWEEP_* bits */
     int native;         /* also time the native C renderer on the same scene */
     char key[16];       /* the targets' name for this case ("pom32", "exact", "tess1"), or "" */
+    char peer[16];      /* key of the case a target compares this one with, whose OpenCL frames
+                         * are timed again alternating with this case's ("pom32"), or "" */
 } HfrBenchCase;
 
 typedef struct HfrBenchPlan {

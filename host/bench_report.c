@@ -83,6 +83,14 @@ static cJSON *case_json(const HfrBenchResult *r)
                           : cJSON_AddNullToObject(o, "tess_pixels");
     cJSON_AddItemToObject(o, "sweeps", sweeps_json(c->sweeps));
     cJSON_AddItemToObject(o, "opencl", measure_json(&r->cl, c, 1));
+    if (r->peer.available) { /* the peer's OpenCL frames, alternating with this case's */
+        cJSON *peer = cJSON_AddObjectToObject(o, "peer");
+        cJSON_AddStringToObject(peer, "key", c->peer);
+        cJSON_AddStringToObject(peer, "label", r->peer_case.label);
+        cJSON_AddItemToObject(peer, "opencl", measure_json(&r->peer, &r->peer_case, 1));
+    } else {
+        cJSON_AddNullToObject(o, "peer");
+    }
     if (!c->native) {
         cJSON_AddNullToObject(o, "native");
         cJSON_AddNullToObject(o, "speedup");

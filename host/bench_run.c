@@ -170,16 +170,23 @@ HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int run
     return HFR_OK;
 }
 
-HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, int runs,
-                               HfrBenchMeasure *cl, HfrBenchMeasure *native, HfrError *err)
+HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, const HfrScene *peer_scene,
+                               int runs, HfrBenchMeasure *cl, HfrBenchMeasure *native,
+                               HfrBenchMeasure *peer, HfrError *err)
 {
     measure_begin(cl, runs);
-    measure_begin(native, runs);
+    if (native)
+        measure_begin(native, runs);
+    measure_begin(peer, runs); /* left unavailable without a peer scene */
     for (int i = -1; i < cl->runs; i++)
         if (opencl_sample(ctx, scene, cl, i, err) != HFR_OK ||
-            native_sample(scene, native, i, err) != HFR_OK)
+            (native && native_sample(scene, native, i, err) != HFR_OK) ||
+            (peer_scene && opencl_sample(ctx, peer_scene, peer, i, err) != HFR_OK))
             return err->status;
     measure_end(cl);
-    measure_end(native);
+    if (native)
+        measure_end(native);
+    if (peer_scene)
+        measure_end(peer);
     return HFR_OK;
 }

@@ -37,16 +37,21 @@ typedef struct HfrBenchMeasure {
 typedef struct HfrBenchResult {
     HfrBenchCase c;
     HfrBenchMeasure cl, native; /* native.available = 0 when the case has no native run */
+    HfrBenchCase peer_case;     /* c.peer's case, and its OpenCL frames alternating with cl's */
+    HfrBenchMeasure peer;       /* (available = 0 when the case has no peer) */
 } HfrBenchResult;
 
 /* Tessellation failures are recorded as "not available" (available = 0) and return HFR_OK;
  * any other failure is returned. */
 HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
                                HfrBenchMeasure *m, HfrError *err);
-/* A case with a native run: OpenCL and native frames alternate (after a warm-up of each), so
- * both sides of the ratio see the same load on a shared machine, not two stretches of it. */
-HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, int runs,
-                               HfrBenchMeasure *cl, HfrBenchMeasure *native, HfrError *err);
+/* A case with a native run or a peer: its OpenCL frame, its native frame (native != NULL) and
+ * its peer's OpenCL frame (peer_scene != NULL; else peer is left unavailable) alternate, after
+ * a warm-up of each,
+ * so both sides of a ratio see the same load on a shared machine, not two stretches of it. */
+HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, const HfrScene *peer_scene,
+                               int runs, HfrBenchMeasure *cl, HfrBenchMeasure *native,
+                               HfrBenchMeasure *peer, HfrError *err);
 /* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
 double hfr_bench_run_median(const double *v, int n);
 

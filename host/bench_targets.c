@@ -34,6 +34,19 @@ static void measure(HfrBenchTarget *t, int available, double value, double limit
     t->pass = available && (at_most ? value <= limit : value >= limit);
 }
 
+/* The median over runs of r's kernel time over its peer's in the same run: the frames of a run
+ * are adjacent in time, so the ratio does not follow the machine's load from one case to the
+ * next. */
+static double peer_ratio(const HfrBenchResult *r)
+{
+    double ratios[HFR_BENCH_MAX_RUNS];
+    int n = 0;
+    for (int i = 0; i < r->cl.runs && i < r->peer.runs; i++)
+        if (r->peer.samples[i].kernels_ms > 0.0)
+            ratios[n++] = r->cl.samples[i].kernels_ms / r->peer.samples[i].kernels_ms;
+    return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
+}
+
 static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                               HfrBenchTarget *out, int *n)
 {
@@ -47,10 +60,12 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
     double native_ms = pom ? pom->native.median.primary_ms + pom->native.median.march_ms : 0.0;
     double cl_ms = pom ? pom->cl.median.primary_ms + pom->cl.median.march_ms : 0.0;
     measure(t, pom && pom->native.available && cl_ms > 0.0, cl_ms > 0.0 ? native_ms / cl_ms : 0.0, 4.0, 0);
-    t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x",
-               "sum of stage kernel times, same scene and size");
-    measure(t, pom && exact && pom->cl.median.kernels_ms > 0.0,
-            exact && pom ? exact->cl.median.kernels_ms / pom->cl.median.kernels_ms : 0.0, 2.0, 1);
+    t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x", "");
+    measure(t, exact && exact->peer.available, exact ? peer_ratio(exact) : 0.0, 2.0, 1);
+    if (exact && exact->peer.available)
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios of summed stage kernel times, "
+                 "pom 32 timed alternately with exact (medians %.1f and %.1f ms)",
+                 exact->cl.median.kernels_ms, exact->peer.median.kernels_ms);
     /* the issue's "whole frame": tessellate + raster + resolve + shade; the frame's wall time,
      * texture loading and program build included, is in the note */
     t = target(&out[(*n)++], "tessellation, 1 px dicing: whole frame (tessellate + raster + resolve + shade)",

@@ -85,26 +85,40 @@ static const char *default_scene(BenchArgs *a)
     return a->scene_buf;
 }
 
-static HfrStatus run_case(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
-                          const HfrBenchCase *c, HfrBenchResult *r, HfrError *err)
+/* The bench's scene with the case's overrides. */
+static HfrStatus load_case_scene(const BenchArgs *a, const HfrBenchCase *c, HfrScene *scene, HfrError *err)
 {
-    static HfrScene scene; /* large (paths): keep it off the stack */
     char buf[HFR_BENCH_CASE_SETS][96];
     const char *sets[HFR_BENCH_CASE_SETS];
     int n = hfr_bench_cases_overrides(c, buf, sets);
+    return hfr_scene_load(a->scene, sets, n, scene, err);
+}
+
+static HfrStatus run_case(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
+                          const HfrBenchCase *c, HfrBenchResult *r, HfrError *err)
+{
+    static HfrScene scene, peer_scene; /* large (paths): keep them off the stack */
+    const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
     memset(r, 0, sizeof *r);
     r->c = *c;
-    if (hfr_scene_load(a->scene, sets, n, &scene, err) != HFR_OK ||
-        (c->native ? hfr_bench_run_paired(ctx, &scene, plan->runs, &r->cl, &r->native, err)
-                   : hfr_bench_run_opencl(ctx, &scene, plan->runs, &r->cl, err)) != HFR_OK)
+    if (peer)
+        r->peer_case = *peer;
+    if (load_case_scene(a, c, &scene, err) != HFR_OK ||
+        (peer && load_case_scene(a, peer, &peer_scene, err) != HFR_OK))
+        return err->status;
+    if ((c->native || peer
+             ? hfr_bench_run_paired(ctx, &scene, peer ? &peer_scene : NULL, plan->runs, &r->cl,
+                                    c->native ? &r->native : NULL, &r->peer, err)
+             : hfr_bench_run_opencl(ctx, &scene, plan->runs, &r->cl, err)) != HFR_OK)
         return err->status;
     if (a->quiet)
         return HFR_OK;
     if (!r->cl.available)
         fprintf(stderr, "bench: %-36s %s\n", c->label, r->cl.note);
     else
-        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s\n", c->label,
-                r->cl.median.wall_ms, r->cl.median.kernels_ms, c->native ? ", + native" : "");
+        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", c->label,
+                r->cl.median.wall_ms, r->cl.median.kernels_ms, c->native ? ", + native" : "",
+                peer ? ", + " : "", peer ? peer->label : "");
     return HFR_OK;
 }
 

@@ -37,7 +37,7 @@ techniques = {c["technique"] for c in d["cases"]}
 for t in ["parallax", "steep", "pom", "exact", "tessellation"]:
     assert t in techniques, f"no {t} case"
 for c in d["cases"]:
-    need(c, ["label", "technique", "width", "height", "pixels", "sweeps", "opencl", "native"], c.get("label"))
+    need(c, ["label", "technique", "width", "height", "pixels", "sweeps", "opencl", "native", "peer"], c.get("label"))
     cl = c["opencl"]
     if not cl["available"]:
         assert c["technique"] == "tessellation" and cl["note"].startswith("not available"), c["label"]
@@ -52,6 +52,18 @@ for c in d["cases"]:
         need(c["speedup"], ["march", "frame"], c["label"] + " speedup")
 pom = [c for c in d["cases"] if c["technique"] == "pom" and c["native"]]
 assert pom and pom[0]["opencl"]["fetches"] > 0, "pom counts no fetches"
+# exact/pom: pom 32 timed again alternately with exact; the target is the median of the runs'
+# ratios (recomputed here from the samples)
+exact = [c for c in d["cases"] if c["technique"] == "exact" and c["native"]][0]
+peer = exact["peer"]
+assert peer and peer["key"] == "pom32" and peer["label"] == pom[0]["label"], peer
+assert len(peer["opencl"]["samples"]) == 2, "peer runs"
+assert all(c["peer"] is None for c in d["cases"] if c is not exact), "only exact has a peer"
+ratios = sorted(a["kernels_ms"] / b["kernels_ms"]
+                for a, b in zip(exact["opencl"]["samples"], peer["opencl"]["samples"]))
+want = 0.5 * (ratios[0] + ratios[1])
+got = [t for t in d["targets"] if t["name"].startswith("exact cost / pom")][0]["value"]
+assert abs(got - want) <= 1e-9 * want, (got, want)
 for s in d["scaling"]:
     need(s, ["name", "x", "y", "points", "fitted"], "scaling")
     if s["fitted"]:

@@ -161,6 +161,21 @@ static HfrBenchResult fake(const HfrBenchCase *c, double kernels_ms, double marc
     return r;
 }
 
+/* exact's runs against pom 32's, alternating: ratios 3, 4.5, 3, so the target is 3 (the ratio
+ * of the medians, 36 / 10, would be 3.6). */
+static void give_peer(HfrBenchResult *exact)
+{
+    const double exact_ms[] = {30.0, 45.0, 36.0}, pom_ms[] = {10.0, 10.0, 12.0};
+    exact->cl.runs = exact->peer.runs = 3;
+    exact->peer.available = 1;
+    for (int i = 0; i < 3; i++) {
+        exact->cl.samples[i].kernels_ms = exact_ms[i];
+        exact->peer.samples[i].kernels_ms = pom_ms[i];
+    }
+    exact->cl.median.kernels_ms = 36.0;
+    exact->peer.median.kernels_ms = 10.0;
+}
+
 static void test_scaling_and_targets(void)
 {
     static HfrBenchPlan p;
@@ -174,8 +189,8 @@ static void test_scaling_and_targets(void)
             results[i].cl.available = 0; /* a build without the tessellation path */
             snprintf(results[i].cl.note, sizeof results[i].cl.note, "not available: test");
         }
-        if (strcmp(c->key, "exact") == 0) /* 3x pom 32's kernel time (same size) */
-            results[i].cl.median.kernels_ms = 3.0 * results[i].cl.median.kernels_ms;
+        if (strcmp(c->key, "exact") == 0)
+            give_peer(&results[i]);
         if (c->native) {
             results[i].native = results[i].cl;
             results[i].native.median.march_ms = 5.0 * results[i].cl.median.march_ms;
@@ -218,6 +233,10 @@ static void test_scaling_and_targets(void)
     CHECK(count == 6);
     CHECK(t[0].available && t[0].pass && fabs(t[0].value - 5.0) < 1e-9); /* native 5x slower */
     CHECK(t[1].available && !t[1].pass && fabs(t[1].value - 3.0) < 1e-9); /* exact 3x pom */
+    for (int i = 0; i < p.count; i++) /* without pom's alternating frames: not measured */
+        results[i].peer.available = 0;
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(!t[1].available && !t[1].pass);
     CHECK(!t[2].available);                                               /* no tessellation */
     CHECK(t[3].available && t[3].pass);                                   /* 5 ms build */
     CHECK(t[4].available && !t[4].pass);
