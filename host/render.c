@@ -66,10 +66,11 @@ static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *fram
     return HFR_OK;
 }
 
-/* Kernels, then the textures (their host copies are freed on the way), then the frame. */
-static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels,
-                              const HfrRenderOptions *opt, FrameDevice *d, HfrFrame *frame,
-                              HfrError *err)
+/* The program and its kernels. They need no texture, so a frame builds them first: a new
+ * process's image helper is still starting up then (linking OpenImageIO's ~260 libraries takes
+ * it ~0.2 s), and the build (~40 ms from the cache) is hidden behind the wait for the textures. */
+static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
+                              HfrFrame *frame, HfrError *err)
 {
     /* Only the device's variant of the march and shade kernels (kernel_variant.h): the program's
      * size is what a warm build costs (PoCL parses all of its bitcode from the cache). */
@@ -86,8 +87,16 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
         hfr_kernel_variant_create(d->program, variant, "hfr_march", &d->march, err) ||
-        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err) ||
-        (!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
+        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* The textures (their host copies are freed on the way), then the frame's buffers. */
+static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels, FrameDevice *d,
+                              HfrFrame *frame, HfrError *err)
+{
+    if ((!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
         frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
@@ -275,7 +284,7 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
                                   HfrTextures *tex, FrameDevice *d, HfrFrame *frame, HfrError *err)
 {
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
-    if (device_setup(ctx, tex, pixels, opt, d, frame, err) != HFR_OK)
+    if (device_setup(ctx, tex, pixels, d, frame, err) != HFR_OK)
         return err->status;
     if ((!is_tessellation(params) ||
          hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
@@ -297,9 +306,15 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     memset(&d, 0, sizeof d);
     char key[3 * HFR_SCENE_PATH_MAX + 256]; /* the textures' identity (texture_cache.h) */
     int keyed = !opt->no_cache && hfr_texture_cache_key(scene, key, sizeof key);
-    d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
-    if (!d.textures_kept && hfr_textures_load(scene, &tex, err) != HFR_OK)
+    if (device_build(ctx, opt, &d, frame, err) != HFR_OK) {
+        device_release(&d);
         return err->status;
+    }
+    d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
+    if (!d.textures_kept && hfr_textures_load(scene, &tex, err) != HFR_OK) {
+        device_release(&d);
+        return err->status;
+    }
     HfrTextures meta = tex; /* sizes and flags, for the cache: the upload frees tex */
     if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
         device_release(&d);
