@@ -74,12 +74,12 @@ static void case_row(Text *t, const HfrBenchResult *r)
     num(t, rate(r->cl.fetches, s->march_ms) / 1e6);
     num(t, rate(r->cl.micro_triangles, geometry) / 1e6);
     num(t, r->cl.device_bytes / 1e6);
-    /* ray set-up + march on both sides (the CPU packet march does the set-up itself) */
-    double cl_march = s->primary_ms + s->march_ms;
-    double native_march = r->native.median.primary_ms + r->native.median.march_ms;
+    /* ray set-up + march on both sides (the CPU packet march does the set-up itself); the
+     * speed-ups are medians of the runs' ratios, as in results.json */
     if (r->c.native && r->native.available && s->march_ms > 0.0) {
-        num(t, native_march);
-        put(t, " %.2fx | %.2fx |\n", native_march / cl_march, r->native.median.wall_ms / s->wall_ms);
+        num(t, hfr_bench_setup_march_ms(&r->native.median));
+        put(t, " %.2fx | %.2fx |\n", hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_setup_march_ms),
+            hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_wall_ms));
     } else {
         put(t, " – | – | – |\n");
     }

@@ -98,12 +98,12 @@ static cJSON *case_json(const HfrBenchResult *r)
     }
     cJSON_AddItemToObject(o, "native", measure_json(&r->native, c, 0));
     cJSON *sp = cJSON_AddObjectToObject(o, "speedup"); /* native time / OpenCL time */
-    /* ray set-up + march on both sides: a CPU device's packet march does the set-up itself */
-    const HfrBenchSample *nat = &r->native.median, *ocl = &r->cl.median;
-    int ok = r->cl.available && r->native.available && ocl->march_ms > 0.0;
-    ok ? cJSON_AddNumberToObject(sp, "march", (nat->primary_ms + nat->march_ms) / (ocl->primary_ms + ocl->march_ms))
+    /* ray set-up + march on both sides: a CPU device's packet march does the set-up itself;
+     * medians of the runs' ratios (the frames alternate) */
+    int ok = r->cl.available && r->native.available && r->cl.median.march_ms > 0.0;
+    ok ? cJSON_AddNumberToObject(sp, "march", hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_setup_march_ms))
        : cJSON_AddNullToObject(sp, "march");
-    ok ? cJSON_AddNumberToObject(sp, "frame", r->native.median.wall_ms / r->cl.median.wall_ms)
+    ok ? cJSON_AddNumberToObject(sp, "frame", hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_wall_ms))
        : cJSON_AddNullToObject(sp, "frame");
     return o;
 }

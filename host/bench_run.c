@@ -29,6 +29,20 @@ double hfr_bench_run_median(const double *v, int n)
     return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
 }
 
+double hfr_bench_setup_march_ms(const HfrBenchSample *s) { return s->primary_ms + s->march_ms; }
+double hfr_bench_kernels_ms(const HfrBenchSample *s) { return s->kernels_ms; }
+double hfr_bench_wall_ms(const HfrBenchSample *s) { return s->wall_ms; }
+
+double hfr_bench_run_paired_ratio(const HfrBenchMeasure *num, const HfrBenchMeasure *den, HfrBenchQuantity q)
+{
+    double ratios[HFR_BENCH_MAX_RUNS];
+    int n = 0;
+    for (int i = 0; i < num->runs && i < den->runs; i++)
+        if (q(&den->samples[i]) > 0.0)
+            ratios[n++] = q(&num->samples[i]) / q(&den->samples[i]);
+    return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
+}
+
 static HfrBenchSample sample_of(const HfrFrame *f)
 {
     HfrBenchSample s;

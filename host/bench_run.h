@@ -55,4 +55,14 @@ HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, const H
 /* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
 double hfr_bench_run_median(const double *v, int n);
 
+/* A sample's quantity that a ratio is taken of. */
+typedef double (*HfrBenchQuantity)(const HfrBenchSample *s);
+double hfr_bench_setup_march_ms(const HfrBenchSample *s); /* primary + march */
+double hfr_bench_kernels_ms(const HfrBenchSample *s);
+double hfr_bench_wall_ms(const HfrBenchSample *s);
+/* The median over runs of num's quantity over den's in the same run: measures whose frames
+ * alternate (a case and its native run or its peer), so each run's pair saw the same load and
+ * the ratio does not mix frames from different stretches of it. 0 when no run has den > 0. */
+double hfr_bench_run_paired_ratio(const HfrBenchMeasure *num, const HfrBenchMeasure *den, HfrBenchQuantity q);
+
 #endif

@@ -34,19 +34,6 @@ static void measure(HfrBenchTarget *t, int available, double value, double limit
     t->pass = available && (at_most ? value <= limit : value >= limit);
 }
 
-/* The median over runs of r's kernel time over its peer's in the same run: the frames of a run
- * are adjacent in time, so the ratio does not follow the machine's load from one case to the
- * next. */
-static double peer_ratio(const HfrBenchResult *r)
-{
-    double ratios[HFR_BENCH_MAX_RUNS];
-    int n = 0;
-    for (int i = 0; i < r->cl.runs && i < r->peer.runs; i++)
-        if (r->peer.samples[i].kernels_ms > 0.0)
-            ratios[n++] = r->cl.samples[i].kernels_ms / r->peer.samples[i].kernels_ms;
-    return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
-}
-
 static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                               HfrBenchTarget *out, int *n)
 {
@@ -56,12 +43,18 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
     /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
      * itself (its primary_ms is 0), the native renderer runs them as two loops */
     HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)",
-                               4.0, 0, "x", "native primary + march loops ms / OpenCL primary + march kernels ms");
-    double native_ms = pom ? pom->native.median.primary_ms + pom->native.median.march_ms : 0.0;
-    double cl_ms = pom ? pom->cl.median.primary_ms + pom->cl.median.march_ms : 0.0;
-    measure(t, pom && pom->native.available && cl_ms > 0.0, cl_ms > 0.0 ? native_ms / cl_ms : 0.0, 4.0, 0);
+                               4.0, 0, "x", "");
+    double speedup = pom && pom->native.available
+                         ? hfr_bench_run_paired_ratio(&pom->native, &pom->cl, hfr_bench_setup_march_ms) : 0.0;
+    measure(t, speedup > 0.0, speedup, 4.0, 0);
+    if (speedup > 0.0)
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios of native primary + march loops "
+                 "ms to OpenCL primary + march kernels ms, frames alternating (medians %.1f and %.1f ms)",
+                 hfr_bench_setup_march_ms(&pom->native.median), hfr_bench_setup_march_ms(&pom->cl.median));
     t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x", "");
-    measure(t, exact && exact->peer.available, exact ? peer_ratio(exact) : 0.0, 2.0, 1);
+    double ratio = exact && exact->peer.available
+                       ? hfr_bench_run_paired_ratio(&exact->cl, &exact->peer, hfr_bench_kernels_ms) : 0.0;
+    measure(t, ratio > 0.0, ratio, 2.0, 1);
     if (exact && exact->peer.available)
         snprintf(t->note, sizeof t->note, "median of the runs' ratios of summed stage kernel times, "
                  "pom 32 timed alternately with exact (medians %.1f and %.1f ms)",

@@ -64,6 +64,15 @@ ratios = sorted(a["kernels_ms"] / b["kernels_ms"]
 want = 0.5 * (ratios[0] + ratios[1])
 got = [t for t in d["targets"] if t["name"].startswith("exact cost / pom")][0]["value"]
 assert abs(got - want) <= 1e-9 * want, (got, want)
+# speed-ups: medians of the runs' ratios, native over OpenCL, ray set-up + march
+def setup_march(s):
+    return s["primary_ms"] + s["march_ms"]
+ratios = sorted(setup_march(n) / setup_march(o)
+                for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]))
+want = 0.5 * (ratios[0] + ratios[1])
+assert abs(pom[0]["speedup"]["march"] - want) <= 1e-9 * want, (pom[0]["speedup"], want)
+got = [t for t in d["targets"] if t["name"].startswith("pom 32+secant: OpenCL speed-up")][0]["value"]
+assert abs(got - want) <= 1e-9 * want, (got, want)
 for s in d["scaling"]:
     need(s, ["name", "x", "y", "points", "fitted"], "scaling")
     if s["fitted"]:

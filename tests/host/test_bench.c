@@ -158,7 +158,22 @@ static HfrBenchResult fake(const HfrBenchCase *c, double kernels_ms, double marc
     r.cl.median.kernels_ms += c->width == 512 ? 0.8 : 0.0; /* not at 1080p: the targets' */
     r.cl.median.march_ms += c->steps == 8 || c->steps == 16 ? 1.3 : 0.0;
     r.cl.fetches = 1000.0 * c->steps;
+    r.cl.samples[0] = r.cl.median; /* the one run */
     return r;
+}
+
+/* pom 32's OpenCL runs against its native ones (set-up + march), alternating: ratios 5, 3, 4,
+ * so the speed-up is 4 (the ratio of the medians, 50 / 10, would be 5). */
+static void give_native_runs(HfrBenchResult *pom)
+{
+    const double native_ms[] = {50.0, 60.0, 40.0}, cl_ms[] = {10.0, 20.0, 10.0};
+    pom->cl.runs = pom->native.runs = 3;
+    for (int i = 0; i < 3; i++) {
+        pom->native.samples[i].march_ms = native_ms[i];
+        pom->cl.samples[i].march_ms = cl_ms[i];
+    }
+    pom->native.median.march_ms = 50.0;
+    pom->cl.median.march_ms = 10.0;
 }
 
 /* exact's runs against pom 32's, alternating: ratios 3, 4.5, 3, so the target is 3 (the ratio
@@ -194,7 +209,10 @@ static void test_scaling_and_targets(void)
         if (c->native) {
             results[i].native = results[i].cl;
             results[i].native.median.march_ms = 5.0 * results[i].cl.median.march_ms;
+            results[i].native.samples[0] = results[i].native.median;
         }
+        if (strcmp(c->key, "pom32") == 0)
+            give_native_runs(&results[i]);
     }
     HfrBenchSeries s[HFR_BENCH_MAX_SERIES];
     int n = hfr_bench_scaling_make(results, p.count, s, HFR_BENCH_MAX_SERIES);
@@ -231,7 +249,7 @@ static void test_scaling_and_targets(void)
     HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
     int count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
     CHECK(count == 6);
-    CHECK(t[0].available && t[0].pass && fabs(t[0].value - 5.0) < 1e-9); /* native 5x slower */
+    CHECK(t[0].available && t[0].pass && fabs(t[0].value - 4.0) < 1e-9); /* paired runs' median */
     CHECK(t[1].available && !t[1].pass && fabs(t[1].value - 3.0) < 1e-9); /* exact 3x pom */
     for (int i = 0; i < p.count; i++) /* without pom's alternating frames: not measured */
         results[i].peer.available = 0;
