@@ -28,9 +28,13 @@ static HfrBenchCase *add(HfrBenchPlan *p, const char *technique, int steps, cons
     return c;
 }
 
+/* Rotation groups (HfrBenchCase.group): a step sweep per technique, the dicing sweep. */
+enum { GROUP_STEEP = 1, GROUP_POM, GROUP_RELIEF, GROUP_DICING };
+
 static void add_tessellation(HfrBenchPlan *p, float pixels, int sweeps)
 {
     HfrBenchCase *c = add(p, "tessellation", 0, "", p->ref_width, p->ref_height, sweeps);
+    c->group = GROUP_DICING;
     c->tess_pixels = pixels;
     snprintf(c->label, sizeof c->label, "tessellation %gpx %dx%d", (double)pixels, c->width, c->height);
     if (pixels == 1.0f)
@@ -44,13 +48,19 @@ static void add_techniques(HfrBenchPlan *p, int quick)
     if (!quick)
         add(p, "parallax-limited", 0, "", w, h, t)->native = 1;
     add(p, "parallax", 0, "", w, h, t)->native = 1;
-    add(p, "steep", 32, "", w, h, t | HFR_BENCH_SWEEP_STEPS)->native = 1;
+    HfrBenchCase *steep = add(p, "steep", 32, "", w, h, t | HFR_BENCH_SWEEP_STEPS);
+    steep->native = 1;
+    steep->group = GROUP_STEEP;
     HfrBenchCase *pom = add(p, "pom", 32, "secant:1", w, h,
                             t | HFR_BENCH_SWEEP_PIXELS | HFR_BENCH_SWEEP_STEPS);
     pom->native = 1;
+    pom->group = GROUP_POM;
     snprintf(pom->key, sizeof pom->key, "pom32");
-    if (!quick)
-        add(p, "relief", 32, "binary:6", w, h, t | HFR_BENCH_SWEEP_STEPS)->native = 1;
+    if (!quick) {
+        HfrBenchCase *relief = add(p, "relief", 32, "binary:6", w, h, t | HFR_BENCH_SWEEP_STEPS);
+        relief->native = 1;
+        relief->group = GROUP_RELIEF;
+    }
     HfrBenchCase *exact = add(p, "exact", 0, "", w, h, t | HFR_BENCH_SWEEP_PIXELS);
     exact->native = 1;
     snprintf(exact->key, sizeof exact->key, "exact");
@@ -76,11 +86,12 @@ static void add_step_sweep(HfrBenchPlan *p, int quick)
 {
     static const char *const techniques[] = {"steep", "pom", "relief"};
     static const char *const refines[] = {"", "secant:1", "binary:6"};
+    static const int groups[] = {GROUP_STEEP, GROUP_POM, GROUP_RELIEF};
     for (int t = quick ? 1 : 0; t < (quick ? 2 : 3); t++)
         for (size_t i = 0; i < sizeof sweep_steps / sizeof sweep_steps[0]; i++)
             if (sweep_steps[i] != 32) /* 32 is in the technique table */
                 add(p, techniques[t], sweep_steps[i], refines[t], p->ref_width, p->ref_height,
-                    HFR_BENCH_SWEEP_STEPS);
+                    HFR_BENCH_SWEEP_STEPS)->group = groups[t];
 }
 
 static void add_dicing_sweep(HfrBenchPlan *p, int quick)

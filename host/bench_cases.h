@@ -3,6 +3,7 @@
 #define HFR_BENCH_CASES_H
 
 #define HFR_BENCH_MAX_CASES 32
+#define HFR_BENCH_MAX_GROUP 8 /* cases in one rotation */
 #define HFR_BENCH_CASE_SETS 6 /* overrides a case puts on the scene */
 
 /* Sweeps a case belongs to (one case can serve several: pom 32 at the reference size is in
@@ -26,6 +27,8 @@ typedef struct HfrBenchCase {
     char key[16];       /* the targets' name for this case ("pom32", "exact", "tess1"), or "" */
     char peer[16];      /* key of the case a target compares this one with, whose OpenCL frames
                          * are timed again alternating with this case's ("pom32"), or "" */
+    int group;          /* non-zero: a series of one frame size (a technique's step sweep, the
+                         * dicing sweep), whose cases are measured in rotation (bench_run.h) */
 } HfrBenchCase;
 
 typedef struct HfrBenchPlan {

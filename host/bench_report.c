@@ -44,6 +44,7 @@ static cJSON *measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int 
     for (int i = 0; i < m->runs; i++) {
         cJSON *s = cJSON_CreateObject();
         add_sample(s, &m->samples[i]);
+        cJSON_AddNumberToObject(s, "start_s", m->samples[i].start_s);
         cJSON_AddItemToArray(samples, s);
     }
     const HfrBenchSample *md = &m->median;

@@ -1,6 +1,7 @@
 #include "bench_run.h"
 
 #include "cl_build.h"
+#include "clock.h"
 #include "texture_cache.h"
 
 #include <stddef.h>
@@ -137,10 +138,13 @@ static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, HfrBenc
                                HfrError *err)
 {
     HfrFrame f;
+    double start = hfr_clock_seconds();
     if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
         return err->status;
-    if (i >= 0)
+    if (i >= 0) {
         m->samples[i] = sample_of(&f);
+        m->samples[i].start_s = start;
+    }
     if (i == 0)
         take_counts(m, &f);
     hfr_render_frame_free(&f);
@@ -151,10 +155,13 @@ static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, HfrBenc
 static HfrStatus native_sample(const HfrScene *scene, HfrBenchMeasure *m, int i, HfrError *err)
 {
     HfrFrame f;
+    double start = hfr_clock_seconds();
     if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
         return err->status;
-    if (i >= 0)
+    if (i >= 0) {
         m->samples[i] = sample_of(&f);
+        m->samples[i].start_s = start;
+    }
     if (i == 0)
         m->fetches = fetch_sum(&f);
     hfr_render_frame_free(&f);
@@ -173,34 +180,42 @@ static void measure_end(HfrBenchMeasure *m)
     take_medians(m);
 }
 
-HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
-                               HfrBenchMeasure *m, HfrError *err)
+/* Job j's frames of run i (OpenCL, native, peer, adjacent); a tessellation failure leaves
+ * the job unavailable (not_available), any other ends the rotation. */
+static HfrStatus job_sample(HfrClContext *ctx, const HfrBenchJob *j, int i, HfrError *err)
 {
-    measure_begin(m, runs);
-    for (int i = -1; i < m->runs; i++)
-        if (opencl_sample(ctx, scene, m, i, err) != HFR_OK)
-            return not_available(m, scene, err);
-    measure_end(m);
+    if (opencl_sample(ctx, j->scene, j->cl, i, err) != HFR_OK) {
+        j->cl->runs = 0; /* dropped from the rotation */
+        return not_available(j->cl, j->scene, err);
+    }
+    if ((j->native && native_sample(j->scene, j->native, i, err) != HFR_OK) ||
+        (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->peer, i, err) != HFR_OK))
+        return err->status;
     return HFR_OK;
 }
 
-HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, const HfrScene *peer_scene,
-                               int runs, HfrBenchMeasure *cl, HfrBenchMeasure *native,
-                               HfrBenchMeasure *peer, HfrError *err)
+HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int count, int runs,
+                                 HfrError *err)
 {
-    measure_begin(cl, runs);
-    if (native)
-        measure_begin(native, runs);
-    measure_begin(peer, runs); /* left unavailable without a peer scene */
-    for (int i = -1; i < cl->runs; i++)
-        if (opencl_sample(ctx, scene, cl, i, err) != HFR_OK ||
-            (native && native_sample(scene, native, i, err) != HFR_OK) ||
-            (peer_scene && opencl_sample(ctx, peer_scene, peer, i, err) != HFR_OK))
-            return err->status;
-    measure_end(cl);
-    if (native)
-        measure_end(native);
-    if (peer_scene)
-        measure_end(peer);
+    for (int k = 0; k < count; k++) {
+        measure_begin(jobs[k].cl, runs);
+        if (jobs[k].native)
+            measure_begin(jobs[k].native, runs);
+        measure_begin(jobs[k].peer, runs); /* left unavailable without a peer scene */
+    }
+    int measured = clamp_runs(runs);
+    for (int i = -1; i < measured; i++)
+        for (int k = 0; k < count; k++)
+            if (jobs[k].cl->runs > 0 && job_sample(ctx, &jobs[k], i, err) != HFR_OK)
+                return err->status;
+    for (int k = 0; k < count; k++) {
+        if (jobs[k].cl->runs == 0)
+            continue; /* not available: its note says why */
+        measure_end(jobs[k].cl);
+        if (jobs[k].native)
+            measure_end(jobs[k].native);
+        if (jobs[k].peer_scene)
+            measure_end(jobs[k].peer);
+    }
     return HFR_OK;
 }

@@ -19,6 +19,8 @@ typedef struct HfrBenchSample {
     double tessellate_ms, raster_ms, resolve_ms;
     double kernels_ms, build_ms, host_ms, wall_ms;
     int build_from_cache;
+    double start_s; /* when the frame began (monotonic clock, s): the rotation's order; not
+                     * summarised */
 } HfrBenchSample;
 
 typedef struct HfrBenchMeasure {
@@ -41,17 +43,21 @@ typedef struct HfrBenchResult {
     HfrBenchMeasure peer;       /* (available = 0 when the case has no peer) */
 } HfrBenchResult;
 
-/* Tessellation failures are recorded as "not available" (available = 0) and return HFR_OK;
- * any other failure is returned. */
-HfrStatus hfr_bench_run_opencl(HfrClContext *ctx, const HfrScene *scene, int runs,
-                               HfrBenchMeasure *m, HfrError *err);
-/* A case with a native run or a peer: its OpenCL frame, its native frame (native != NULL) and
- * its peer's OpenCL frame (peer_scene != NULL; else peer is left unavailable) alternate, after
- * a warm-up of each,
- * so both sides of a ratio see the same load on a shared machine, not two stretches of it. */
-HfrStatus hfr_bench_run_paired(HfrClContext *ctx, const HfrScene *scene, const HfrScene *peer_scene,
-                               int runs, HfrBenchMeasure *cl, HfrBenchMeasure *native,
-                               HfrBenchMeasure *peer, HfrError *err);
+/* One case's measures in a rotation: its scene and where its frames go; native NULL: no
+ * native run; peer_scene NULL: no peer (peer is left unavailable). */
+typedef struct HfrBenchJob {
+    const HfrScene *scene, *peer_scene;
+    HfrBenchMeasure *cl, *native, *peer;
+} HfrBenchJob;
+
+/* Measures the jobs in rotation: a warm-up frame of each, then run i of every job before run
+ * i + 1 of any, so that a stretch of load on a shared machine falls on all of a series' cases
+ * alike instead of on one point of its fit. Within a job its OpenCL frame, its native frame
+ * and its peer's OpenCL frame are adjacent, so both sides of a ratio see the same load. A
+ * tessellation frame that fails leaves that job "not available" (available = 0, note says
+ * why) and the others go on; any other failure is returned. */
+HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int count, int runs,
+                                 HfrError *err);
 /* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
 double hfr_bench_run_median(const double *v, int n);
 

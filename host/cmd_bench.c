@@ -94,32 +94,61 @@ static HfrStatus load_case_scene(const BenchArgs *a, const HfrBenchCase *c, HfrS
     return hfr_scene_load(a->scene, sets, n, scene, err);
 }
 
-static HfrStatus run_case(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
-                          const HfrBenchCase *c, HfrBenchResult *r, HfrError *err)
+static void print_case(const BenchArgs *a, const HfrBenchResult *r)
 {
-    static HfrScene scene, peer_scene; /* large (paths): keep them off the stack */
-    const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
-    memset(r, 0, sizeof *r);
-    r->c = *c;
-    if (peer)
-        r->peer_case = *peer;
-    if (load_case_scene(a, c, &scene, err) != HFR_OK ||
-        (peer && load_case_scene(a, peer, &peer_scene, err) != HFR_OK))
-        return err->status;
-    if ((c->native || peer
-             ? hfr_bench_run_paired(ctx, &scene, peer ? &peer_scene : NULL, plan->runs, &r->cl,
-                                    c->native ? &r->native : NULL, &r->peer, err)
-             : hfr_bench_run_opencl(ctx, &scene, plan->runs, &r->cl, err)) != HFR_OK)
-        return err->status;
     if (a->quiet)
-        return HFR_OK;
+        return;
     if (!r->cl.available)
-        fprintf(stderr, "bench: %-36s %s\n", c->label, r->cl.note);
+        fprintf(stderr, "bench: %-36s %s\n", r->c.label, r->cl.note);
     else
-        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", c->label,
-                r->cl.median.wall_ms, r->cl.median.kernels_ms, c->native ? ", + native" : "",
-                peer ? ", + " : "", peer ? peer->label : "");
+        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", r->c.label,
+                r->cl.median.wall_ms, r->cl.median.kernels_ms, r->c.native ? ", + native" : "",
+                r->peer.available ? ", + " : "", r->peer.available ? r->peer_case.label : "");
+}
+
+/* The cases index[0..n) measured together in rotation (one case, or a group: HfrBenchCase.group). */
+static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
+                           const int *index, int n, HfrBenchResult *results, HfrError *err)
+{
+    static HfrScene scenes[HFR_BENCH_MAX_GROUP], peer_scenes[HFR_BENCH_MAX_GROUP]; /* large: off the stack */
+    HfrBenchJob jobs[HFR_BENCH_MAX_GROUP];
+    for (int k = 0; k < n; k++) {
+        const HfrBenchCase *c = &plan->cases[index[k]];
+        const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
+        HfrBenchResult *r = &results[index[k]];
+        memset(r, 0, sizeof *r);
+        r->c = *c;
+        if (peer)
+            r->peer_case = *peer;
+        if (load_case_scene(a, c, &scenes[k], err) != HFR_OK ||
+            (peer && load_case_scene(a, peer, &peer_scenes[k], err) != HFR_OK))
+            return err->status;
+        HfrBenchJob j = {&scenes[k], peer ? &peer_scenes[k] : NULL, &r->cl,
+                         c->native ? &r->native : NULL, &r->peer};
+        jobs[k] = j;
+    }
+    if (hfr_bench_run_rotation(ctx, jobs, n, plan->runs, err) != HFR_OK)
+        return err->status;
+    for (int k = 0; k < n; k++)
+        print_case(a, &results[index[k]]);
     return HFR_OK;
+}
+
+/* Every case once, a group's cases together where its first case comes in the plan. */
+static HfrStatus run_plan(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
+                          HfrBenchResult *results, HfrError *err)
+{
+    int done[HFR_BENCH_MAX_CASES] = {0};
+    for (int i = 0; i < plan->count && err->status == HFR_OK; i++) {
+        if (done[i])
+            continue;
+        int index[HFR_BENCH_MAX_GROUP], n = 0;
+        for (int k = i; k < plan->count && n < HFR_BENCH_MAX_GROUP; k++)
+            if (k == i || (plan->cases[i].group && plan->cases[k].group == plan->cases[i].group))
+                index[n++] = k, done[k] = 1;
+        run_cases(ctx, a, plan, index, n, results, err);
+    }
+    return err->status;
 }
 
 /* argv of a child `hfr render` writing into dir, optionally at w x h; --verbose, so that its
@@ -228,8 +257,8 @@ static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err
         hfr_error_set(err, HFR_ERR_INTERNAL, "bench: out of host memory");
     else
         hfr_bench_env_collect(&ctx, &rep.env);
-    for (int i = 0; i < plan->count && err->status == HFR_OK; i++)
-        run_case(&ctx, a, plan, &plan->cases[i], &results[i], err);
+    if (results)
+        run_plan(&ctx, a, plan, results, err);
     hfr_cl_runtime_close(&ctx);
     if (err->status == HFR_OK && process_in_temp_dir(a, plan, &rep.process, err) == HFR_OK) {
         rep.plan = plan;

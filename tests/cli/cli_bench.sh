@@ -64,6 +64,17 @@ ratios = sorted(a["kernels_ms"] / b["kernels_ms"]
 want = 0.5 * (ratios[0] + ratios[1])
 got = [t for t in d["targets"] if t["name"].startswith("exact cost / pom")][0]["value"]
 assert abs(got - want) <= 1e-9 * want, (got, want)
+# a series of one size (pom's step sweep) is measured in rotation: every case's run i starts
+# before any case's run i + 1; a case's native frame follows its OpenCL frame of the same run
+series = [c for c in d["cases"] if c["technique"] == "pom" and c["width"] == pom[0]["width"]
+          and "steps" in c["sweeps"]]
+assert len(series) == 5, [c["label"] for c in series]
+for i in range(1):
+    last_of_run = max(c["opencl"]["samples"][i]["start_s"] for c in series)
+    first_of_next = min(c["opencl"]["samples"][i + 1]["start_s"] for c in series)
+    assert last_of_run < first_of_next, "the step sweep was not measured in rotation"
+for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]):
+    assert o["start_s"] < n["start_s"], "native frame not beside its OpenCL frame"
 # speed-ups: medians of the runs' ratios, native over OpenCL, ray set-up + march
 def setup_march(s):
     return s["primary_ms"] + s["march_ms"]

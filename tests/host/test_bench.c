@@ -117,6 +117,21 @@ static void test_full_plan(void)
     for (int i = 0; i < p.count; i++)
         for (int j = 0; j < i; j++)
             CHECK(strcmp(p.cases[i].label, p.cases[j].label) != 0); /* labels identify cases */
+    /* rotation groups: each step sweep (its 32 from the technique table included) and the
+     * dicing sweep, all of one frame size; the pixel sweep and the rest stand alone */
+    for (int i = 0; i < p.count; i++) {
+        const HfrBenchCase *c = &p.cases[i];
+        int members = 0;
+        for (int j = 0; c->group && j < p.count; j++)
+            if (p.cases[j].group == c->group) {
+                members++;
+                CHECK(p.cases[j].width == c->width && p.cases[j].height == c->height &&
+                      strcmp(p.cases[j].technique, c->technique) == 0);
+            }
+        int in_series = (c->sweeps & (HFR_BENCH_SWEEP_STEPS | HFR_BENCH_SWEEP_DICING)) != 0;
+        CHECK(in_series ? members == (hfr_bench_cases_is_tessellation(c) ? 4 : 5) : c->group == 0);
+        CHECK(members <= HFR_BENCH_MAX_GROUP);
+    }
 }
 
 static void test_overrides(void)
