@@ -205,9 +205,11 @@ HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int
     }
     int measured = clamp_runs(runs);
     for (int i = -1; i < measured; i++)
-        for (int k = 0; k < count; k++)
+        for (int n = 0; n < count; n++) {
+            int k = (n + (i > 0 ? i : 0)) % count; /* run i starts at job i: each job leads a round */
             if (jobs[k].cl->runs > 0 && job_sample(ctx, &jobs[k], i, err) != HFR_OK)
                 return err->status;
+        }
     for (int k = 0; k < count; k++) {
         if (jobs[k].cl->runs == 0)
             continue; /* not available: its note says why */

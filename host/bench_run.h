@@ -52,7 +52,8 @@ typedef struct HfrBenchJob {
 
 /* Measures the jobs in rotation: a warm-up frame of each, then run i of every job before run
  * i + 1 of any, so that a stretch of load on a shared machine falls on all of a series' cases
- * alike instead of on one point of its fit. Within a job its OpenCL frame, its native frame
+ * alike instead of on one point of its fit; run i starts at job i (mod count), so no job is
+ * always the one after the heaviest (the round's first frame read ~2 ms slow, f783ab1). Within a job its OpenCL frame, its native frame
  * and its peer's OpenCL frame are adjacent, so both sides of a ratio see the same load. A
  * tessellation frame that fails leaves that job "not available" (available = 0, note says
  * why) and the others go on; any other failure is returned. */

@@ -73,6 +73,9 @@ for i in range(1):
     last_of_run = max(c["opencl"]["samples"][i]["start_s"] for c in series)
     first_of_next = min(c["opencl"]["samples"][i + 1]["start_s"] for c in series)
     assert last_of_run < first_of_next, "the step sweep was not measured in rotation"
+# run i begins with the series' i-th case (plan order), so no case always follows the heaviest
+run1 = [c["opencl"]["samples"][1]["start_s"] for c in series]
+assert run1.index(min(run1)) == 1, "run 1 did not start at the second case"
 for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]):
     assert o["start_s"] < n["start_s"], "native frame not beside its OpenCL frame"
 # speed-ups: medians of the runs' ratios, native over OpenCL, ray set-up + march
