@@ -93,7 +93,8 @@ void hfr_bench_env_collect(const HfrClContext *ctx, HfrBenchEnv *env)
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     env->cores = cores > 0 ? (int)cores : 0;
     env->omp_threads = omp_get_max_threads();
-    env->omp_pinned = hfr_cpu_affinity_pin_openmp(); /* what the native frames will run with */
+    env->omp_pinned = hfr_cpu_affinity_openmp_begin(); /* what the native frames will run with */
+    hfr_cpu_affinity_openmp_end();
     const char *pocl_affinity = getenv("POCL_AFFINITY");
     snprintf(env->pocl_affinity, sizeof env->pocl_affinity, "%s", pocl_affinity ? pocl_affinity : "");
     os_name(env->os, sizeof env->os);

@@ -35,18 +35,13 @@ int hfr_cpu_affinity_pin_pocl(void)
     return setenv("POCL_AFFINITY", "1", 0) == 0;
 }
 
-int hfr_cpu_affinity_pin_openmp(void)
+static cpu_set_t caller_mask; /* the calling thread's CPUs while begin has it pinned */
+static int caller_pinned;
+
+/* Thread i of the team on CPU i alone; returns the threads pinned. */
+static int pin_team(void)
 {
-    static int pinned = -1;
-    if (pinned >= 0)
-        return pinned;
-    pinned = 0;
-    if (is_set("OMP_PROC_BIND") || is_set("OMP_PLACES") || is_set("GOMP_CPU_AFFINITY") ||
-        !owns_every_cpu())
-        return 0;
     int cpus = (int)sysconf(_SC_NPROCESSORS_ONLN), count = 0;
-    /* libgomp keeps its team's threads from one parallel region to the next: pinned once, they
-     * stay pinned */
 #pragma omp parallel reduction(+ : count)
     {
         int i = omp_get_thread_num();
@@ -55,6 +50,32 @@ int hfr_cpu_affinity_pin_openmp(void)
         CPU_SET(i % cpus, &one);
         count += pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
     }
-    pinned = count;
-    return pinned;
+    return count;
+}
+
+int hfr_cpu_affinity_openmp_begin(void)
+{
+    static int team_pinned = -1; /* libgomp keeps its team's threads from one region to the next */
+    if (caller_pinned || is_set("OMP_PROC_BIND") || is_set("OMP_PLACES") ||
+        is_set("GOMP_CPU_AFFINITY") || !owns_every_cpu() ||
+        sched_getaffinity(0, sizeof caller_mask, &caller_mask) != 0)
+        return 0;
+    caller_pinned = 1;
+    if (team_pinned < 0) {
+        team_pinned = pin_team();
+        return team_pinned;
+    }
+    cpu_set_t zero;
+    CPU_ZERO(&zero);
+    CPU_SET(0, &zero);
+    if (team_pinned > 0)
+        sched_setaffinity(0, sizeof zero, &zero);
+    return team_pinned;
+}
+
+void hfr_cpu_affinity_openmp_end(void)
+{
+    if (caller_pinned)
+        sched_setaffinity(0, sizeof caller_mask, &caller_mask);
+    caller_pinned = 0;
 }

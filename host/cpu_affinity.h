@@ -11,8 +11,14 @@
 /* Sets POCL_AFFINITY=1 for this process where the rules above allow; call before the first
  * OpenCL call (PoCL reads it when it starts its threads). Returns 1 if it set it. */
 int hfr_cpu_affinity_pin_pocl(void);
-/* Pins OpenMP thread i to CPU i (once per process) where the rules above allow. Returns the
- * number of threads pinned, 0 if none. */
-int hfr_cpu_affinity_pin_openmp(void);
+/* Pins OpenMP thread i to CPU i for a native frame's parallel loops where the rules above
+ * allow: the team's other threads once per process (libgomp keeps them), the calling thread,
+ * which is the team's thread 0, until hfr_cpu_affinity_openmp_end. Returns the number of
+ * threads pinned, 0 if none. */
+int hfr_cpu_affinity_openmp_begin(void);
+/* Gives the calling thread back the CPUs it had before hfr_cpu_affinity_openmp_begin: left on
+ * CPU 0, it confined what it did and started afterwards, the image helper and the bench's child
+ * `hfr render` included, to one CPU. No-op without a matching begin. */
+void hfr_cpu_affinity_openmp_end(void);
 
 #endif

@@ -74,7 +74,6 @@ static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f
 
 HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrError *err)
 {
-    hfr_cpu_affinity_pin_openmp(); /* once per process, as PoCL's threads (cpu_affinity.h) */
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
     if (scene->technique.id == HFR_TECH_TESSELLATION)
@@ -98,8 +97,10 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
     hfr_render_params_make(scene, &tex, &params);
     HfrPixelScene s = pixel_scene(&params);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
+    hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
     march_all(&s, &m, frame);
     shade_all(&s, &m, frame);
+    hfr_cpu_affinity_openmp_end();
     hfr_textures_free(&tex);
     frame->seconds = omp_get_wtime() - start;
     return HFR_OK;

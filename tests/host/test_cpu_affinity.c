@@ -1,6 +1,7 @@
 /* cpu_affinity.c: POCL_AFFINITY is set only when unset and when the process may run on every
- * online CPU; a user's value is kept; OpenMP thread i ends up on CPU i alone, read back with
- * sched_getaffinity in each thread (not through the code under test). */
+ * online CPU; a user's value is kept; OpenMP thread i ends up on CPU i alone during a native
+ * frame and the calling thread gets every CPU back after it, read back with sched_getaffinity
+ * in each thread (not through the code under test). */
 #define _GNU_SOURCE
 #include <omp.h>
 #include <sched.h>
@@ -39,11 +40,9 @@ static void check_pocl(const cpu_set_t *full, int online)
     CHECK(getenv("POCL_AFFINITY") && strcmp(getenv("POCL_AFFINITY"), "1") == 0);
 }
 
-static void check_openmp(int online)
+/* Team threads whose mask is not {i}. */
+static int team_off_their_cpu(int online)
 {
-    int threads = omp_get_max_threads();
-    CHECK(hfr_cpu_affinity_pin_openmp() == threads);
-    CHECK(hfr_cpu_affinity_pin_openmp() == threads); /* once: the same answer, no second pass */
     int wrong = 0;
 #pragma omp parallel reduction(+ : wrong)
     {
@@ -51,7 +50,26 @@ static void check_openmp(int online)
         int i = omp_get_thread_num();
         wrong += sched_getaffinity(0, sizeof m, &m) != 0 || CPU_COUNT(&m) != 1 || !CPU_ISSET(i % online, &m);
     }
-    CHECK(wrong == 0);
+    return wrong;
+}
+
+/* Between begin and end thread i is on CPU i; after end the calling thread has every CPU again
+ * (what it starts later is not confined to CPU 0); a second begin pins the same threads. */
+static void check_openmp(int online)
+{
+    int threads = omp_get_max_threads();
+    cpu_set_t m;
+    CHECK(hfr_cpu_affinity_openmp_begin() == threads);
+    CHECK(team_off_their_cpu(online) == 0);
+    CHECK(hfr_cpu_affinity_openmp_begin() == 0); /* already begun: no nesting */
+    hfr_cpu_affinity_openmp_end();
+    CHECK(sched_getaffinity(0, sizeof m, &m) == 0 && owns_all(&m, online));
+    CHECK(hfr_cpu_affinity_openmp_begin() == threads); /* the same answer, the team kept */
+    CHECK(team_off_their_cpu(online) == 0);
+    hfr_cpu_affinity_openmp_end();
+    CHECK(sched_getaffinity(0, sizeof m, &m) == 0 && owns_all(&m, online));
+    hfr_cpu_affinity_openmp_end(); /* without a begin: nothing */
+    CHECK(sched_getaffinity(0, sizeof m, &m) == 0 && owns_all(&m, online));
 }
 
 int main(void)
