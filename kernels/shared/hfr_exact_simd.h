@@ -47,10 +47,7 @@ typedef struct HfrSimdExactAxis {
 
 HFR_SIMD_INLINE HfrSimdExactAxis hfr_simd_exact_axis(int n)
 {
-    HfrSimdExactAxis a = {n, -1, 1.0f / (float)n};
-    if ((n & (n - 1)) == 0)
-        for (a.shift = 0; (1 << a.shift) < n; a.shift++)
-            ;
+    HfrSimdExactAxis a = {n, (n & (n - 1)) == 0 ? 31 - (int)clz(n) : -1, 1.0f / (float)n};
     return a;
 }
 
