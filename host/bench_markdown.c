@@ -107,7 +107,7 @@ static void cases_table(Text *t, const HfrBenchReport *r)
 
 static void scaling_table(Text *t, const HfrBenchReport *r)
 {
-    put(t, "## Scaling (least squares over each case's fastest run; linear when R² >= %.2f)\n\n",
+    put(t, "## Scaling (least squares over each case's mean over its runs; linear when R² >= %.2f)\n\n",
         HFR_BENCH_LINEAR_R2);
     put(t, "| series | points | slope | intercept ms | R² | verdict |\n|---|---:|---:|---:|---:|---|\n");
     for (int i = 0; i < r->series_count; i++) {

@@ -39,6 +39,7 @@ static cJSON *measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int 
     }
     cJSON_AddNumberToObject(o, "runs", m->runs);
     add_sample(cJSON_AddObjectToObject(o, "median"), &m->median);
+    add_sample(cJSON_AddObjectToObject(o, "mean"), &m->mean);
     add_sample(cJSON_AddObjectToObject(o, "fastest"), &m->fastest);
     cJSON *samples = cJSON_AddArrayToObject(o, "samples");
     for (int i = 0; i < m->runs; i++) {
@@ -115,6 +116,7 @@ static cJSON *series_json(const HfrBenchSeries *s)
     cJSON_AddStringToObject(o, "name", s->name);
     cJSON_AddStringToObject(o, "x", s->x_name);
     cJSON_AddStringToObject(o, "y", s->y_name);
+    cJSON_AddStringToObject(o, "y_of", "mean"); /* each point's y: its case's mean over runs */
     cJSON *pts = cJSON_AddArrayToObject(o, "points");
     for (int i = 0; i < s->n; i++) {
         double xy[2] = {s->x[i], s->y[i]};

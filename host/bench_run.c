@@ -72,21 +72,24 @@ static const size_t sample_fields[] = {
 
 static double *field(HfrBenchSample *s, size_t offset) { return (double *)((char *)s + offset); }
 
-static void take_medians(HfrBenchMeasure *m)
+void hfr_bench_run_summarise(HfrBenchMeasure *m)
 {
     double v[HFR_BENCH_MAX_RUNS];
     for (size_t f = 0; f < sizeof sample_fields / sizeof sample_fields[0]; f++) {
-        for (int i = 0; i < m->runs; i++)
+        double least = 0.0, sum = 0.0;
+        for (int i = 0; i < m->runs; i++) {
             v[i] = *field(&m->samples[i], sample_fields[f]);
+            least = i == 0 || v[i] < least ? v[i] : least;
+            sum += v[i];
+        }
         *field(&m->median, sample_fields[f]) = hfr_bench_run_median(v, m->runs);
-        double least = v[0];
-        for (int i = 1; i < m->runs; i++)
-            least = v[i] < least ? v[i] : least;
+        *field(&m->mean, sample_fields[f]) = m->runs > 0 ? sum / m->runs : 0.0;
         *field(&m->fastest, sample_fields[f]) = least;
     }
-    m->median.build_from_cache = 1;
+    int all_from_cache = 1;
     for (int i = 0; i < m->runs; i++)
-        m->median.build_from_cache &= m->samples[i].build_from_cache;
+        all_from_cache &= m->samples[i].build_from_cache;
+    m->median.build_from_cache = m->mean.build_from_cache = m->fastest.build_from_cache = all_from_cache;
 }
 
 static double fetch_sum(const HfrFrame *f)
@@ -177,7 +180,7 @@ static void measure_begin(HfrBenchMeasure *m, int runs)
 static void measure_end(HfrBenchMeasure *m)
 {
     m->available = 1;
-    take_medians(m);
+    hfr_bench_run_summarise(m);
 }
 
 /* Job j's frames of run i (OpenCL, native, peer, adjacent); a tessellation failure leaves

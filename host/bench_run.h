@@ -29,8 +29,10 @@ typedef struct HfrBenchMeasure {
     int runs;
     HfrBenchSample samples[HFR_BENCH_MAX_RUNS];
     HfrBenchSample median; /* each field the median of its own samples */
-    HfrBenchSample fastest; /* each field the least of its samples: the scaling fits' y (timing
-                             * noise on a shared machine only ever adds time) */
+    HfrBenchSample mean;    /* each field the mean of its samples: the scaling fits' y (a busy
+                             * stretch that slows a whole rotation round moves every point of a
+                             * series alike in the mean, not in a median or a least) */
+    HfrBenchSample fastest; /* each field the least of its samples */
     double fetches;        /* height fetches summed over the hit buffer (the same every run) */
     double micro_triangles; /* tessellation: micro-triangles in the frame; 0 otherwise */
     double device_bytes;   /* frame buffers + the most micro-geometry held at once; 0 native */
@@ -59,6 +61,9 @@ typedef struct HfrBenchJob {
  * why) and the others go on; any other failure is returned. */
 HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int count, int runs,
                                  HfrError *err);
+/* Fills m's median, mean and fastest from its runs' samples (the rotation does it for the
+ * measures it takes). */
+void hfr_bench_run_summarise(HfrBenchMeasure *m);
 /* Median of n values (n >= 1; the mean of the middle two for even n); v is not modified. */
 double hfr_bench_run_median(const double *v, int n);
 

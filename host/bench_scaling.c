@@ -9,10 +9,12 @@ static double pixels(const HfrBenchResult *r) { return (double)r->c.width * (dou
 static double steps(const HfrBenchResult *r) { return (double)r->c.steps; }
 static double triangles(const HfrBenchResult *r) { return r->cl.micro_triangles; }
 static double fetches(const HfrBenchResult *r) { return r->cl.fetches; }
-/* The fastest run of each case: noise only adds time, and on a shared machine the medians'
- * spread (a few ms) is of the order of what a step sweep adds to a march (bench/README.md). */
-static double kernels_ms(const HfrBenchResult *r) { return r->cl.fastest.kernels_ms; }
-static double march_ms(const HfrBenchResult *r) { return r->cl.fastest.march_ms; }
+/* Each case's mean over its runs: a series measured in rotation has its run i of every case
+ * within a second, so a busy stretch that slows that round shifts or scales all its points
+ * alike, which leaves R² as it is in the means; a least or a median takes each point from
+ * whichever run it likes, busy or not (bench/README.md, "Scaling"). */
+static double kernels_ms(const HfrBenchResult *r) { return r->cl.mean.kernels_ms; }
+static double march_ms(const HfrBenchResult *r) { return r->cl.mean.march_ms; }
 
 typedef struct SeriesSpec {
     int sweep;

@@ -92,6 +92,19 @@ for s in d["scaling"]:
     if s["fitted"]:
         need(s, ["slope", "intercept", "r2", "linear"], s["name"])
 assert {s["x"] for s in d["scaling"]} >= {"pixels", "steps", "fetches", "micro_triangles"}
+# pom's step fit, recomputed: each point is its case's mean march time over the runs
+fit = [s for s in d["scaling"] if s["name"] == "pom: march ms vs steps"][0]
+assert fit["y_of"] == "mean", fit
+want = sorted((c["steps"], sum(r["march_ms"] for r in c["opencl"]["samples"]) / len(c["opencl"]["samples"]))
+              for c in series)
+assert len(fit["points"]) == len(want), fit["points"]
+for (x, y), (wx, wy) in zip(sorted(fit["points"]), want):
+    assert x == wx and abs(y - wy) <= 1e-9 * wy, (x, y, wx, wy)
+mx, my = (sum(p[i] for p in want) / len(want) for i in (0, 1))
+sxy = sum((x - mx) * (y - my) for x, y in want)
+sxx, syy = (sum((p[i] - m) ** 2 for p in want) for i, m in ((0, mx), (1, my)))
+assert abs(fit["r2"] - sxy * sxy / (sxx * syy)) <= 1e-9, (fit["r2"], sxy * sxy / (sxx * syy))
+assert abs(fit["slope"] - sxy / sxx) <= 1e-9 * abs(sxy / sxx), fit
 assert len(d["targets"]) == 6
 for t in d["targets"]:
     need(t, ["name", "goal", "value", "unit", "result", "note"], "target")

@@ -167,9 +167,9 @@ static HfrBenchResult fake(const HfrBenchCase *c, double kernels_ms, double marc
     r.cl.median.wall_ms = kernels_ms + 10.0;
     r.cl.median.build_ms = 5.0;
     r.cl.median.build_from_cache = 1;
-    /* the fits read the fastest runs: the medians carry noise that would spoil the exact
-     * slopes the test expects */
-    r.cl.fastest = r.cl.median;
+    /* the fits read the means: the medians carry noise that would spoil the exact slopes the
+     * test expects */
+    r.cl.mean = r.cl.median;
     r.cl.median.kernels_ms += c->width == 512 ? 0.8 : 0.0; /* not at 1080p: the targets' */
     r.cl.median.march_ms += c->steps == 8 || c->steps == 16 ? 1.3 : 0.0;
     r.cl.fetches = 1000.0 * c->steps;
@@ -276,6 +276,44 @@ static void test_scaling_and_targets(void)
     CHECK(t[5].available && t[5].pass && fabs(t[5].value - 204.8) < 1e-9);
 }
 
+/* Runs of a rotation whose rounds were slowed unevenly: run j of every case takes
+ * s_j * (0.5 steps + 1) + r_j ms to march. The means over runs lie on the line of slope
+ * mean(s) * 0.5 and intercept mean(s) + mean(r), R² 1; each case's least (or median) run is
+ * another round at 8 steps than at 128 (round 2 and round 0 here), off that line. */
+static void test_scaling_cancels_round_effects(void)
+{
+    static HfrBenchPlan p;
+    static HfrBenchResult results[HFR_BENCH_MAX_CASES];
+    const double scale[] = {1.0, 1.5, 1.2, 2.0}, shift[] = {3.0, 0.0, 1.0, 0.5};
+    hfr_bench_cases_make(0, &p);
+    for (int i = 0; i < p.count; i++) {
+        HfrBenchResult *r = &results[i];
+        memset(r, 0, sizeof *r);
+        r->c = p.cases[i];
+        r->cl.available = 1;
+        r->cl.runs = 4;
+        r->cl.fetches = 1000.0 * r->c.steps;
+        for (int j = 0; j < 4; j++) {
+            r->cl.samples[j].march_ms = scale[j] * (0.5 * r->c.steps + 1.0) + shift[j];
+            r->cl.samples[j].kernels_ms = r->cl.samples[j].march_ms + 5.0;
+        }
+        hfr_bench_run_summarise(&r->cl);
+    }
+    CHECK_NEAR(results[0].cl.mean.kernels_ms, results[0].cl.mean.march_ms + 5.0, 1e-12);
+    HfrBenchSeries s[HFR_BENCH_MAX_SERIES];
+    int n = hfr_bench_scaling_make(results, p.count, s, HFR_BENCH_MAX_SERIES), step_fits = 0;
+    for (int i = 0; i < n; i++) {
+        if (strcmp(s[i].x_name, "steps") != 0)
+            continue;
+        step_fits++;
+        CHECK(s[i].fitted && s[i].fit.linear);
+        CHECK_NEAR(s[i].fit.r2, 1.0, 1e-12);
+        CHECK_NEAR(s[i].fit.slope, 1.425 * 0.5, 1e-12);
+        CHECK_NEAR(s[i].fit.intercept, 1.425 + 1.125, 1e-9);
+    }
+    CHECK(step_fits == 3);
+}
+
 static void test_markdown_path(void)
 {
     char out[256];
@@ -296,6 +334,7 @@ int main(void)
     test_full_plan();
     test_overrides();
     test_scaling_and_targets();
+    test_scaling_cancels_round_effects();
     test_markdown_path();
     return test_report("test_bench");
 }
