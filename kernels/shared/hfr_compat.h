@@ -10,7 +10,10 @@
 #pragma OPENCL FP_CONTRACT OFF
 
 #define HFR_GLOBAL __global
-#define HFR_INLINE inline
+/* static: a helper with external linkage keeps an out-of-line copy in the program's bitcode
+ * even where every call is inlined, and PoCL parses all of it on each build from a binary
+ * (docs/decisions.md). */
+#define HFR_INLINE static inline
 #define HFR_STATIC_ASSERT(cond, msg)
 typedef int hfr_int;
 typedef uint hfr_uint;

@@ -21,8 +21,9 @@
 #include "hfr_march_simd_lanes.h"
 
 /* Inlined into the kernel: PoCL's LLVM leaves these large helpers as calls otherwise, and a
- * call passes its 16-wide vectors through memory. */
-#define HFR_SIMD_INLINE inline __attribute__((always_inline))
+ * call passes its 16-wide vectors through memory; static, so no out-of-line copy is left in
+ * the bitcode (HFR_INLINE). */
+#define HFR_SIMD_INLINE static inline __attribute__((always_inline))
 
 #if HFR_SIMD_LANES == 16
 typedef float16 hfr_vf;

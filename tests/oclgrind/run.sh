@@ -40,7 +40,7 @@ export HFR_DEVICE=Oclgrind
 export HFR_KERNEL_VARIANT=plain
 if [ "$PACKET" -eq 1 ]; then
     cp -r "$SRC/kernels" "$SCRATCH/kernels"
-    inline='#define HFR_SIMD_INLINE inline __attribute__((always_inline))'
+    inline='#define HFR_SIMD_INLINE static inline __attribute__((always_inline))'
     grep -qF "$inline" "$SCRATCH/kernels/shared/hfr_march_simd.h" ||
         fail "HFR_SIMD_INLINE's definition not found in hfr_march_simd.h (update run.sh)"
     sed -i "s|$inline|#define HFR_SIMD_INLINE static inline|" "$SCRATCH/kernels/shared/hfr_march_simd.h"
