@@ -11,7 +11,6 @@
 
 #include "bench_build.h"
 #include "cpu_affinity.h"
-#include "shared/hfr_march_simd_lanes.h"
 
 const char *hfr_bench_env_source_dir(void) { return HFR_BENCH_SOURCE_DIR; }
 
@@ -102,8 +101,7 @@ void hfr_bench_env_collect(const HfrClContext *ctx, HfrBenchEnv *env)
     snprintf(env->build_type, sizeof env->build_type, "%s", HFR_BENCH_BUILD_TYPE);
     snprintf(env->compiler, sizeof env->compiler, "%s", HFR_BENCH_COMPILER);
     snprintf(env->c_flags, sizeof env->c_flags, "%s", HFR_BENCH_C_FLAGS);
-    /* What hfr_cl_build_program passes for every program, and what a render adds. */
-    snprintf(env->kernel_options, sizeof env->kernel_options,
-             "-cl-std=CL1.2 (not exact, CPU: + " HFR_SIMD_NO_EXACT_OPTION ")");
+    /* What hfr_cl_build_program passes for every program (render adds no options of its own). */
+    snprintf(env->kernel_options, sizeof env->kernel_options, "-cl-std=CL1.2");
     git_state(env);
 }

@@ -68,9 +68,9 @@ static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *fram
 
 /* The program and its kernels. They need no texture, so a frame builds them first: a new
  * process's image helper is still starting up then (linking OpenImageIO's ~260 libraries takes
- * it ~0.2 s), and the build (~40 ms from the cache) is hidden behind the wait for the textures. */
-static HfrStatus device_build(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
-                              FrameDevice *d, HfrFrame *frame, HfrError *err)
+ * it ~0.2 s), and the build (~15-30 ms from the cache) is hidden behind the wait for the textures. */
+static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
+                              HfrFrame *frame, HfrError *err)
 {
     /* Only the device's variant of the march and shade kernels (kernel_variant.h): the program's
      * size is what a warm build costs (PoCL parses all of its bitcode from the cache). */
@@ -80,11 +80,8 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrScene *scene, const Hf
     int simd = variant == HFR_KERNEL_VARIANT_SIMD;
     const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
                            simd ? "shade_simd.cl" : "shade.cl"};
-    /* the packet kernels without the exact walk unless the frame needs it (hfr_march_simd_lanes.h):
-     * pom's program builds from the cache in ~3/4 of the time */
-    const char *options = simd && scene->technique.id != HFR_TECH_EXACT ? HFR_SIMD_NO_EXACT_OPTION : NULL;
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 3, options, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
@@ -309,7 +306,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     memset(&d, 0, sizeof d);
     char key[3 * HFR_SCENE_PATH_MAX + 256]; /* the textures' identity (texture_cache.h) */
     int keyed = !opt->no_cache && hfr_texture_cache_key(scene, key, sizeof key);
-    if (device_build(ctx, scene, opt, &d, frame, err) != HFR_OK) {
+    if (device_build(ctx, opt, &d, frame, err) != HFR_OK) {
         device_release(&d);
         return err->status;
     }

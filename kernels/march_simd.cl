@@ -111,7 +111,6 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
     packet_store(&p, &h, &search, hits);
 }
 
-#if HFR_SIMD_EXACT_WALK
 /* exact: the max-mipmap walk as a per-lane state machine (hfr_exact_simd.h). */
 static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
                          const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits)
@@ -128,7 +127,6 @@ static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR
     counts.steps = e.visits; /* hfr_technique_exact: visits count as steps */
     packet_store(&p, &h, &counts, hits);
 }
-#endif
 
 /* parallax, parallax-limited (hfr_march_parallax_offset per lane): one fetch at the reference
  * plane's depth, scaled by k (1, or N.V / min_cos past the grazing clamp; N.V for offset
@@ -165,12 +163,10 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
         return;
     SimdScene s = {&cam, &surf, &mat, &tech};
     HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
-#if HFR_SIMD_EXACT_WALK
     if (tech.id == HFR_TECHNIQUE_EXACT) {
         packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
         return;
     }
-#endif
     if (tech.id == HFR_TECHNIQUE_PARALLAX || tech.id == HFR_TECHNIQUE_PARALLAX_LIMITED) {
         packet_parallax(&s, &hf, &b, hits);
         return;

@@ -16,12 +16,4 @@
 /* Blocks per work-group of the packet kernels, side by side in a row (host/kernel_variant.c). */
 #define HFR_SIMD_GROUP_BLOCKS 8
 
-/* Whether the packet kernels hold the exact walk (its march and its shadow rays): a render of
- * another technique builds them with HFR_SIMD_NO_EXACT_OPTION (host/render.c), leaving out a
- * quarter of the program, which a build from the cache parses all of. Default: held. */
-#ifndef HFR_SIMD_EXACT_WALK
-#define HFR_SIMD_EXACT_WALK 1
-#endif
-#define HFR_SIMD_NO_EXACT_OPTION "-DHFR_SIMD_EXACT_WALK=0"
-
 #endif

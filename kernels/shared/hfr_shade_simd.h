@@ -184,10 +184,8 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixel
     hfr_vf visibility;
     if (t->shadows == HFR_SHADOWS_SOFT)
         visibility = hfr_simd_shadow_soft(hf, &r, d_hit, t->shadow_steps, t->shadow_softness);
-#if HFR_SIMD_EXACT_WALK
     else if (t->id == HFR_TECHNIQUE_EXACT)
         visibility = hfr_simd_shadow_exact(hf, m, s->pyramid, &r, d_hit, live);
-#endif
     else
         visibility = hfr_simd_shadow_hard(hf, &r, d_hit, t->shadow_steps, live);
     return select((hfr_vf)0.0f, visibility, above); /* light at or below the horizon */

@@ -13,7 +13,6 @@
 #include "height_pyramid.h"
 #include "kernel_variant.h"
 #include "render_params.h"
-#include "shared/hfr_march_simd_lanes.h"
 #include "simd_test_scene.h"
 #include "stages.h"
 #include "test_util.h"
@@ -172,33 +171,20 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
     CHECK(hfr_kernel_variant_of(plain) == HFR_KERNEL_VARIANT_PLAIN);
     CHECK(hfr_kernel_variant_of(simd) == HFR_KERNEL_VARIANT_SIMD);
-    /* the packet march as renders of the other techniques build it, without the exact walk */
-    cl_program lean_program = NULL;
-    cl_kernel lean = NULL;
-    CHECK(hfr_cl_build_program(&fx.ctx, files, 3, HFR_SIMD_NO_EXACT_OPTION, 1, &lean_program, &info,
-                               &fx.err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(lean_program, "hfr_march_simd", &lean, &fx.err) == HFR_OK);
     const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
                        HFR_TECH_RELIEF, HFR_TECH_EXACT};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         Maps m;
         make_maps(&m, cases[k].tex_w, cases[k].tex_h, cases[k].address, cases[k].convention);
-        for (int i = 0; i < 6; i++) {
+        for (int i = 0; i < 6; i++)
             compare(&fx, primary, plain, simd, &cases[k], &m, ids[i]);
-            if (lean && ids[i] != HFR_TECH_EXACT)
-                compare(&fx, primary, plain, lean, &cases[k], &m, ids[i]);
-        }
         hfr_height_pyramid_free(&m.pyramid);
         free(m.height);
     }
     clReleaseKernel(primary);
     clReleaseKernel(plain);
     clReleaseKernel(simd);
-    if (lean)
-        clReleaseKernel(lean);
     clReleaseProgram(program);
-    if (lean_program)
-        clReleaseProgram(lean_program);
     cl_fixture_close(&fx);
     return test_report("test_march_simd");
 }

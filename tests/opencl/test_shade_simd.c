@@ -12,7 +12,6 @@
 #include "cl_fixture.h"
 #include "height_pyramid.h"
 #include "render_params.h"
-#include "shared/hfr_march_simd_lanes.h"
 #include "simd_test_scene.h"
 #include "stages.h"
 #include "test_util.h"
@@ -191,25 +190,11 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_shade_simd", &k.simd, &fx.err) == HFR_OK);
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         compare(&fx, &k, &cases[i]);
-    /* the packet shade as renders of the other techniques build it, without the exact walk */
-    cl_program lean_program = NULL;
-    Kernels lean = k;
-    lean.simd = NULL;
-    CHECK(hfr_cl_build_program(&fx.ctx, files, 4, HFR_SIMD_NO_EXACT_OPTION, 1, &lean_program, &info,
-                               &fx.err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(lean_program, "hfr_shade_simd", &lean.simd, &fx.err) == HFR_OK);
-    for (size_t i = 0; lean.simd && i < sizeof cases / sizeof cases[0]; i++)
-        if (cases[i].technique != HFR_TECH_EXACT)
-            compare(&fx, &lean, &cases[i]);
     clReleaseKernel(k.primary);
     clReleaseKernel(k.march);
     clReleaseKernel(k.plain);
     clReleaseKernel(k.simd);
-    if (lean.simd)
-        clReleaseKernel(lean.simd);
     clReleaseProgram(program);
-    if (lean_program)
-        clReleaseProgram(lean_program);
     cl_fixture_close(&fx);
     return test_report("test_shade_simd");
 }
