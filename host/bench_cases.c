@@ -114,6 +114,18 @@ void hfr_bench_cases_make(int quick, HfrBenchPlan *p)
     add_dicing_sweep(p, quick);
 }
 
+int hfr_bench_cases_step_sweep_runs(const HfrBenchPlan *plan)
+{
+    int runs = HFR_BENCH_STEP_SWEEP_RUNS * plan->runs;
+    return runs < HFR_BENCH_MAX_RUNS ? runs : HFR_BENCH_MAX_RUNS;
+}
+
+int hfr_bench_cases_runs(const HfrBenchPlan *plan, const HfrBenchCase *c)
+{
+    int step_sweep = c->group && (c->sweeps & HFR_BENCH_SWEEP_STEPS);
+    return step_sweep ? hfr_bench_cases_step_sweep_runs(plan) : plan->runs;
+}
+
 int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SETS][96],
                               const char *sets[HFR_BENCH_CASE_SETS])
 {

@@ -5,6 +5,11 @@
 #define HFR_BENCH_MAX_CASES 32
 #define HFR_BENCH_MAX_GROUP 8 /* cases in one rotation */
 #define HFR_BENCH_CASE_SETS 6 /* overrides a case puts on the scene */
+#define HFR_BENCH_MAX_RUNS 32   /* measured runs of one case */
+/* A step sweep's cases are measured this many times the plan's runs: what 8 -> 128 steps add
+ * to a march is a few ms a point, where load on a shared 2-core machine moves a frame by
+ * ±30 %; the mean of 7 runs a point fitted R² 0.966-0.99 where 15 fitted >= 0.99. */
+#define HFR_BENCH_STEP_SWEEP_RUNS 3
 
 /* Sweeps a case belongs to (one case can serve several: pom 32 at the reference size is in
  * the technique table, the pixel sweep and the step sweep). */
@@ -33,7 +38,8 @@ typedef struct HfrBenchCase {
 
 typedef struct HfrBenchPlan {
     int quick;
-    int runs;             /* measured runs per case, after one warm-up */
+    int runs;             /* measured runs per case, after one warm-up (a step sweep's cases:
+                           * hfr_bench_cases_runs) */
     int ref_width, ref_height;
     HfrBenchCase cases[HFR_BENCH_MAX_CASES];
     int count;
@@ -48,5 +54,9 @@ int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SET
 /* The case with this key, or NULL. */
 const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key);
 int hfr_bench_cases_is_tessellation(const HfrBenchCase *c);
+/* The runs c is measured for: the plan's, or HFR_BENCH_STEP_SWEEP_RUNS times as many (at most
+ * HFR_BENCH_MAX_RUNS) for a case of a step sweep's rotation. */
+int hfr_bench_cases_runs(const HfrBenchPlan *plan, const HfrBenchCase *c);
+int hfr_bench_cases_step_sweep_runs(const HfrBenchPlan *plan);
 
 #endif

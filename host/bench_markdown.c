@@ -87,7 +87,8 @@ static void case_row(Text *t, const HfrBenchResult *r)
 
 static void cases_table(Text *t, const HfrBenchReport *r)
 {
-    put(t, "## Cases (median of %d runs after 1 warm-up; times in ms)\n\n", r->plan->runs);
+    put(t, "## Cases (median of %d runs after 1 warm-up, a step sweep's cases %d; times in ms)\n\n",
+        r->plan->runs, hfr_bench_cases_step_sweep_runs(r->plan));
     put(t, "| case | ray set-up | march | shade | tessellate | raster | resolve | kernels | build "
            "| host | wall | Mpix/s | Mfetch/s | Mtri/s | device MB | native set-up + march | speed-up set-up + march "
            "| speed-up frame |\n");

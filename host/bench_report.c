@@ -199,6 +199,7 @@ char *hfr_bench_report_json(const HfrBenchReport *r)
     cJSON_AddStringToObject(root, "schema", "hfr-bench/1");
     cJSON_AddBoolToObject(root, "quick", r->plan->quick);
     cJSON_AddNumberToObject(root, "runs", r->plan->runs);
+    cJSON_AddNumberToObject(root, "step_sweep_runs", hfr_bench_cases_step_sweep_runs(r->plan));
     cJSON_AddNumberToObject(root, "warmup_runs", 1);
     cJSON *ref = cJSON_AddObjectToObject(root, "reference");
     cJSON_AddNumberToObject(ref, "width", r->plan->ref_width);

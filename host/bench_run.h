@@ -9,8 +9,6 @@
 #include "error.h"
 #include "scene.h"
 
-#define HFR_BENCH_MAX_RUNS 32
-
 /* One frame. Stage times are kernel times from profiling events (native: wall time of each
  * loop); a stage that did not run is 0. host_ms = wall - kernels - build: texture loading,
  * uploads, enqueue and read-back. */

@@ -127,7 +127,8 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
                          c->native ? &r->native : NULL, &r->peer};
         jobs[k] = j;
     }
-    if (hfr_bench_run_rotation(ctx, jobs, n, plan->runs, err) != HFR_OK)
+    int runs = hfr_bench_cases_runs(plan, &plan->cases[index[0]]); /* alike in a group */
+    if (hfr_bench_run_rotation(ctx, jobs, n, runs, err) != HFR_OK)
         return err->status;
     for (int k = 0; k < n; k++)
         print_case(a, &results[index[k]]);

@@ -18,7 +18,7 @@ expect_stderr_contains "bench: wrote $SCRATCH/r.json"
 
 check "the JSON parses and has the expected keys"
 python3 - "$SCRATCH/r.json" <<'PY' || fail "results.json is not what bench/README.md describes"
-import json, sys
+import json, statistics, sys
 d = json.load(open(sys.argv[1]))
 def need(obj, keys, where):
     missing = [k for k in keys if k not in obj]
@@ -46,10 +46,13 @@ for c in d["cases"]:
               "micro_triangles", "micro_triangles_per_s", "device_bytes"], c["label"])
     need(cl["median"], ["primary_ms", "march_ms", "shade_ms", "tessellate_ms", "raster_ms",
                         "resolve_ms", "kernels_ms", "build_ms", "host_ms", "wall_ms"], c["label"])
-    assert len(cl["samples"]) == cl["runs"] == 2, c["label"]
+    # --quick: 2 runs a case, 3 x 2 for a step sweep's (its points' means are what is fitted)
+    want_runs = d["step_sweep_runs"] if "steps" in c["sweeps"] else d["runs"]
+    assert len(cl["samples"]) == cl["runs"] == want_runs, (c["label"], cl["runs"])
     if c["native"] is not None:
         need(c["native"], ["available", "median"], c["label"] + " native")
         need(c["speedup"], ["march", "frame"], c["label"] + " speedup")
+assert d["runs"] == 2 and d["step_sweep_runs"] == 6, (d["runs"], d["step_sweep_runs"])
 pom = [c for c in d["cases"] if c["technique"] == "pom" and c["native"]]
 assert pom and pom[0]["opencl"]["fetches"] > 0, "pom counts no fetches"
 # exact/pom: pom 32 timed again alternately with exact; the target is the median of the runs'
@@ -61,7 +64,7 @@ assert len(peer["opencl"]["samples"]) == 2, "peer runs"
 assert all(c["peer"] is None for c in d["cases"] if c is not exact), "only exact has a peer"
 ratios = sorted(a["kernels_ms"] / b["kernels_ms"]
                 for a, b in zip(exact["opencl"]["samples"], peer["opencl"]["samples"]))
-want = 0.5 * (ratios[0] + ratios[1])
+want = statistics.median(ratios)
 got = [t for t in d["targets"] if t["name"].startswith("exact cost / pom")][0]["value"]
 assert abs(got - want) <= 1e-9 * want, (got, want)
 # a series of one size (pom's step sweep) is measured in rotation: every case's run i starts
@@ -69,13 +72,16 @@ assert abs(got - want) <= 1e-9 * want, (got, want)
 series = [c for c in d["cases"] if c["technique"] == "pom" and c["width"] == pom[0]["width"]
           and "steps" in c["sweeps"]]
 assert len(series) == 5, [c["label"] for c in series]
-for i in range(1):
+rounds = len(series[0]["opencl"]["samples"])
+for i in range(rounds - 1):
     last_of_run = max(c["opencl"]["samples"][i]["start_s"] for c in series)
     first_of_next = min(c["opencl"]["samples"][i + 1]["start_s"] for c in series)
     assert last_of_run < first_of_next, "the step sweep was not measured in rotation"
-# run i begins with the series' i-th case (plan order), so no case always follows the heaviest
-run1 = [c["opencl"]["samples"][1]["start_s"] for c in series]
-assert run1.index(min(run1)) == 1, "run 1 did not start at the second case"
+# run i begins with the series' (i mod 5)-th case (plan order), so no case always follows the
+# heaviest
+for i in range(rounds):
+    run = [c["opencl"]["samples"][i]["start_s"] for c in series]
+    assert run.index(min(run)) == i % len(series), "run %d did not start at case %d" % (i, i % 5)
 for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]):
     assert o["start_s"] < n["start_s"], "native frame not beside its OpenCL frame"
 # speed-ups: medians of the runs' ratios, native over OpenCL, ray set-up + march
@@ -83,7 +89,7 @@ def setup_march(s):
     return s["primary_ms"] + s["march_ms"]
 ratios = sorted(setup_march(n) / setup_march(o)
                 for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]))
-want = 0.5 * (ratios[0] + ratios[1])
+want = statistics.median(ratios)
 assert abs(pom[0]["speedup"]["march"] - want) <= 1e-9 * want, (pom[0]["speedup"], want)
 got = [t for t in d["targets"] if t["name"].startswith("pom 32+secant: OpenCL speed-up")][0]["value"]
 assert abs(got - want) <= 1e-9 * want, (got, want)

@@ -131,7 +131,12 @@ static void test_full_plan(void)
         int in_series = (c->sweeps & (HFR_BENCH_SWEEP_STEPS | HFR_BENCH_SWEEP_DICING)) != 0;
         CHECK(in_series ? members == (hfr_bench_cases_is_tessellation(c) ? 4 : 5) : c->group == 0);
         CHECK(members <= HFR_BENCH_MAX_GROUP);
+        /* a step sweep's cases get three times the runs, every other case the plan's */
+        int want = (c->sweeps & HFR_BENCH_SWEEP_STEPS) ? 3 * p.runs : p.runs;
+        CHECK(hfr_bench_cases_runs(&p, c) == want);
     }
+    p.runs = 20; /* 60 runs would overflow a measure's samples */
+    CHECK(pom && hfr_bench_cases_runs(&p, pom) == HFR_BENCH_MAX_RUNS);
 }
 
 static void test_overrides(void)
