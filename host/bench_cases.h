@@ -8,7 +8,8 @@
 #define HFR_BENCH_MAX_RUNS 32   /* measured runs of one case */
 /* A step sweep's cases are measured this many times the plan's runs: what 8 -> 128 steps add
  * to a march is a few ms a point, where load on a shared 2-core machine moves a frame by
- * ±30 %; the mean of 7 runs a point fitted R² 0.966-0.99 where 15 fitted >= 0.99. */
+ * ±30 %; with 7 runs a point the step fits read R² 0.97-0.999 (under 0.98 in 2 of 6 runs),
+ * with 15 0.991 or more (bench/README.md, "Scaling"). */
 #define HFR_BENCH_STEP_SWEEP_RUNS 3
 
 /* Sweeps a case belongs to (one case can serve several: pom 32 at the reference size is in
