@@ -65,11 +65,11 @@ int hfr_cpu_affinity_openmp_begin(void)
         team_pinned = pin_team();
         return team_pinned;
     }
-    cpu_set_t zero;
-    CPU_ZERO(&zero);
-    CPU_SET(0, &zero);
+    cpu_set_t cpu0; /* the calling thread is the team's thread 0 */
+    CPU_ZERO(&cpu0);
+    CPU_SET(0, &cpu0);
     if (team_pinned > 0)
-        sched_setaffinity(0, sizeof zero, &zero);
+        sched_setaffinity(0, sizeof cpu0, &cpu0);
     return team_pinned;
 }
 
