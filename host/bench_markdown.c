@@ -100,7 +100,7 @@ static void cases_table(Text *t, const HfrBenchReport *r)
         case_row(t, &r->results[i]);
     put(t, "\nSpeed-up = native C time / OpenCL time (above 1: OpenCL is faster); set-up + march compares "
            "the primary + march kernels with the native primary + march loops (a CPU device's "
-           "packet march computes the base-quad hits itself: its ray set-up is 0), frame the whole "
+           "packet march computes the base frames itself: its ray set-up is 0), frame the whole "
            "frames. Mpix/s over the kernel "
            "time; Mfetch/s = hit-buffer fetches / march time; Mtri/s = micro-triangles / "
            "(tessellate + raster + resolve).\n\n");

@@ -32,40 +32,40 @@ void hfr_native_render_describe(HfrClDevice *d)
 
 static HfrPixelScene pixel_scene(const HfrRenderParams *p)
 {
-    HfrPixelScene s = {p->camera, p->surface, p->material, p->light, p->technique, p->pyramid,
-                       p->background};
+    HfrPixelScene s = {p->camera, p->material, p->light, p->technique, p->pyramid, p->background};
     return s;
 }
 
-/* Base-quad hits, then the technique's (rows in parallel; every pixel is independent). */
-static void march_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f)
+/* The base frames (the quad's), then the technique's hits (rows in parallel; every pixel is
+ * independent). */
+static void march_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
+                      HfrBaseFrame *frames, HfrFrame *f)
 {
-    int w = f->width, h = f->height, relief = s->tech.id >= HFR_TECHNIQUE_PARALLAX;
+    int w = f->width, h = f->height;
     double t0 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 4)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
-            f->hits[y * w + x] = hfr_primary_hit(&s->cam, &s->surf, s->tech.reference_plane, x, y);
+            frames[y * w + x] = hfr_primary_frame(&s->cam, surf, x, y);
     double t1 = omp_get_wtime();
-    if (relief) {
 #pragma omp parallel for schedule(dynamic, 4)
-        for (int y = 0; y < h; y++)
-            for (int x = 0; x < w; x++)
-                f->hits[y * w + x] = hfr_pixel_march(s, m, f->hits[y * w + x], x, y);
-    }
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            f->hits[y * w + x] = hfr_pixel_march(s, m, &frames[y * w + x], x, y);
     double t2 = omp_get_wtime();
     f->primary_ms = 1e3 * (t1 - t0);
     f->march_ms = 1e3 * (t2 - t1);
 }
 
-static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f)
+static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *frames,
+                      HfrFrame *f)
 {
     int w = f->width, h = f->height;
     double t0 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 4)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
-            hfr_float4 c = hfr_pixel_shade(s, m, f->hits[y * w + x], x, y);
+            hfr_float4 c = hfr_pixel_shade(s, m, &frames[y * w + x], f->hits[y * w + x], x, y);
             float *out = f->rgba + 4 * ((size_t)y * (size_t)w + (size_t)x);
             out[0] = c.x, out[1] = c.y, out[2] = c.z, out[3] = c.w;
         }
@@ -87,7 +87,9 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
         return err->status;
     frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
     frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
-    if (!frame->rgba || !frame->hits) {
+    HfrBaseFrame *frames = malloc(pixels * sizeof(HfrBaseFrame));
+    if (!frame->rgba || !frame->hits || !frames) {
+        free(frames);
         hfr_textures_free(&tex);
         hfr_render_frame_free(frame);
         return hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
@@ -98,9 +100,10 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
     HfrPixelScene s = pixel_scene(&params);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
     hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
-    march_all(&s, &m, frame);
-    shade_all(&s, &m, frame);
+    march_all(&s, &params.surface, &m, frames, frame);
+    shade_all(&s, &m, frames, frame);
     hfr_cpu_affinity_openmp_end();
+    free(frames);
     hfr_textures_free(&tex);
     frame->seconds = omp_get_wtime() - start;
     return HFR_OK;

@@ -23,6 +23,7 @@
 typedef struct FrameDevice {
     cl_program program;
     cl_kernel primary, march, shade;
+    int simd; /* the packet kernels: the base frames are fused into them, no primary pass */
     HfrFrameBuffers buffers;
     int textures_kept; /* buffers.height .. pyramid came from the context (texture_cache.h) */
 } FrameDevice;
@@ -54,11 +55,16 @@ static HfrStatus upload_textures(cl_context context, HfrTextures *tex, HfrFrameB
     return st;
 }
 
-/* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place. */
-static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *frame,
+/* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place.
+ * The base frames live on the device only, and only where a stage reads them (the per-pixel
+ * kernels: the packet kernels compute the quad's frames themselves). */
+static HfrStatus frame_buffers(cl_context context, size_t pixels, int base_frames, HfrFrame *frame,
                                HfrFrameBuffers *b, HfrError *err)
 {
-    if (hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+    if ((base_frames &&
+         hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE, pixels * sizeof(HfrBaseFrame), NULL,
+                              "base-frame buffer", &b->frames, err)) ||
+        hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
                              pixels * sizeof(HfrHit), frame->hits, "hit buffer", &b->hits, err) ||
         hfr_cl_launch_buffer(context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
                              pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &b->rgba, err))
@@ -77,7 +83,7 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, Fr
     HfrKernelVariant variant;
     if (hfr_kernel_variant_choose(ctx->device.type, &variant, err))
         return err->status;
-    int simd = variant == HFR_KERNEL_VARIANT_SIMD;
+    int simd = d->simd = variant == HFR_KERNEL_VARIANT_SIMD;
     const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
                            simd ? "shade_simd.cl" : "shade.cl"};
     HfrBuildInfo info;
@@ -97,14 +103,14 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
                               HfrFrame *frame, HfrError *err)
 {
     if ((!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
-        frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
+        frame_buffers(ctx->context, pixels, !d->simd, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
 }
 
 static void device_release(FrameDevice *d)
 {
-    cl_mem *mems[] = {&d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
+    cl_mem *mems[] = {&d->buffers.frames, &d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
                       &d->buffers.albedo, &d->buffers.normal, &d->buffers.pyramid};
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
         if (*mems[i])
@@ -122,7 +128,7 @@ static void device_release(FrameDevice *d)
 /* Bytes of the frame's buffers as the driver sized them, for the bench's memory accounting. */
 static unsigned long long device_bytes(const FrameDevice *d)
 {
-    const cl_mem mems[] = {d->buffers.hits, d->buffers.rgba, d->buffers.height,
+    const cl_mem mems[] = {d->buffers.frames, d->buffers.hits, d->buffers.rgba, d->buffers.height,
                            d->buffers.albedo, d->buffers.normal, d->buffers.pyramid};
     unsigned long long total = 0;
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++) {
@@ -134,23 +140,18 @@ static unsigned long long device_bytes(const FrameDevice *d)
 }
 
 static int is_tessellation(const HfrRenderParams *p) { return p->technique.id == HFR_TECHNIQUE_TESSELLATION; }
-static int has_relief(const HfrRenderParams *p)
-{
-    return p->technique.id >= HFR_TECHNIQUE_PARALLAX && !is_tessellation(p);
-}
 
-/* Runs the stages on one tile and waits, so progress reflects finished work. Tessellation has
- * filled the whole hit buffer already: its tiles are only shaded. */
+/* Runs the stages on one tile and waits, so progress reflects finished work: the base frames
+ * (the packet kernels compute them themselves), the technique's hits (tessellation has filled
+ * the whole hit buffer already) and the shading. */
 static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
                              const size_t origin[2], const size_t size[2], HfrFrame *frame,
                              HfrError *err)
 {
     cl_event ev[3] = {NULL, NULL, NULL};
-    /* the packet march computes the base-quad hits itself (march_simd.cl) */
-    int fused = has_relief(p) && hfr_kernel_variant_of(d->march) == HFR_KERNEL_VARIANT_SIMD;
-    if ((is_tessellation(p) || fused ||
+    if ((d->simd ||
          hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK) &&
-        (!has_relief(p) ||
+        (is_tessellation(p) ||
          hfr_stage_march_enqueue(ctx->queue, d->march, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) &&
         hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[2], err) == HFR_OK) {
         cl_int rc = clFinish(ctx->queue);
@@ -249,21 +250,23 @@ static void *frame_array(const HfrClContext *ctx, size_t bytes)
  * the device's largest allocation: a clear error before any allocation, never a driver crash. */
 static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *scene,
                                      const HfrTextures *tex, const HfrRenderOptions *opt,
-                                     size_t pixels, HfrError *err)
+                                     size_t pixels, int base_frames, HfrError *err)
 {
     unsigned long long texels = (unsigned long long)tex->height.width * tex->height.height;
     unsigned long long hits = pixels * sizeof(HfrHit), rgba = pixels * 4ull * sizeof(float);
+    unsigned long long frames = base_frames ? pixels * sizeof(HfrBaseFrame) : 0u;
     unsigned long long textures =
         sizeof(float) * (texels + (unsigned long long)tex->pyramid.params.total +
                          4ull * tex->albedo.width * tex->albedo.height +
                          4ull * tex->normal.width * tex->normal.height);
-    unsigned long long need = hits + rgba + textures;
+    unsigned long long need = frames + hits + rgba + textures;
     /* A CPU device's memory is the host's, shared with the rest of the process (libraries, the
      * textures' host copies while they upload, the outputs): a frame may take half of it. */
     unsigned long long cap = opt->memory_cap ? opt->memory_cap
                            : (unsigned long long)ctx->device.global_mem /
                                  ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
-    unsigned long long biggest = hits > rgba ? hits : rgba;
+    unsigned long long biggest = frames > hits ? frames : hits;
+    biggest = biggest > rgba ? biggest : rgba;
     const double mib = 1048576.0;
     if (need > cap)
         return hfr_error_set(err, HFR_ERR_INPUT,
@@ -316,7 +319,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         return err->status;
     }
     HfrTextures meta = tex; /* sizes and flags, for the cache: the upload frees tex */
-    if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
+    if (check_device_memory(ctx, scene, &tex, opt, pixels, !d.simd, err) != HFR_OK) {
         device_release(&d);
         hfr_textures_free(&tex);
         return err->status;

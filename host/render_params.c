@@ -34,10 +34,12 @@ static void surface_params(const HfrSceneSurface *s, HfrSurfaceParams *p)
     p->size_tiling.y = s->size[1];
     p->size_tiling.z = s->uv_tiling[0];
     p->size_tiling.w = s->uv_tiling[1];
-    p->address = s->address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE : HFR_ADDRESS_WRAP_MODE;
 }
 
-static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, HfrMaterialParams *p)
+/* The maps' addressing and the uv chart they cover are the surface's (the scene's `surface`
+ * block), carried with the material so no stage after the base frame reads the surface. */
+static void material_params(const HfrSceneMaterial *m, const HfrSceneSurface *surf,
+                            const HfrTextures *tex, HfrMaterialParams *p)
 {
     p->albedo_color = v3(m->albedo_color);
     p->albedo_color.w = 1.0f;
@@ -54,6 +56,9 @@ static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, H
     p->depth_scale = m->depth_scale;
     p->specular = m->specular;
     p->shininess = m->shininess;
+    p->address = surf->address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE : HFR_ADDRESS_WRAP_MODE;
+    p->uv_extent_u = surf->uv_tiling[0];
+    p->uv_extent_v = surf->uv_tiling[1];
 }
 
 static void light_params(const HfrSceneLight *l, HfrLightParams *p)
@@ -92,7 +97,7 @@ void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRe
     memset(p, 0, sizeof *p);
     camera_params(&scene->camera, &p->camera);
     surface_params(&scene->surface, &p->surface);
-    material_params(&scene->material, tex, &p->material);
+    material_params(&scene->material, &scene->surface, tex, &p->material);
     light_params(&scene->light, &p->light);
     technique_params(&scene->technique, &p->technique);
     p->pyramid = tex->pyramid.params;

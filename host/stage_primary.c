@@ -9,8 +9,7 @@ HfrStatus hfr_stage_primary_enqueue(cl_command_queue queue, cl_kernel kernel,
     const char *name = "hfr_primary";
     if (hfr_cl_launch_arg(kernel, name, 0, sizeof p->camera, &p->camera, err) ||
         hfr_cl_launch_arg(kernel, name, 1, sizeof p->surface, &p->surface, err) ||
-        hfr_cl_launch_arg(kernel, name, 2, sizeof(float), &p->technique.reference_plane, err) ||
-        hfr_cl_launch_arg(kernel, name, 3, sizeof(cl_mem), &b->hits, err))
+        hfr_cl_launch_arg(kernel, name, 2, sizeof(cl_mem), &b->frames, err))
         return err->status;
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

@@ -8,16 +8,19 @@
 #include "render_params.h"
 
 typedef struct HfrFrameBuffers {
+    cl_mem frames; /* HfrBaseFrame per pixel (NULL where the packet kernels make their own) */
     cl_mem hits, rgba;
     cl_mem height, albedo, normal;
     cl_mem pyramid; /* the height map's max-mipmap (exact) */
 } HfrFrameBuffers;
 
+/* Base frames into b->frames; the packet kernels need none (they compute the quad's). */
 HfrStatus hfr_stage_primary_enqueue(cl_command_queue queue, cl_kernel kernel,
                                     const HfrRenderParams *p, const HfrFrameBuffers *b,
                                     const size_t origin[2], const size_t size[2], cl_event *event,
                                     HfrError *err);
-/* Only for techniques with relief (parallax and on); flat and normal keep the base hit. */
+/* The technique's hits from the base frames: every per-pixel technique (flat and normal mapping
+ * keep the base point). */
 HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const HfrRenderParams *p, const HfrFrameBuffers *b,
                                   const size_t origin[2], const size_t size[2], cl_event *event,

@@ -12,11 +12,12 @@ __kernel void hfr_struct_layout(__global uint *out)
     out[i++] = HFR_OFFSET(HfrCameraParams, width);
     out[i++] = sizeof(HfrSurfaceParams);
     out[i++] = HFR_OFFSET(HfrSurfaceParams, size_tiling);
-    out[i++] = HFR_OFFSET(HfrSurfaceParams, address);
     out[i++] = sizeof(HfrMaterialParams);
     out[i++] = HFR_OFFSET(HfrMaterialParams, height_width);
     out[i++] = HFR_OFFSET(HfrMaterialParams, has_normal_map);
+    out[i++] = HFR_OFFSET(HfrMaterialParams, address);
     out[i++] = HFR_OFFSET(HfrMaterialParams, depth_scale);
+    out[i++] = HFR_OFFSET(HfrMaterialParams, uv_extent_u);
     out[i++] = sizeof(HfrLightParams);
     out[i++] = HFR_OFFSET(HfrLightParams, radiance);
     out[i++] = HFR_OFFSET(HfrLightParams, ambient);
@@ -27,4 +28,8 @@ __kernel void hfr_struct_layout(__global uint *out)
     out[i++] = HFR_OFFSET(HfrHit, depth);
     out[i++] = HFR_OFFSET(HfrHit, fetches);
     out[i++] = HFR_OFFSET(HfrHit, iterations);
+    out[i++] = sizeof(HfrBaseFrame);
+    out[i++] = HFR_OFFSET(HfrBaseFrame, du_dt);
+    out[i++] = HFR_OFFSET(HfrBaseFrame, dv_db);
+    out[i++] = HFR_OFFSET(HfrBaseFrame, du_db);
 }

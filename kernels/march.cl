@@ -1,8 +1,9 @@
-/* Per-pixel relief: turns each base-quad hit into the technique's hit on the height field. */
+/* Per-pixel relief: turns each pixel's base frame into the technique's hit on the height field
+ * (the base point itself for flat and normal mapping). */
 #include "shared/hfr_pixel.h"
 
-__kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
-                        HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
+__kernel void hfr_march(HfrCameraParams cam, HfrMaterialParams mat, HfrTechniqueParams tech,
+                        HfrPyramidParams pyramid_params, __global const HfrBaseFrame *frames,
                         __global HfrHit *hits, __global const float *height_map,
                         __global const float *pyramid)
 {
@@ -11,11 +12,11 @@ __kernel void hfr_march(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialP
         return;
     HfrPixelScene s;
     s.cam = cam;
-    s.surf = surf;
     s.mat = mat;
     s.tech = tech;
     s.pyramid = pyramid_params;
     HfrPixelMaps m = {height_map, 0, 0, pyramid};
     int idx = y * cam.width + x;
-    hits[idx] = hfr_pixel_march(&s, &m, hits[idx], x, y);
+    HfrBaseFrame f = frames[idx];
+    hits[idx] = hfr_pixel_march(&s, &m, &f, x, y);
 }

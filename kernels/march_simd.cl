@@ -14,14 +14,15 @@
  * costs PoCL a 600-byte copy per packet, a large part of a packet that misses the quad. */
 typedef struct SimdScene {
     const HfrCameraParams *cam;
-    const HfrSurfaceParams *surf;
+    const HfrSurfaceParams *surf; /* the base frames' producer (fused primary stage) */
     const HfrMaterialParams *mat;
     const HfrTechniqueParams *tech;
 } SimdScene;
 
-/* The packet's base-quad hits (hfr_simd_primary_hit: lanes past the launch's edge get none)
+/* The packet's base frames (hfr_simd_primary_frame: lanes past the launch's edge get no point)
  * and its rays; inactive lanes get a harmless ray (uv 0), so their taps stay inside the map. */
 typedef struct SimdPacket {
+    HfrSimdFrame frame;
     HfrSimdRays rays;
     hfr_vi active;
     int index[HFR_SIMD_LANES]; /* the lane's pixel, -1 past the launch's edge */
@@ -49,23 +50,26 @@ static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits)
             hits[p->index[k]] = simd_miss();
 }
 
-/* 0: no lane meets the quad (most of a frame's sky); the misses are written then. */
-static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __global HfrHit *hits)
+/* 0: no lane meets the quad (most of a frame's sky); the misses are written then. With
+ * rays 0, only the base frames (flat and normal mapping). */
+static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __global HfrHit *hits,
+                       int rays)
 {
     hfr_vi lane = HFR_SIMD_LANE_IDS;
     hfr_vi x = b->x0 + lane % HFR_SIMD_COLUMNS, y = b->y0 + lane / HFR_SIMD_COLUMNS;
     hfr_vi inside = (x < b->x_end) & (y < b->y_end);
     hfr_vstore(select((hfr_vi)(-1), y * s->cam->width + x, inside), 0, p->index);
     HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, x, y);
-    HfrSimdBase base = hfr_simd_primary_hit(s->cam, s->surf, dir);
-    p->active = base.hit & inside;
+    p->frame = hfr_simd_primary_frame(s->cam, s->surf, dir);
+    p->active = p->frame.hit & inside;
     if (!hfr_simd_any(p->active)) {
         packet_store_misses(p, hits);
         return 0;
     }
+    if (!rays)
+        return 1;
     hfr_vf zero = (hfr_vf)0.0f;
-    p->rays = hfr_simd_relief_ray(s->surf, s->mat, s->cam, dir, base.u, base.v, base.depth,
-                                  s->tech->reference_plane);
+    p->rays = hfr_simd_relief_ray(&p->frame, s->mat, s->cam, dir, s->tech->reference_plane);
     p->rays.r.u0 = select(zero, p->rays.r.u0, p->active);
     p->rays.r.v0 = select(zero, p->rays.r.v0, p->active);
     p->rays.r.du = select(zero, p->rays.r.du, p->active);
@@ -102,12 +106,12 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
 {
     const HfrTechniqueParams *t = s->tech;
     SimdPacket p;
-    if (!packet_load(s, b, &p, hits))
+    if (!packet_load(s, b, &p, hits, 1))
         return;
     hfr_vi n = hfr_simd_step_count(t->min_steps, t->max_steps, p.rays.r.cos_view);
     HfrSimdSearch search = hfr_simd_linear(hf, &p.rays.r, n, p.active);
     hfr_vf d = hfr_simd_refine(hf, &p.rays.r, &search, t->refine_kind, t->refine_steps, p.active);
-    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d, s->surf, t);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d, s->mat, t);
     packet_store(&p, &h, &search, hits);
 }
 
@@ -116,10 +120,10 @@ static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR
                          const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits)
 {
     SimdPacket p;
-    if (!packet_load(s, b, &p, hits))
+    if (!packet_load(s, b, &p, hits, 1))
         return;
     HfrSimdExact e = hfr_simd_exact_intersect(hf, pyramid, pp, &p.rays.r, p.active);
-    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, e.d, s->surf, s->tech);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, e.d, s->mat, s->tech);
     h.hit &= e.found; /* hfr_technique_hit: no hit where the walk found none */
     h.depth = select((hfr_vf)INFINITY, h.depth, h.hit);
     HfrSimdSearch counts;
@@ -136,7 +140,7 @@ static void packet_parallax(const SimdScene *s, const HfrHeightField *hf, const 
 {
     const HfrTechniqueParams *t = s->tech;
     SimdPacket p;
-    if (!packet_load(s, b, &p, hits))
+    if (!packet_load(s, b, &p, hits, 1))
         return;
     hfr_vf cos_view = p.rays.r.cos_view;
     hfr_vf k = t->id == HFR_TECHNIQUE_PARALLAX_LIMITED
@@ -144,9 +148,26 @@ static void packet_parallax(const SimdScene *s, const HfrHeightField *hf, const 
                    : select((hfr_vf)1.0f, cos_view / t->parallax_min_cos, cos_view < t->parallax_min_cos);
     float d_ref = 1.0f - t->reference_plane;
     hfr_vf depth = hfr_simd_relief_depth(hf, p.rays.r.u0 + d_ref * p.rays.r.du, p.rays.r.v0 + d_ref * p.rays.r.dv);
-    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d_ref + (depth - d_ref) * k, s->surf, t);
+    HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d_ref + (depth - d_ref) * k, s->mat, t);
     HfrSimdSearch counts; /* one fetch, one step (packet_store writes only the active lanes) */
     counts.fetches = counts.steps = (hfr_vi)1;
+    packet_store(&p, &h, &counts, hits);
+}
+
+/* flat, normal: the base points themselves (hfr_primary_hit per lane). */
+static void packet_base(const SimdScene *s, const SimdBlock *b, __global HfrHit *hits)
+{
+    SimdPacket p;
+    if (!packet_load(s, b, &p, hits, 0))
+        return;
+    HfrSimdHit h;
+    h.u = p.frame.u;
+    h.v = p.frame.v;
+    h.height = (hfr_vf)s->tech->reference_plane;
+    h.depth = p.frame.depth;
+    h.hit = p.frame.hit;
+    HfrSimdSearch counts; /* no fetch, no step */
+    counts.fetches = counts.steps = (hfr_vi)0;
     packet_store(&p, &h, &counts, hits);
 }
 
@@ -162,13 +183,17 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
     if (b.x0 >= b.x_end || b.y0 >= b.y_end)
         return;
     SimdScene s = {&cam, &surf, &mat, &tech};
-    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
+    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, mat.address, mat.convention};
     if (tech.id == HFR_TECHNIQUE_EXACT) {
         packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
         return;
     }
     if (tech.id == HFR_TECHNIQUE_PARALLAX || tech.id == HFR_TECHNIQUE_PARALLAX_LIMITED) {
         packet_parallax(&s, &hf, &b, hits);
+        return;
+    }
+    if (!hfr_technique_has_relief(&tech)) {
+        packet_base(&s, &b, hits);
         return;
     }
     packet_search(&s, &hf, &b, hits);

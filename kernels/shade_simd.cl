@@ -1,6 +1,7 @@
 /* The shade kernel for CPU devices: each work-item shades a block of HFR_SIMD_COLUMNS x
  * HFR_SIMD_ROWS pixels in vector lanes (hfr_shade_simd.h), as march_simd.cl marches them.
- * Same arguments as hfr_shade, plus the pixels [x_begin, x_end) x [y_begin, y_end) of the
+ * Same arguments as hfr_shade, with the quad in place of the base-frame buffer (its frames are
+ * computed here, the records hfr_primary writes), plus the pixels [x_begin, x_end) x [y_begin, y_end) of the
  * launch: work-item (i, j) takes the block at (x_begin + i * HFR_SIMD_COLUMNS,
  * y_begin + j * HFR_SIMD_ROWS), lane k its pixel (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
  * The colours equal hfr_shade's (tests/opencl/test_shade_simd.c). */
@@ -37,23 +38,24 @@ static int shade_packet_load(int width, __global const HfrHit *hits, int x0, int
 }
 
 /* hfr_pixel_shade_refs's colour for the packet's hits. */
-static HfrSimdVec3 shade_packet_colour(const HfrPixelRefs *s, const HfrPixelMaps *m, const ShadePacket *p)
+static HfrSimdVec3 shade_packet_colour(const HfrPixelRefs *s, const HfrPixelMaps *m,
+                                       const HfrSimdFrame *f, const ShadePacket *p)
 {
     const HfrMaterialParams *mat = s->mat;
-    HfrHeightField hf = {m->height, mat->height_width, mat->height_height, s->surf->address,
+    HfrHeightField hf = {m->height, mat->height_width, mat->height_height, mat->address,
                          mat->convention};
-    HfrSimdVec3 n = hfr_simd_pixel_normal(s, m, &hf, p->u, p->v);
+    HfrSimdVec3 n = hfr_simd_pixel_normal(s, m, &hf, f, p->u, p->v);
     HfrSimdVec3 albedo = hfr_simd_splat(mat->albedo_color);
     if (mat->has_albedo_map)
         albedo = hfr_simd_sample3(m->albedo, mat->albedo_width, mat->albedo_height,
-                                  s->surf->address, p->u, p->v);
+                                  mat->address, p->u, p->v);
     HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, p->x, p->y);
     hfr_float4 eye = s->cam->position;
     HfrSimdVec3 pos = hfr_simd_vec3(eye.x + dir.x * p->depth, eye.y + dir.y * p->depth,
                                     eye.z + dir.z * p->depth);
     HfrSimdVec3 to_light = hfr_simd_to_light(s->light, pos);
-    hfr_vf visibility = hfr_simd_visibility(s, m, &hf, p->u, p->v, to_light, p->hit);
-    return hfr_simd_blinn_phong(s->light, mat, s->surf, albedo, n, pos, eye, to_light, visibility);
+    hfr_vf visibility = hfr_simd_visibility(s, m, &hf, f, p->u, p->v, to_light, p->hit);
+    return hfr_simd_blinn_phong(s->light, mat, f, albedo, n, pos, eye, to_light, visibility);
 }
 
 static void shade_packet_store(const ShadePacket *p, const HfrSimdVec3 *c, float4 background,
@@ -88,9 +90,12 @@ __kernel void hfr_shade_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
     ShadePacket p;
     HfrSimdVec3 c = {(hfr_vf)0.0f, (hfr_vf)0.0f, (hfr_vf)0.0f};
     if (shade_packet_load(cam.width, hits, x0, y0, x_end, y_end, &p)) {
-        HfrPixelRefs s = {&cam, &surf, &mat, &light, &tech, &pyramid_params, background};
+        HfrPixelRefs s = {&cam, &mat, &light, &tech, &pyramid_params, background};
         HfrPixelMaps m = {height_map, albedo_map, normal_map, pyramid};
-        c = shade_packet_colour(&s, &m, &p);
+        /* the quad's frame is the same at every pixel: only its axes are read here */
+        HfrBaseFrame quad = hfr_primary_quad_frame(&surf);
+        HfrSimdFrame f = hfr_simd_frame_splat(&quad);
+        c = shade_packet_colour(&s, &m, &f, &p);
     }
     shade_packet_store(&p, &c, background, rgba);
 }

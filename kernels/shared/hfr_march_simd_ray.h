@@ -1,5 +1,5 @@
-/* The per-pixel set-up and finish of the march in vector lanes: the primary direction
- * (hfr_primary.h), the relief ray (hfr_relief.h) and the hit record (hfr_technique.h), each
+/* The per-pixel set-up and finish of the march in vector lanes: the primary direction and the
+ * base frames (hfr_primary.h), the relief ray (hfr_relief.h) and the hit record (hfr_technique.h), each
  * the scalar function's expressions in the same order, so every lane rounds exactly as the
  * per-pixel kernel does. Vectorised because, scalar, this work per pixel costs about as much
  * as a 32-step search in lanes (bench/simd_notes.md). OpenCL C only. */
@@ -7,6 +7,7 @@
 #define HFR_MARCH_SIMD_RAY_H
 
 #include "hfr_march_simd.h"
+#include "hfr_primary.h"
 #include "hfr_technique.h"
 
 /* A packet's rays with everything hfr_technique_hit needs. */
@@ -38,18 +39,43 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_primary_direction(const HfrCameraParams *ca
     return d;
 }
 
-/* hfr_primary_hit per lane: the base-quad hits of pixels (x, y), computed here rather than read
- * from the hit buffer (the packet march needs no primary pass: the buffer's round trip through
- * memory cost as much as the set-up itself). */
-typedef struct HfrSimdBase {
+/* A packet's base frames (HfrBaseFrame per lane): the point, where the lane has one, and the
+ * frame's axes and Jacobian. */
+typedef struct HfrSimdFrame {
     hfr_vf u, v, depth;
-    hfr_vi hit; /* -1: the ray meets the quad's front face */
-} HfrSimdBase;
+    hfr_vi hit; /* -1: the ray meets the base surface (hfr_base_frame_has_point) */
+    HfrSimdVec3 t, b, n; /* T, B = N x T, N */
+    hfr_vf du_dt, dv_db, du_db;
+} HfrSimdFrame;
 
-HFR_SIMD_INLINE HfrSimdBase hfr_simd_primary_hit(const HfrCameraParams *cam,
-                                                 const HfrSurfaceParams *surf, HfrSimdVec3 dir)
+/* Every lane the frame f (its axes; the point as f's). */
+HFR_SIMD_INLINE HfrSimdFrame hfr_simd_frame_splat(const HfrBaseFrame *f)
 {
-    HfrSimdBase b;
+    HfrSimdFrame s;
+    hfr_float4 t = hfr_base_frame_tangent(f), b = hfr_base_frame_bitangent(f), n = hfr_base_frame_normal(f);
+    s.u = (hfr_vf)f->u, s.v = (hfr_vf)f->v, s.depth = (hfr_vf)f->depth;
+    s.hit = (hfr_vi)(hfr_base_frame_has_point(f) ? -1 : 0);
+    s.t.x = (hfr_vf)t.x, s.t.y = (hfr_vf)t.y, s.t.z = (hfr_vf)t.z;
+    s.b.x = (hfr_vf)b.x, s.b.y = (hfr_vf)b.y, s.b.z = (hfr_vf)b.z;
+    s.n.x = (hfr_vf)n.x, s.n.y = (hfr_vf)n.y, s.n.z = (hfr_vf)n.z;
+    s.du_dt = (hfr_vf)f->du_dt, s.dv_db = (hfr_vf)f->dv_db, s.du_db = (hfr_vf)f->du_db;
+    return s;
+}
+
+HFR_SIMD_INLINE hfr_vf hfr_simd_dot3(HfrSimdVec3 a, HfrSimdVec3 b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+/* hfr_primary_frame per lane, fused into the packet kernels: the quad's frames of pixels
+ * (x, y), computed here rather than read from a base-frame buffer (the packet march needs no
+ * primary pass: the buffer's round trip through memory cost as much as the set-up itself).
+ * The same records as hfr_primary_frame's (tests/opencl/test_march_simd.c). */
+HFR_SIMD_INLINE HfrSimdFrame hfr_simd_primary_frame(const HfrCameraParams *cam,
+                                                    const HfrSurfaceParams *surf, HfrSimdVec3 dir)
+{
+    HfrBaseFrame quad = hfr_primary_quad_frame(surf);
+    HfrSimdFrame b = hfr_simd_frame_splat(&quad);
     hfr_float4 c = surf->center, e = cam->position;
     hfr_vf facing = hfr_simd_dot(dir, surf->normal);
     hfr_vf t = hfr_dot(hfr_sub(c, e), surf->normal) / facing;
@@ -64,28 +90,26 @@ HFR_SIMD_INLINE HfrSimdBase hfr_simd_primary_hit(const HfrCameraParams *cam,
     return b;
 }
 
-/* hfr_relief_ray per lane from the base-quad hits (base_u, base_v, base_depth). */
-HFR_SIMD_INLINE HfrSimdRays hfr_simd_relief_ray(const HfrSurfaceParams *surf,
-                                                const HfrMaterialParams *mat,
+/* hfr_relief_ray per lane from the packet's base frames. */
+HFR_SIMD_INLINE HfrSimdRays hfr_simd_relief_ray(const HfrSimdFrame *f, const HfrMaterialParams *mat,
                                                 const HfrCameraParams *cam, HfrSimdVec3 dir,
-                                                hfr_vf base_u, hfr_vf base_v, hfr_vf base_depth,
                                                 float reference_plane)
 {
     HfrSimdRays r;
     hfr_vf len = sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z);
     hfr_vf inv = 1.0f / len;
     HfrSimdVec3 unit = {dir.x * inv, dir.y * inv, dir.z * inv};
-    hfr_vf vx = hfr_simd_dot(unit, surf->tangent), vy = hfr_simd_dot(unit, surf->bitangent);
-    r.r.cos_view = fmax(-hfr_simd_dot(unit, surf->normal), 1e-6f);
+    hfr_vf vx = hfr_simd_dot3(unit, f->t), vy = hfr_simd_dot3(unit, f->b);
+    r.r.cos_view = fmax(-hfr_simd_dot3(unit, f->n), 1e-6f);
     float depth_world = fmax(mat->depth_scale, 1e-12f);
     r.dist_per_depth = depth_world / r.r.cos_view;
-    r.r.du = vx * r.dist_per_depth * surf->size_tiling.z / surf->size_tiling.x;
-    r.r.dv = vy * r.dist_per_depth * surf->size_tiling.w / surf->size_tiling.y;
+    r.r.du = (vx * r.dist_per_depth) * f->du_dt + (vy * r.dist_per_depth) * f->du_db;
+    r.r.dv = (vy * r.dist_per_depth) * f->dv_db;
     r.z_per_dist = hfr_simd_dot(unit, cam->forward);
     float above = 1.0f - reference_plane;
-    r.r.u0 = base_u - above * r.r.du;
-    r.r.v0 = base_v - above * r.r.dv;
-    r.z0 = base_depth - above * r.dist_per_depth * r.z_per_dist;
+    r.r.u0 = f->u - above * r.r.du;
+    r.r.v0 = f->v - above * r.r.dv;
+    r.z0 = f->depth - above * r.dist_per_depth * r.z_per_dist;
     return r;
 }
 
@@ -96,7 +120,7 @@ typedef struct HfrSimdHit {
 } HfrSimdHit;
 
 HFR_SIMD_INLINE HfrSimdHit hfr_simd_technique_hit(const HfrSimdRays *r, hfr_vf d,
-                                                  const HfrSurfaceParams *surf,
+                                                  const HfrMaterialParams *mat,
                                                   const HfrTechniqueParams *t)
 {
     HfrSimdHit h;
@@ -106,7 +130,7 @@ HFR_SIMD_INLINE HfrSimdHit hfr_simd_technique_hit(const HfrSimdRays *r, hfr_vf d
     h.depth = r->z0 + d * r->dist_per_depth * r->z_per_dist;
     h.hit = (hfr_vi)(-1);
     if (t->silhouettes)
-        h.hit = (h.u >= 0.0f) & (h.u <= surf->size_tiling.z) & (h.v >= 0.0f) & (h.v <= surf->size_tiling.w);
+        h.hit = (h.u >= 0.0f) & (h.u <= mat->uv_extent_u) & (h.v >= 0.0f) & (h.v <= mat->uv_extent_v);
     h.depth = select((hfr_vf)INFINITY, h.depth, h.hit);
     return h;
 }

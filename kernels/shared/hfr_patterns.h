@@ -381,14 +381,14 @@ HFR_INLINE hfr_float4 hfr_patterns_texel(const HfrGenParams *p, int i, int j)
 HFR_INLINE hfr_float4 hfr_patterns_normal(const HFR_GLOBAL float *height, const HfrGenParams *p, int i, int j)
 {
     HfrMaterialParams mat;
-    HfrSurfaceParams surf;
+    HfrBaseFrame unit; /* one world unit per uv unit, u and v orthogonal */
     mat.height_width = mat.height_height = p->size;
     mat.depth_scale = p->normal_scale;
     mat.convention = HFR_CONVENTION_HEIGHT;
-    surf.size_tiling = hfr_vec3(1.0f, 1.0f, 1.0f);
-    surf.size_tiling.w = 1.0f;
-    surf.address = HFR_ADDRESS_WRAP_MODE;
-    hfr_float4 n = hfr_normal_from_height(height, &mat, &surf, hfr_patterns_coord(i, p->size),
+    mat.address = HFR_ADDRESS_WRAP_MODE;
+    unit.du_dt = unit.dv_db = 1.0f;
+    unit.du_db = 0.0f;
+    hfr_float4 n = hfr_normal_from_height(height, &mat, &unit, hfr_patterns_coord(i, p->size),
                                           hfr_patterns_coord(j, p->size));
     return hfr_vec3(0.5f * n.x + 0.5f, 0.5f * n.y + 0.5f, 0.5f * n.z + 0.5f);
 }

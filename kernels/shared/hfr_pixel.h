@@ -13,9 +13,9 @@ typedef struct HfrPixelMaps {
     const HFR_GLOBAL float *height, *albedo, *normal, *pyramid;
 } HfrPixelMaps;
 
+/* No surface parameters: a pixel's stages read its base frame (HfrBaseFrame). */
 typedef struct HfrPixelScene {
     HfrCameraParams cam;
-    HfrSurfaceParams surf;
     HfrMaterialParams mat;
     HfrLightParams light;
     HfrTechniqueParams tech;
@@ -29,28 +29,30 @@ HFR_INLINE HfrHeightField hfr_pixel_height_field(const HfrPixelScene *s, const H
     hf.texels = m->height;
     hf.width = s->mat.height_width;
     hf.height = s->mat.height_height;
-    hf.address = s->surf.address;
+    hf.address = s->mat.address;
     hf.convention = s->mat.convention;
     return hf;
 }
 
-/* The technique's hit for pixel (x, y) from its base-quad hit. */
-HFR_INLINE HfrHit hfr_pixel_march(const HfrPixelScene *s, const HfrPixelMaps *m, HfrHit base, int x, int y)
+/* The technique's hit for pixel (x, y) from its base frame f (the base point itself where the
+ * technique has no relief). */
+HFR_INLINE HfrHit hfr_pixel_march(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *f,
+                                  int x, int y)
 {
-    if (!(base.flags & HFR_HIT_FLAG_HIT))
+    HfrHit base = hfr_primary_hit(f, s->tech.reference_plane);
+    if (!(base.flags & HFR_HIT_FLAG_HIT) || !hfr_technique_has_relief(&s->tech))
         return base;
     HfrHeightField hf = hfr_pixel_height_field(s, m);
-    HfrReliefRay ray = hfr_relief_ray(&s->surf, &s->mat, &s->cam, hfr_primary_direction(&s->cam, x, y),
-                                      base.u, base.v, base.depth, s->tech.reference_plane);
+    HfrReliefRay ray = hfr_relief_ray(f, &s->mat, &s->cam, hfr_primary_direction(&s->cam, x, y),
+                                      s->tech.reference_plane);
     HfrMarchResult res = hfr_technique_march(&hf, m->pyramid, &s->pyramid, &ray, &s->tech);
-    return hfr_technique_hit(&ray, &res, &s->surf, &s->tech);
+    return hfr_technique_hit(&ray, &res, &s->mat, &s->tech);
 }
 
 /* The scene by reference, for shading: a kernel that copied its parameter structs into an
  * HfrPixelScene made PoCL keep a ~450-byte copy per work-item (bench/shade_notes.md). */
 typedef struct HfrPixelRefs {
     const HfrCameraParams *cam;
-    const HfrSurfaceParams *surf;
     const HfrMaterialParams *mat;
     const HfrLightParams *light;
     const HfrTechniqueParams *tech;
@@ -60,7 +62,7 @@ typedef struct HfrPixelRefs {
 
 HFR_INLINE HfrPixelRefs hfr_pixel_refs(const HfrPixelScene *s)
 {
-    HfrPixelRefs r = {&s->cam, &s->surf, &s->mat, &s->light, &s->tech, &s->pyramid, s->background};
+    HfrPixelRefs r = {&s->cam, &s->mat, &s->light, &s->tech, &s->pyramid, s->background};
     return r;
 }
 
@@ -70,27 +72,28 @@ HFR_INLINE HfrHeightField hfr_pixel_refs_height_field(const HfrPixelRefs *s, con
     hf.texels = m->height;
     hf.width = s->mat->height_width;
     hf.height = s->mat->height_height;
-    hf.address = s->surf->address;
+    hf.address = s->mat->address;
     hf.convention = s->mat->convention;
     return hf;
 }
 
-/* Shading normal: the quad's for flat; otherwise the normal map, or the height map's central
- * differences, at the (displaced) hit coordinates. */
-HFR_INLINE hfr_float4 hfr_pixel_normal(const HfrPixelRefs *s, const HfrPixelMaps *m, float u, float v)
+/* Shading normal: the base surface's for flat; otherwise the normal map, or the height map's
+ * central differences, at the (displaced) hit coordinates, in the pixel's base frame f. */
+HFR_INLINE hfr_float4 hfr_pixel_normal(const HfrPixelRefs *s, const HfrPixelMaps *m,
+                                       const HfrBaseFrame *f, float u, float v)
 {
     if (s->tech->id == HFR_TECHNIQUE_FLAT)
-        return s->surf->normal;
+        return hfr_base_frame_normal(f);
     if (s->mat->has_normal_map)
-        return hfr_tangent_to_world(s->surf, hfr_normal_from_map(m->normal, s->mat, s->surf, u, v));
+        return hfr_base_frame_to_world(f, hfr_normal_from_map(m->normal, s->mat, f, u, v));
     if (s->mat->has_height_map)
-        return hfr_tangent_to_world(s->surf, hfr_normal_from_height(m->height, s->mat, s->surf, u, v));
-    return s->surf->normal;
+        return hfr_base_frame_to_world(f, hfr_normal_from_height(m->height, s->mat, f, u, v));
+    return hfr_base_frame_normal(f);
 }
 
 /* Light visibility at the hit (self-shadowing), from the surface point under it. */
-HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps *m, HfrHit hit,
-                                      hfr_float4 p)
+HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps *m,
+                                      const HfrBaseFrame *f, HfrHit hit, hfr_float4 p)
 {
     if (s->tech->shadows == HFR_SHADOWS_OFF || !s->mat->has_height_map)
         return 1.0f;
@@ -99,7 +102,7 @@ HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps 
     hfr_uint fetches = 0u; /* shadow fetches are not the technique's: not counted */
     /* A linear search's hit lies up to a step below the surface and would shadow itself. */
     float d_hit = hfr_relief_depth(&hf, hit.u, hit.v, &fetches);
-    if (!hfr_shadow_ray(s->surf, s->mat, hfr_to_light(s->light, p), hit.u, hit.v, d_hit, &r))
+    if (!hfr_shadow_ray(f, s->mat, hfr_to_light(s->light, p), hit.u, hit.v, d_hit, &r))
         return 0.0f;
     if (s->tech->shadows == HFR_SHADOWS_SOFT)
         return hfr_shadow_soft(&hf, &r, d_hit, s->tech->shadow_steps, s->tech->shadow_softness, &fetches);
@@ -108,30 +111,31 @@ HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps 
     return hfr_shadow_hard(&hf, &r, d_hit, s->tech->shadow_steps, &fetches);
 }
 
-/* Linear RGBA of pixel (x, y): the background (alpha 0) on a miss. */
-HFR_INLINE hfr_float4 hfr_pixel_shade_refs(const HfrPixelRefs *s, const HfrPixelMaps *m, HfrHit hit,
-                                           int x, int y)
+/* Linear RGBA of pixel (x, y) with base frame f: the background (alpha 0) on a miss. */
+HFR_INLINE hfr_float4 hfr_pixel_shade_refs(const HfrPixelRefs *s, const HfrPixelMaps *m,
+                                           const HfrBaseFrame *f, HfrHit hit, int x, int y)
 {
     hfr_float4 c = s->background;
     c.w = 0.0f;
     if (!(hit.flags & HFR_HIT_FLAG_HIT))
         return c;
-    hfr_float4 n = hfr_pixel_normal(s, m, hit.u, hit.v);
+    hfr_float4 n = hfr_pixel_normal(s, m, f, hit.u, hit.v);
     hfr_float4 albedo = s->mat->albedo_color;
     if (s->mat->has_albedo_map)
         albedo = hfr_sample4(m->albedo, s->mat->albedo_width, s->mat->albedo_height, hit.u, hit.v,
-                             s->surf->address);
+                             s->mat->address);
     hfr_float4 p = hfr_madd(s->cam->position, hfr_primary_direction(s->cam, x, y), hit.depth);
-    float visibility = hfr_pixel_visibility(s, m, hit, p);
-    c = hfr_blinn_phong(s->light, s->mat, s->surf, albedo, n, p, s->cam->position, visibility);
+    float visibility = hfr_pixel_visibility(s, m, f, hit, p);
+    c = hfr_blinn_phong(s->light, s->mat, f, albedo, n, p, s->cam->position, visibility);
     c.w = 1.0f;
     return c;
 }
 
-HFR_INLINE hfr_float4 hfr_pixel_shade(const HfrPixelScene *s, const HfrPixelMaps *m, HfrHit hit, int x, int y)
+HFR_INLINE hfr_float4 hfr_pixel_shade(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *f,
+                                      HfrHit hit, int x, int y)
 {
     HfrPixelRefs r = hfr_pixel_refs(s);
-    return hfr_pixel_shade_refs(&r, m, hit, x, y);
+    return hfr_pixel_shade_refs(&r, m, f, hit, x, y);
 }
 
 #endif

@@ -20,7 +20,7 @@
 #define HFR_PYRAMID_MAX_LEVELS 16
 #define HFR_PYRAMID_MAX_SIZE 32768
 
-/* Passed by value to kernels (DESIGN.md shared-struct rules: 32-bit scalars, fixed arrays,
+/* Passed by value to kernels (the shared-struct rules of hfr_types.h: 32-bit scalars, fixed arrays,
  * pads written out, size a multiple of 16). */
 typedef struct HfrPyramidParams {
     hfr_int level_count; /* 1 + ceil(log2(max(w, h))) */

@@ -4,12 +4,13 @@
  * Depth d is measured down from the top plane (height 1) in units of the height range:
  * a texel of elevation e lies at depth 1 - e. A ray entering the top plane at uv0 reaches
  * depth d at uv(d) = uv0 + d * delta, where (Policarpo et al. 2005, sec. 3; Tatarchuk 2006,
- * eq. 1) delta = V_xy / (-V_z) * depth_scale * (tiling / size), V the unit view direction in
- * tangent space (V_z < 0 going into the surface), and (tiling / size) turns world units along
- * the tangent and bitangent into uv. */
+ * eq. 1) delta = J V_xy / (-V_z) * depth_scale, V the unit view direction in tangent space
+ * (V_z < 0 going into the surface) and J the base frame's uv-per-world Jacobian, which turns
+ * world units along the tangent and bitangent into uv (tiling / size on the quad). */
 #ifndef HFR_RELIEF_H
 #define HFR_RELIEF_H
 
+#include "hfr_base_frame.h"
 #include "hfr_sample.h"
 #include "hfr_shading.h"
 #include "hfr_vec.h"
@@ -36,28 +37,27 @@ HFR_INLINE float hfr_relief_depth(const HfrHeightField *hf, float u, float v, hf
                                 hf->convention);
 }
 
-/* Builds the ray of a pixel from its base-quad hit. The base quad lies at height
- * `reference_plane` of the relief (1: relief carved below the quad, the default), so the top
- * plane is (1 - reference_plane) * depth_scale above it. */
-HFR_INLINE HfrReliefRay hfr_relief_ray(const HfrSurfaceParams *surf, const HfrMaterialParams *mat,
-                                       const HfrCameraParams *cam, hfr_float4 dir, float base_u,
-                                       float base_v, float base_depth, float reference_plane)
+/* Builds the ray of a pixel from its base frame. The base surface lies at height
+ * `reference_plane` of the relief (1: relief carved below it, the default), so the top plane is
+ * (1 - reference_plane) * depth_scale above it. */
+HFR_INLINE HfrReliefRay hfr_relief_ray(const HfrBaseFrame *f, const HfrMaterialParams *mat,
+                                       const HfrCameraParams *cam, hfr_float4 dir, float reference_plane)
 {
     HfrReliefRay r;
     float len = hfr_sqrt(hfr_dot(dir, dir));
     hfr_float4 unit = hfr_scale(dir, 1.0f / len);
-    float vx = hfr_dot(unit, surf->tangent), vy = hfr_dot(unit, surf->bitangent);
-    r.cos_view = hfr_max(-hfr_dot(unit, surf->normal), 1e-6f);
+    float vx = hfr_dot(unit, hfr_base_frame_tangent(f)), vy = hfr_dot(unit, hfr_base_frame_bitangent(f));
+    r.cos_view = hfr_max(-hfr_dot(unit, hfr_base_frame_normal(f)), 1e-6f);
     float depth_world = hfr_max(mat->depth_scale, 1e-12f);
     r.dist_per_depth = depth_world / r.cos_view;
-    r.du = vx * r.dist_per_depth * surf->size_tiling.z / surf->size_tiling.x;
-    r.dv = vy * r.dist_per_depth * surf->size_tiling.w / surf->size_tiling.y;
+    r.du = hfr_base_frame_du(f, vx * r.dist_per_depth, vy * r.dist_per_depth);
+    r.dv = hfr_base_frame_dv(f, vy * r.dist_per_depth);
     r.z_per_dist = hfr_dot(unit, cam->forward);
-    /* step back from the quad to the top plane */
+    /* step back from the base surface to the top plane */
     float above = 1.0f - reference_plane;
-    r.u0 = base_u - above * r.du;
-    r.v0 = base_v - above * r.dv;
-    r.z0 = base_depth - above * r.dist_per_depth * r.z_per_dist;
+    r.u0 = f->u - above * r.du;
+    r.v0 = f->v - above * r.dv;
+    r.z0 = f->depth - above * r.dist_per_depth * r.z_per_dist;
     return r;
 }
 

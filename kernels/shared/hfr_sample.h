@@ -1,4 +1,4 @@
-/* Explicit bilinear sampling from float buffers (DESIGN.md: deterministic, and the exact
+/* Explicit bilinear sampling from float buffers (deterministic, and the exact
  * intersector sees the very same surface). Texel (i, j) has its centre at
  * uv = ((i + 0.5) / w, (j + 0.5) / h); row j = 0 is the first row of the image file. */
 #ifndef HFR_SAMPLE_H

@@ -24,11 +24,6 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_splat(hfr_float4 a)
     return hfr_simd_vec3((hfr_vf)a.x, (hfr_vf)a.y, (hfr_vf)a.z);
 }
 
-HFR_SIMD_INLINE hfr_vf hfr_simd_dot3(HfrSimdVec3 a, HfrSimdVec3 b)
-{
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_scale(HfrSimdVec3 a, hfr_vf s)
 {
     return hfr_simd_vec3(a.x * s, a.y * s, a.z * s);
@@ -60,10 +55,10 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_sample3(const HFR_GLOBAL float *tex, int w,
     return hfr_simd_vec3(ch[0], ch[1], ch[2]);
 }
 
-/* hfr_tangent_to_world */
-HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_tangent_to_world(const HfrSurfaceParams *s, HfrSimdVec3 n)
+/* hfr_base_frame_to_world */
+HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_frame_to_world(const HfrSimdFrame *f, HfrSimdVec3 n)
 {
-    hfr_float4 t = s->tangent, b = s->bitangent, z = s->normal;
+    HfrSimdVec3 t = f->t, b = f->b, z = f->n;
     return hfr_simd_normalize(hfr_simd_vec3((t.x * n.x + b.x * n.y) + z.x * n.z,
                                             (t.y * n.x + b.y * n.y) + z.y * n.z,
                                             (t.z * n.x + b.z * n.y) + z.z * n.z));
@@ -72,38 +67,42 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_tangent_to_world(const HfrSurfaceParams *s,
 /* hfr_normal_from_height: central differences one texel apart. */
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_normal_from_height(const HfrHeightField *hf,
                                                         const HfrMaterialParams *mat,
-                                                        const HfrSurfaceParams *surf, hfr_vf u,
-                                                        hfr_vf v)
+                                                        const HfrSimdFrame *f, hfr_vf u, hfr_vf v)
 {
     int w = mat->height_width, h = mat->height_height;
     float du = 1.0f / (float)w, dv = 1.0f / (float)h;
     hfr_vf hl = hfr_simd_sample1(hf, u - du, v), hr = hfr_simd_sample1(hf, u + du, v);
     hfr_vf hd = hfr_simd_sample1(hf, u, v - dv), hu = hfr_simd_sample1(hf, u, v + dv);
     float sign = mat->convention == HFR_CONVENTION_DEPTH ? -1.0f : 1.0f;
-    float texel_x = surf->size_tiling.x / (surf->size_tiling.z * (float)w);
-    float texel_y = surf->size_tiling.y / (surf->size_tiling.w * (float)h);
+    hfr_vf texel_x = 1.0f / (f->du_dt * (float)w);
+    hfr_vf texel_y = 1.0f / (f->dv_db * (float)h);
     hfr_vf dhdx = sign * mat->depth_scale * (hr - hl) / (2.0f * texel_x);
     hfr_vf dhdy = sign * mat->depth_scale * (hu - hd) / (2.0f * texel_y);
+    hfr_vi skew = f->du_db != 0.0f;
+    if (hfr_simd_any(skew))
+        dhdy = select(dhdy, dhdy + sign * mat->depth_scale * (hr - hl) * (f->du_db * (float)w) / 2.0f, skew);
     return hfr_simd_normalize(hfr_simd_vec3(-dhdx, -dhdy, (hfr_vf)1.0f));
 }
 
 /* hfr_pixel_normal */
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_pixel_normal(const HfrPixelRefs *s, const HfrPixelMaps *m,
-                                                  const HfrHeightField *hf, hfr_vf u, hfr_vf v)
+                                                  const HfrHeightField *hf, const HfrSimdFrame *f,
+                                                  hfr_vf u, hfr_vf v)
 {
     const HfrMaterialParams *mat = s->mat;
     if (s->tech->id == HFR_TECHNIQUE_FLAT)
-        return hfr_simd_splat(s->surf->normal);
+        return f->n;
     if (mat->has_normal_map) {
         HfrSimdVec3 c = hfr_simd_sample3(m->normal, mat->normal_width, mat->normal_height,
-                                         s->surf->address, u, v);
+                                         mat->address, u, v);
+        hfr_vf handedness = select((hfr_vf)1.0f, (hfr_vf)-1.0f, f->dv_db < 0.0f);
         HfrSimdVec3 t = hfr_simd_normalize(
-            hfr_simd_vec3(2.0f * c.x - 1.0f, 2.0f * c.y - 1.0f, 2.0f * c.z - 1.0f));
-        return hfr_simd_tangent_to_world(s->surf, t);
+            hfr_simd_vec3(2.0f * c.x - 1.0f, handedness * (2.0f * c.y - 1.0f), 2.0f * c.z - 1.0f));
+        return hfr_simd_frame_to_world(f, t);
     }
     if (mat->has_height_map)
-        return hfr_simd_tangent_to_world(s->surf, hfr_simd_normal_from_height(hf, mat, s->surf, u, v));
-    return hfr_simd_splat(s->surf->normal);
+        return hfr_simd_frame_to_world(f, hfr_simd_normal_from_height(hf, mat, f, u, v));
+    return f->n;
 }
 
 /* hfr_to_light */
@@ -159,10 +158,9 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_shadow_exact(const HfrHeightField *hf, const Hfr
 
 /* hfr_pixel_visibility for the `live` lanes (hits), toward to_light; the others get 1. */
 HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixelMaps *m,
-                                           const HfrHeightField *hf, hfr_vf u, hfr_vf v,
-                                           HfrSimdVec3 to_light, hfr_vi live)
+                                           const HfrHeightField *hf, const HfrSimdFrame *f,
+                                           hfr_vf u, hfr_vf v, HfrSimdVec3 to_light, hfr_vi live)
 {
-    const HfrSurfaceParams *surf = s->surf;
     const HfrTechniqueParams *t = s->tech;
     if (t->shadows == HFR_SHADOWS_OFF || !s->mat->has_height_map)
         return (hfr_vf)1.0f;
@@ -170,14 +168,14 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixel
      * shadow itself, so the shadow ray ends on the surface under the hit */
     hfr_vf d_hit = hfr_simd_relief_depth(hf, u, v);
     /* hfr_shadow_ray: the descending light ray ending at (u, v, d_hit) */
-    hfr_vf lx = hfr_simd_dot(to_light, surf->tangent), ly = hfr_simd_dot(to_light, surf->bitangent);
-    hfr_vf lz = hfr_simd_dot(to_light, surf->normal);
+    hfr_vf lx = hfr_simd_dot3(to_light, f->t), ly = hfr_simd_dot3(to_light, f->b);
+    hfr_vf lz = hfr_simd_dot3(to_light, f->n);
     hfr_vi above = lz > 1e-6f;
     live &= above;
     hfr_vf k = s->mat->depth_scale / lz;
     HfrSimdRay r;
-    r.du = select((hfr_vf)0.0f, -lx * k * surf->size_tiling.z / surf->size_tiling.x, live);
-    r.dv = select((hfr_vf)0.0f, -ly * k * surf->size_tiling.w / surf->size_tiling.y, live);
+    r.du = select((hfr_vf)0.0f, (-lx * k) * f->du_dt + (-ly * k) * f->du_db, live);
+    r.dv = select((hfr_vf)0.0f, (-ly * k) * f->dv_db, live);
     r.u0 = u - d_hit * r.du;
     r.v0 = v - d_hit * r.dv;
     r.cos_view = lz;
@@ -194,7 +192,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixel
 /* hfr_blinn_phong per lane (colour only; the caller sets alpha). */
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_blinn_phong(const HfrLightParams *light,
                                                  const HfrMaterialParams *mat,
-                                                 const HfrSurfaceParams *surf, HfrSimdVec3 albedo,
+                                                 const HfrSimdFrame *f, HfrSimdVec3 albedo,
                                                  HfrSimdVec3 n, HfrSimdVec3 p, hfr_float4 eye,
                                                  HfrSimdVec3 to_light, hfr_vf visibility)
 {
@@ -206,7 +204,7 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_blinn_phong(const HfrLightParams *light,
     }
     HfrSimdVec3 color = hfr_simd_scale(albedo, (hfr_vf)light->ambient);
     hfr_vf n_dot_l = hfr_simd_dot3(n, to_light);
-    hfr_vi lit = ~((n_dot_l <= 0.0f) | (hfr_simd_dot(to_light, surf->normal) <= 0.0f));
+    hfr_vi lit = ~((n_dot_l <= 0.0f) | (hfr_simd_dot3(to_light, f->n) <= 0.0f));
     HfrSimdVec3 view = hfr_simd_normalize(hfr_simd_vec3(eye.x - p.x, eye.y - p.y, eye.z - p.z));
     HfrSimdVec3 half_vec = hfr_simd_normalize(
         hfr_simd_vec3(to_light.x + view.x, to_light.y + view.y, to_light.z + view.z));

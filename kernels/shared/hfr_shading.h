@@ -3,6 +3,7 @@
 #ifndef HFR_SHADING_H
 #define HFR_SHADING_H
 
+#include "hfr_base_frame.h"
 #include "hfr_sample.h"
 #include "hfr_vec.h"
 
@@ -14,40 +15,40 @@ HFR_INLINE float hfr_elevation(float stored, int convention)
 
 /* Tangent-space normal of the height field at (u, v) by central differences one texel
  * apart: n ~ (-dH/dx, -dH/dy, 1) with H the elevation in world units and x, y world
- * distances along tangent and bitangent. */
+ * distances along T and B of the base frame f. Moving along T changes u alone (du/dT =
+ * f->du_dt), so dH/dx is the u difference over a texel's world length; along B,
+ * dH/dy = dv/dB dH/dv + du/dB dH/du, the second term only where u and v are not orthogonal. */
 HFR_INLINE hfr_float4 hfr_normal_from_height(const HFR_GLOBAL float *height,
                                              const HfrMaterialParams *mat,
-                                             const HfrSurfaceParams *surf, float u, float v)
+                                             const HfrBaseFrame *f, float u, float v)
 {
     int w = mat->height_width, h = mat->height_height;
     float du = 1.0f / (float)w, dv = 1.0f / (float)h;
-    float hl = hfr_sample1(height, w, h, u - du, v, surf->address);
-    float hr = hfr_sample1(height, w, h, u + du, v, surf->address);
-    float hd = hfr_sample1(height, w, h, u, v - dv, surf->address);
-    float hu = hfr_sample1(height, w, h, u, v + dv, surf->address);
+    float hl = hfr_sample1(height, w, h, u - du, v, mat->address);
+    float hr = hfr_sample1(height, w, h, u + du, v, mat->address);
+    float hd = hfr_sample1(height, w, h, u, v - dv, mat->address);
+    float hu = hfr_sample1(height, w, h, u, v + dv, mat->address);
     float sign = mat->convention == HFR_CONVENTION_DEPTH ? -1.0f : 1.0f;
-    /* world length of one texel along u and v */
-    float texel_x = surf->size_tiling.x / (surf->size_tiling.z * (float)w);
-    float texel_y = surf->size_tiling.y / (surf->size_tiling.w * (float)h);
+    /* world length of one texel along T, and the v texel's along B (signed: handedness) */
+    float texel_x = 1.0f / (f->du_dt * (float)w);
+    float texel_y = 1.0f / (f->dv_db * (float)h);
     float dhdx = sign * mat->depth_scale * (hr - hl) / (2.0f * texel_x);
     float dhdy = sign * mat->depth_scale * (hu - hd) / (2.0f * texel_y);
+    if (f->du_db != 0.0f)
+        dhdy += sign * mat->depth_scale * (hr - hl) * (f->du_db * (float)w) / 2.0f;
     return hfr_normalize(hfr_vec3(-dhdx, -dhdy, 1.0f));
 }
 
-/* Normal maps store (n + 1) / 2 with x along +u, y along +v, z out of the surface. */
+/* Normal maps store (n + 1) / 2 with x along +u, y along +v, z out of the surface; the result
+ * is in the frame's (T, B, N), so y turns with the frame's handedness. */
 HFR_INLINE hfr_float4 hfr_normal_from_map(const HFR_GLOBAL float *normal_map,
                                           const HfrMaterialParams *mat,
-                                          const HfrSurfaceParams *surf, float u, float v)
+                                          const HfrBaseFrame *f, float u, float v)
 {
     hfr_float4 c = hfr_sample4(normal_map, mat->normal_width, mat->normal_height, u, v,
-                               surf->address);
-    return hfr_normalize(hfr_vec3(2.0f * c.x - 1.0f, 2.0f * c.y - 1.0f, 2.0f * c.z - 1.0f));
-}
-
-HFR_INLINE hfr_float4 hfr_tangent_to_world(const HfrSurfaceParams *surf, hfr_float4 n)
-{
-    return hfr_normalize(hfr_madd(hfr_madd(hfr_scale(surf->tangent, n.x), surf->bitangent, n.y),
-                                  surf->normal, n.z));
+                               mat->address);
+    return hfr_normalize(hfr_vec3(2.0f * c.x - 1.0f, hfr_base_frame_handedness(f) * (2.0f * c.y - 1.0f),
+                                  2.0f * c.z - 1.0f));
 }
 
 /* Unit direction from p toward the light. */
@@ -78,9 +79,9 @@ HFR_INLINE float hfr_specular_pow(float x, float s)
 
 /* Blinn-Phong: albedo (ambient + V E max(N.L, 0)) + V ks E max(N.H, 0)^shininess, with E the
  * light's radiance (point lights: / d^2) and V the light's visibility (self-shadowing).
- * Light from below the base quad is blocked. */
+ * Light from below the base surface is blocked. */
 HFR_INLINE hfr_float4 hfr_blinn_phong(const HfrLightParams *light, const HfrMaterialParams *mat,
-                                      const HfrSurfaceParams *surf, hfr_float4 albedo,
+                                      const HfrBaseFrame *f, hfr_float4 albedo,
                                       hfr_float4 n, hfr_float4 p, hfr_float4 eye, float visibility)
 {
     hfr_float4 to_light = hfr_to_light(light, p);
@@ -91,7 +92,7 @@ HFR_INLINE hfr_float4 hfr_blinn_phong(const HfrLightParams *light, const HfrMate
     }
     hfr_float4 color = hfr_scale(albedo, light->ambient);
     float n_dot_l = hfr_dot(n, to_light);
-    if (n_dot_l <= 0.0f || hfr_dot(surf->normal, to_light) <= 0.0f)
+    if (n_dot_l <= 0.0f || hfr_dot(hfr_base_frame_normal(f), to_light) <= 0.0f)
         return color;
     hfr_float4 half_vec = hfr_normalize(hfr_add(to_light, hfr_normalize(hfr_sub(eye, p))));
     float spec = mat->specular * hfr_specular_pow(hfr_dot(n, half_vec), mat->shininess);

@@ -11,11 +11,12 @@
 
 /* The descending light ray ending at (u, v, d_hit); cos_view holds L.N. to_light is in world
  * space. Returns 0 for a light at or below the top plane's horizon. */
-HFR_INLINE int hfr_shadow_ray(const HfrSurfaceParams *surf, const HfrMaterialParams *mat,
+HFR_INLINE int hfr_shadow_ray(const HfrBaseFrame *f, const HfrMaterialParams *mat,
                               hfr_float4 to_light, float u, float v, float d_hit, HfrReliefRay *r)
 {
-    float lx = hfr_dot(to_light, surf->tangent), ly = hfr_dot(to_light, surf->bitangent);
-    float lz = hfr_dot(to_light, surf->normal);
+    float lx = hfr_dot(to_light, hfr_base_frame_tangent(f));
+    float ly = hfr_dot(to_light, hfr_base_frame_bitangent(f));
+    float lz = hfr_dot(to_light, hfr_base_frame_normal(f));
     r->u0 = u;
     r->v0 = v;
     r->du = r->dv = r->dist_per_depth = r->z_per_dist = r->z0 = 0.0f;
@@ -23,8 +24,8 @@ HFR_INLINE int hfr_shadow_ray(const HfrSurfaceParams *surf, const HfrMaterialPar
     if (!(lz > 1e-6f))
         return 0;
     float k = mat->depth_scale / lz; /* world distance per unit of depth */
-    r->du = -lx * k * surf->size_tiling.z / surf->size_tiling.x;
-    r->dv = -ly * k * surf->size_tiling.w / surf->size_tiling.y;
+    r->du = hfr_base_frame_du(f, -lx * k, -ly * k);
+    r->dv = hfr_base_frame_dv(f, -ly * k);
     r->u0 = u - d_hit * r->du;
     r->v0 = v - d_hit * r->dv;
     r->dist_per_depth = k;

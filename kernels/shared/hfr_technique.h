@@ -1,9 +1,17 @@
-/* Dispatch from a pixel's base-quad hit to its technique, and the hit record it produces. */
+/* Dispatch from a pixel's base frame to its technique, and the hit record it produces. */
 #ifndef HFR_TECHNIQUE_H
 #define HFR_TECHNIQUE_H
 
 #include "hfr_exact.h"
 #include "hfr_march.h"
+
+/* 1 for the techniques that march the relief per pixel (parallax and on); flat and normal
+ * mapping keep the base point, and tessellation rasterizes instead. */
+HFR_INLINE int hfr_technique_has_relief(const HfrTechniqueParams *t)
+{
+    return t->id != HFR_TECHNIQUE_FLAT && t->id != HFR_TECHNIQUE_NORMAL &&
+           t->id != HFR_TECHNIQUE_TESSELLATION;
+}
 
 /* The exact reference as a technique: its visits count as steps. */
 HFR_INLINE HfrMarchResult hfr_technique_exact(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
@@ -36,17 +44,17 @@ HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, const HF
     }
 }
 
-/* 1 when uv lies on the quad itself: [0, tiling] in each axis. */
-HFR_INLINE int hfr_technique_on_quad(const HfrSurfaceParams *surf, float u, float v)
+/* 1 when uv lies on the surface's chart itself: [0, uv_extent] in each axis. */
+HFR_INLINE int hfr_technique_on_chart(const HfrMaterialParams *mat, float u, float v)
 {
-    return u >= 0.0f && u <= surf->size_tiling.z && v >= 0.0f && v <= surf->size_tiling.w;
+    return u >= 0.0f && u <= mat->uv_extent_u && v >= 0.0f && v <= mat->uv_extent_v;
 }
 
 /* The hit at depth d of the ray: uv, elevation (1 - d) and the true camera depth of the
- * displaced point. With silhouettes, a hit off the quad (the ray left it first: the quad is
- * convex, so a ray starting on it leaves it once) is a miss. */
+ * displaced point. With silhouettes, a hit off the chart (the ray left it first: the quad's
+ * chart is convex, so a ray starting on it leaves it once) is a miss. */
 HFR_INLINE HfrHit hfr_technique_hit(const HfrReliefRay *ray, const HfrMarchResult *res,
-                                    const HfrSurfaceParams *surf, const HfrTechniqueParams *t)
+                                    const HfrMaterialParams *mat, const HfrTechniqueParams *t)
 {
     HfrHit hit;
     hit.u = hfr_relief_u(ray, res->d);
@@ -57,7 +65,7 @@ HFR_INLINE HfrHit hfr_technique_hit(const HfrReliefRay *ray, const HfrMarchResul
     hit.iterations = res->steps;
     hit.flags = HFR_HIT_FLAG_HIT;
     hit.pad0 = 0u;
-    if (!res->found || (t->silhouettes && !hfr_technique_on_quad(surf, hit.u, hit.v))) {
+    if (!res->found || (t->silhouettes && !hfr_technique_on_chart(mat, hit.u, hit.v))) {
         hit.flags = 0u;
         hit.depth = INFINITY;
     }

@@ -233,7 +233,7 @@ HFR_INLINE HfrTessVertex hfr_tess_vertex(const HfrSurfaceParams *surf, const Hfr
     v.u = s * surf->size_tiling.z;
     v.v = r * surf->size_tiling.w;
     float e = hfr_elevation(hfr_sample1(height_map, mat->height_width, mat->height_height, v.u, v.v,
-                                        surf->address),
+                                        mat->address),
                             mat->convention);
     v.position = hfr_tess_point(surf, s, r, (e - reference_plane) * mat->depth_scale);
     v.position.w = e;

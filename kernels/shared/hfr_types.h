@@ -1,6 +1,7 @@
 /* Plain structs passed to kernels, compiled by both the host and OpenCL C.
- * Rules (DESIGN.md): 32-bit scalars and 4-wide vectors only, pads written out,
- * sizes a multiple of 16. tests/opencl/test_struct_layout.c checks the device agrees. */
+ * Rules, so the host and every device lay them out alike: 32-bit scalars and 4-wide vectors
+ * only, pads written out, sizes a multiple of 16. tests/opencl/test_struct_layout.c checks the
+ * device agrees. */
 #ifndef HFR_TYPES_H
 #define HFR_TYPES_H
 
@@ -17,15 +18,15 @@ typedef struct HfrCameraParams {
     hfr_int width, height, pad0, pad1;
 } HfrCameraParams;
 
-/* The base quad; (tangent, bitangent, normal) is a right-handed orthonormal frame. */
+/* The base quad; (tangent, bitangent, normal) is a right-handed orthonormal frame. Read only by
+ * the stages that produce base frames from the quad (primary, the packet kernels' fused copy of
+ * it, tessellation's vertices); every later stage reads the per-pixel HfrBaseFrame. */
 typedef struct HfrSurfaceParams {
     hfr_float4 center;
     hfr_float4 tangent;   /* +u */
     hfr_float4 bitangent; /* +v = normal x tangent */
     hfr_float4 normal;
     hfr_float4 size_tiling; /* x, y: size in world units; z, w: uv tiling */
-    hfr_int address;        /* HFR_ADDRESS_* */
-    hfr_int pad0, pad1, pad2;
 } HfrSurfaceParams;
 
 #define HFR_ADDRESS_WRAP_MODE 0
@@ -39,8 +40,12 @@ typedef struct HfrMaterialParams {
     hfr_float4 albedo_color; /* used when has_albedo_map == 0 */
     hfr_int height_width, height_height, albedo_width, albedo_height;
     hfr_int normal_width, normal_height, has_albedo_map, has_height_map;
-    hfr_int has_normal_map, convention, pad0, pad1;
+    hfr_int has_normal_map, convention;
+    hfr_int address;  /* HFR_ADDRESS_*: how the maps repeat past [0, 1) */
+    hfr_int pad0;
     float depth_scale, specular, shininess, pad2;
+    float uv_extent_u, uv_extent_v; /* the surface's uv chart [0, u] x [0, v]: silhouettes */
+    float pad3, pad4;
 } HfrMaterialParams;
 
 #define HFR_LIGHT_DIRECTIONAL_TYPE 0
@@ -85,6 +90,24 @@ typedef struct HfrTechniqueParams {
 
 #define HFR_HIT_FLAG_HIT 1u
 
+/* One pixel of the base frame: where the pixel's primary ray meets the base surface (before
+ * any relief) and the surface's tangent frame there. Every stage after the primary one reads
+ * this record instead of the surface's parameters, so any geometry that writes it (the quad
+ * today) can carry relief (kernels/shared/hfr_base_frame.h has the accessors).
+ * 48 bytes: the position is the primary ray's point at `depth`, B = N x T, and the Jacobian
+ * is upper triangular because T is the direction of increasing u in the tangent plane (moving
+ * along T leaves v as it is); the sign of dv_db is the frame's handedness (negative: the
+ * texture is mirrored, +v runs along -B). */
+typedef struct HfrBaseFrame {
+    float u, v;     /* texture coordinates of the base point (tiled) */
+    float depth;    /* camera-space depth of the base point; INFINITY: no base surface here */
+    float du_dt;    /* uv-per-world Jacobian: u per world unit along T */
+    float tx, ty, tz; /* T, unit, in the tangent plane */
+    float dv_db;    /* v per world unit along B (its sign: the handedness) */
+    float nx, ny, nz; /* N, unit: the base surface's normal */
+    float du_db;    /* u per world unit along B (0 where u and v are orthogonal) */
+} HfrBaseFrame;
+
 /* One pixel of the hit buffer: what every technique produces and shading consumes. */
 typedef struct HfrHit {
     float u, v;     /* texture coordinates of the hit (tiled) */
@@ -97,10 +120,11 @@ typedef struct HfrHit {
 } HfrHit;
 
 HFR_STATIC_ASSERT(sizeof(HfrCameraParams) == 80, "HfrCameraParams layout");
-HFR_STATIC_ASSERT(sizeof(HfrSurfaceParams) == 96, "HfrSurfaceParams layout");
-HFR_STATIC_ASSERT(sizeof(HfrMaterialParams) == 80, "HfrMaterialParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrSurfaceParams) == 80, "HfrSurfaceParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrMaterialParams) == 96, "HfrMaterialParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrLightParams) == 64, "HfrLightParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrTechniqueParams) == 48, "HfrTechniqueParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrHit) == 32, "HfrHit layout");
+HFR_STATIC_ASSERT(sizeof(HfrBaseFrame) == 48, "HfrBaseFrame layout");
 
 #endif

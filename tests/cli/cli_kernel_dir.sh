@@ -75,9 +75,9 @@ done
 
 check "an edited (valid) shade.cl changes the image, with the cache enabled"
 cp -r "$KERNELS" "$SCRATCH/edited"
-grep -q 'rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);' "$SCRATCH/edited/shade.cl" ||
+grep -q 'rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, &f, hits\[idx\], x, y);' "$SCRATCH/edited/shade.cl" ||
     fail "shade.cl's final store not found (update this test)"
-sed -i 's/rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, hits\[idx\], x, y);/rgba[idx] = hfr_pixel_shade_refs(\&s, \&m, hits[idx], x, y).zyxw;/' \
+sed -i 's/rgba\[idx\] = hfr_pixel_shade_refs(&s, &m, &f, hits\[idx\], x, y);/rgba[idx] = hfr_pixel_shade_refs(\&s, \&m, \&f, hits[idx], x, y).zyxw;/' \
     "$SCRATCH/edited/shade.cl"
 # shade.cl holds the per-pixel kernel; a CPU device would run shade_simd.cl's packet kernel
 run env HFR_KERNEL_DIR="$SCRATCH/edited" HFR_KERNEL_VARIANT=plain "$HFR" render "$SCENE" "${SMALL[@]}" \

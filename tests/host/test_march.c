@@ -78,16 +78,16 @@ static void test_parallax_equations(void)
 {
     fill_constant(0.25f);
     HfrHeightField hf = field();
-    HfrSurfaceParams surf = {0};
-    surf.tangent = hfr_vec3(1, 0, 0);
-    surf.bitangent = hfr_vec3(0, 1, 0);
-    surf.normal = hfr_vec3(0, 0, 1);
-    surf.size_tiling = (hfr_float4){1, 1, 1, 1};
+    HfrBaseFrame f = {0}; /* a 1x1 quad in the xy plane: T = x, B = N x T = y, N = z */
+    f.tx = 1, f.nz = 1;
+    f.du_dt = f.dv_db = 1.0f;
+    f.u = f.v = 0.5f, f.depth = 1.0f;
     HfrMaterialParams mat = {0};
     mat.depth_scale = 0.1f;
+    mat.uv_extent_u = mat.uv_extent_v = 1.0f;
     HfrCameraParams cam = {0};
     cam.forward = hfr_vec3(0.6f, 0, -0.8f);
-    HfrReliefRay r = hfr_relief_ray(&surf, &mat, &cam, hfr_vec3(0.6f, 0, -0.8f), 0.5f, 0.5f, 1.0f, 1.0f);
+    HfrReliefRay r = hfr_relief_ray(&f, &mat, &cam, hfr_vec3(0.6f, 0, -0.8f), 1.0f);
     HfrTechniqueParams t = technique(HFR_TECHNIQUE_PARALLAX);
     HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
     CHECK_NEAR(hfr_relief_u(&r, res.d), 0.5 + 0.05625, 1e-6);
@@ -99,8 +99,17 @@ static void test_parallax_equations(void)
     /* Z of the chosen point: on the view ray, 0.75 * 0.1 / 0.8 (parallax) beyond the quad */
     t = technique(HFR_TECHNIQUE_PARALLAX);
     res = hfr_technique_march(&hf, NULL, NULL, &r, &t);
-    HfrHit hit = hfr_technique_hit(&r, &res, &surf, &t);
+    HfrHit hit = hfr_technique_hit(&r, &res, &mat, &t);
     CHECK_NEAR(hit.depth, 1.0 + 0.075 / 0.8, 1e-6); /* forward = view: depth = distance */
+    /* a skewed frame (u also grows along B: du/dB = 0.5) turns the same world offset into
+     * du = 0.6 k du/dT + 0 k du/dB: V has no B component, so u moves as before */
+    f.du_db = 0.5f;
+    HfrReliefRay skew = hfr_relief_ray(&f, &mat, &cam, hfr_vec3(0.6f, 0, -0.8f), 1.0f);
+    CHECK(skew.du == r.du && skew.dv == r.dv);
+    /* V along B: v moves by dv/dB and u by du/dB per world unit */
+    HfrReliefRay along_b = hfr_relief_ray(&f, &mat, &cam, hfr_vec3(0, 0.6f, -0.8f), 1.0f);
+    CHECK_NEAR(along_b.dv, 0.6 * 0.1 / 0.8, 1e-6);
+    CHECK_NEAR(along_b.du, 0.5 * 0.6 * 0.1 / 0.8, 1e-6);
 }
 
 /* Grazing: N.V = 1e-4 would offset by 1e4 depth units; the clamp keeps it at N.V = 0.1. */
@@ -330,22 +339,22 @@ static void test_convergence_to_exact(void)
 static void test_silhouette(void)
 {
     fill_constant(0.0f);
-    HfrSurfaceParams surf = {0};
-    surf.size_tiling = (hfr_float4){1, 1, 1, 1};
+    HfrMaterialParams mat = {0};
+    mat.uv_extent_u = mat.uv_extent_v = 1.0f;
     HfrTechniqueParams t = technique(HFR_TECHNIQUE_RELIEF);
     t.silhouettes = 1;
     HfrHeightField hf = field();
     HfrReliefRay leaves = ray_of(0.95f, 0.5f, 0.1f, 0.0f, 0.5f); /* hits at u = 1.05 */
     HfrMarchResult res = hfr_technique_march(&hf, NULL, NULL, &leaves, &t);
-    CHECK(!(hfr_technique_hit(&leaves, &res, &surf, &t).flags & HFR_HIT_FLAG_HIT));
+    CHECK(!(hfr_technique_hit(&leaves, &res, &mat, &t).flags & HFR_HIT_FLAG_HIT));
     HfrReliefRay stays = ray_of(0.5f, 0.5f, 0.1f, 0.0f, 0.5f);
     res = hfr_technique_march(&hf, NULL, NULL, &stays, &t);
-    HfrHit hit = hfr_technique_hit(&stays, &res, &surf, &t);
+    HfrHit hit = hfr_technique_hit(&stays, &res, &mat, &t);
     CHECK(hit.flags & HFR_HIT_FLAG_HIT);
     CHECK_NEAR(hit.u, 0.6, 1e-6);
     t.silhouettes = 0;
     res = hfr_technique_march(&hf, NULL, NULL, &leaves, &t);
-    CHECK(hfr_technique_hit(&leaves, &res, &surf, &t).flags & HFR_HIT_FLAG_HIT);
+    CHECK(hfr_technique_hit(&leaves, &res, &mat, &t).flags & HFR_HIT_FLAG_HIT);
 }
 
 int main(void)

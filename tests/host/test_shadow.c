@@ -12,12 +12,9 @@ static float texels[N * N];
 
 static float visibility(float angle_deg, float azimuth_sign, int soft)
 {
-    HfrSurfaceParams surf = {0};
-    surf.tangent = hfr_vec3(1, 0, 0);
-    surf.bitangent = hfr_vec3(0, 1, 0);
-    surf.normal = hfr_vec3(0, 0, 1);
-    surf.size_tiling = (hfr_float4){1, 1, 1, 1};
-    surf.address = HFR_ADDRESS_CLAMP_MODE;
+    HfrBaseFrame f = {0}; /* the 1 x 1 quad: T = x, B = N x T = y, N = z, one uv unit a world unit */
+    f.tx = 1, f.nz = 1;
+    f.du_dt = f.dv_db = 1.0f;
     HfrMaterialParams mat = {0};
     mat.depth_scale = 0.5f;
     HfrHeightField hf = {texels, N, N, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_HEIGHT};
@@ -25,7 +22,7 @@ static float visibility(float angle_deg, float azimuth_sign, int soft)
     hfr_float4 to_light = hfr_vec3(azimuth_sign * cosf(a), 0, sinf(a));
     float u = (30 + 0.5f) / N, v = 0.5f;
     HfrReliefRay r;
-    CHECK(hfr_shadow_ray(&surf, &mat, to_light, u, v, 1.0f, &r));
+    CHECK(hfr_shadow_ray(&f, &mat, to_light, u, v, 1.0f, &r));
     hfr_uint fetches = 0;
     float vis = soft ? hfr_shadow_soft(&hf, &r, 1.0f, 64, 4.0f, &fetches)
                      : hfr_shadow_hard(&hf, &r, 1.0f, 64, &fetches);
@@ -51,10 +48,10 @@ int main(void)
     CHECK(visibility(45, -1, 1) == 1.0f);
     CHECK(visibility(85, 1, 1) == 1.0f);
     /* a light below the horizon gives no shadow ray */
-    HfrSurfaceParams surf = {0};
-    surf.normal = hfr_vec3(0, 0, 1);
+    HfrBaseFrame f = {0};
+    f.nz = 1;
     HfrMaterialParams mat = {0};
     HfrReliefRay r;
-    CHECK(!hfr_shadow_ray(&surf, &mat, hfr_vec3(1, 0, -0.1f), 0.5f, 0.5f, 1.0f, &r));
+    CHECK(!hfr_shadow_ray(&f, &mat, hfr_vec3(1, 0, -0.1f), 0.5f, 0.5f, 1.0f, &r));
     return test_report("test_shadow");
 }

@@ -56,29 +56,64 @@ static void test_normal_from_height(void)
     mat.height_width = W;
     mat.height_height = 2;
     mat.depth_scale = 0.5f;
-    HfrSurfaceParams surf = {0};
-    surf.size_tiling = (hfr_float4){4.0f, 1.0f, 1.0f, 1.0f}; /* texel = 0.25 world units */
-    surf.address = HFR_ADDRESS_CLAMP_MODE;
+    mat.address = HFR_ADDRESS_CLAMP_MODE;
+    HfrBaseFrame f = {0};
+    f.du_dt = 1.0f / 4.0f; /* a quad 4 wide tiled once: texel = 0.25 world units */
+    f.dv_db = 1.0f;
     float x = 6.0f; /* texel-space position: u = (x + 0.5) / W */
-    hfr_float4 n = hfr_normal_from_height(tex, &mat, &surf, (x + 0.5f) / W, 0.5f);
+    hfr_float4 n = hfr_normal_from_height(tex, &mat, &f, (x + 0.5f) / W, 0.5f);
     double g = 0.5 * 0.002 * x / 0.25; /* depth_scale * dh/dx per texel / texel width */
     CHECK_NEAR(n.x, -g / sqrt(1 + g * g), 1e-5);
     CHECK_NEAR(n.y, 0.0, 1e-6);
     CHECK_NEAR(n.z, 1 / sqrt(1 + g * g), 1e-5);
 }
 
-/* The frame maps tangent-space axes onto tangent, bitangent and normal. */
-static void test_tangent_to_world(void)
+/* A plane e = a u + b v under a skewed, mirrored frame (u changes along B too, v runs along
+ * -B): the world gradient is dH/dT = s a du/dT, dH/dB = s (a du/dB + b dv/dB), exactly, since
+ * central differences and bilinear taps are exact on a plane. */
+static void test_normal_from_height_skewed(void)
 {
-    HfrSurfaceParams surf = {0};
-    surf.tangent = hfr_vec3(1, 0, 0);
-    surf.bitangent = hfr_vec3(0, 0, -1);
-    surf.normal = hfr_vec3(0, 1, 0);
-    hfr_float4 w = hfr_tangent_to_world(&surf, hfr_vec3(0.6f, 0.0f, 0.8f));
+    enum { W = 32, H = 16 };
+    const double a = 0.25, b = -0.5, scale = 0.2;
+    float tex[W * H];
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++)
+            tex[j * W + i] = (float)(0.5 + a * (i + 0.5) / W + b * (j + 0.5) / H);
+    HfrMaterialParams mat = {0};
+    mat.height_width = W;
+    mat.height_height = H;
+    mat.depth_scale = (float)scale;
+    mat.address = HFR_ADDRESS_CLAMP_MODE;
+    HfrBaseFrame f = {0};
+    f.du_dt = 0.5f, f.du_db = 0.125f, f.dv_db = -0.75f;
+    hfr_float4 n = hfr_normal_from_height(tex, &mat, &f, 0.4f, 0.6f);
+    double gx = scale * a * 0.5, gy = scale * (a * 0.125 + b * -0.75);
+    double len = sqrt(1 + gx * gx + gy * gy);
+    CHECK_NEAR(n.x, -gx / len, 1e-5);
+    CHECK_NEAR(n.y, -gy / len, 1e-5);
+    CHECK_NEAR(n.z, 1 / len, 1e-5);
+}
+
+/* The frame maps tangent-space axes onto T, B = N x T and N. */
+static void test_base_frame_to_world(void)
+{
+    HfrBaseFrame f = {0};
+    f.tx = 1, f.ny = 1; /* T = +x, N = +y, so B = N x T = -z */
+    f.dv_db = 1.0f;
+    hfr_float4 b = hfr_base_frame_bitangent(&f);
+    CHECK(b.x == 0.0f && b.y == 0.0f && b.z == -1.0f);
+    hfr_float4 w = hfr_base_frame_to_world(&f, hfr_vec3(0.6f, 0.0f, 0.8f));
     CHECK_NEAR(w.x, 0.6, 1e-6);
     CHECK_NEAR(w.y, 0.8, 1e-6);
-    w = hfr_tangent_to_world(&surf, hfr_vec3(0.0f, 1.0f, 0.0f));
+    w = hfr_base_frame_to_world(&f, hfr_vec3(0.0f, 1.0f, 0.0f));
     CHECK_NEAR(w.z, -1.0, 1e-6);
+    CHECK(hfr_base_frame_handedness(&f) == 1.0f);
+    f.dv_db = -1.0f; /* mirrored: +v along -B */
+    CHECK(hfr_base_frame_handedness(&f) == -1.0f);
+    /* uv steps: du = along_t du/dT + along_b du/dB, dv = along_b dv/dB */
+    f.du_dt = 2.0f, f.du_db = 0.5f, f.dv_db = 3.0f;
+    CHECK(hfr_base_frame_du(&f, 1.0f, 4.0f) == 4.0f);
+    CHECK(hfr_base_frame_dv(&f, 4.0f) == 12.0f);
 }
 
 /* Blinn-Phong with a point light at distance 2 straight above: E / 4 and N.H = 1 seen from
@@ -93,15 +128,16 @@ static void test_blinn_phong_point(void)
     HfrMaterialParams mat = {0};
     mat.specular = 0.25f;
     mat.shininess = 16.0f;
-    HfrSurfaceParams surf = {0};
-    surf.normal = hfr_vec3(0, 1, 0);
-    hfr_float4 c = hfr_blinn_phong(&light, &mat, &surf, hfr_vec3(0.5f, 0.5f, 0.5f), surf.normal,
+    HfrBaseFrame f = {0};
+    f.tx = 1, f.ny = 1;
+    hfr_float4 up = hfr_base_frame_normal(&f);
+    hfr_float4 c = hfr_blinn_phong(&light, &mat, &f, hfr_vec3(0.5f, 0.5f, 0.5f), up,
                                    hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0), 1.0f);
     CHECK_NEAR(c.x, 0.5 * 1.0 + 0.25 * 1.0, 1e-6);
     /* light below the surface: ambient only */
     light.position = hfr_vec3(0, -2, 0);
     light.ambient = 0.1f;
-    c = hfr_blinn_phong(&light, &mat, &surf, hfr_vec3(0.5f, 0.5f, 0.5f), surf.normal,
+    c = hfr_blinn_phong(&light, &mat, &f, hfr_vec3(0.5f, 0.5f, 0.5f), up,
                         hfr_vec3(0, 0, 0), hfr_vec3(0, 3, 0), 1.0f);
     CHECK_NEAR(c.x, 0.05, 1e-7);
 }
@@ -120,16 +156,27 @@ static void test_primary_host(void)
     surf.tangent = hfr_vec3(1, 0, 0);
     surf.bitangent = hfr_vec3(0, 0, -1);
     surf.normal = hfr_vec3(0, 1, 0);
-    surf.size_tiling = (hfr_float4){8, 8, 1, 1};
-    HfrHit h = hfr_primary_hit(&cam, &surf, 1.0f, 1, 1);
+    surf.size_tiling = (hfr_float4){8, 8, 2, 1};
+    HfrBaseFrame f = hfr_primary_frame(&cam, &surf, 1, 1);
+    HfrHit h = hfr_primary_hit(&f, 1.0f);
     CHECK(h.flags == HFR_HIT_FLAG_HIT);
     CHECK_NEAR(h.depth, 3.0, 1e-6);
-    CHECK_NEAR(h.u, 0.5, 1e-7);
+    CHECK_NEAR(h.u, 2 * 0.5, 1e-7);
     CHECK_NEAR(h.v, 0.5, 1e-7);
+    /* the quad's frame: its axes, uv per world = tiling / size, no skew, right-handed */
+    CHECK(f.tx == 1.0f && f.ty == 0.0f && f.tz == 0.0f && f.nx == 0.0f && f.ny == 1.0f && f.nz == 0.0f);
+    CHECK(f.du_dt == 0.25f && f.dv_db == 0.125f && f.du_db == 0.0f);
     /* pixel (2, 1): direction (2/3, -1, 0) meets y = 0 at x = 2 */
-    h = hfr_primary_hit(&cam, &surf, 1.0f, 2, 1);
-    CHECK_NEAR(h.u, 2.0 / 8 + 0.5, 1e-6);
+    f = hfr_primary_frame(&cam, &surf, 2, 1);
+    h = hfr_primary_hit(&f, 1.0f);
+    CHECK_NEAR(h.u, 2 * (2.0 / 8 + 0.5), 1e-6);
     CHECK_NEAR(h.depth, 3.0, 1e-6);
+    /* looking away from the quad: no point, and a miss record */
+    cam.forward = hfr_vec3(0, 1, 0);
+    f = hfr_primary_frame(&cam, &surf, 1, 1);
+    CHECK(!hfr_base_frame_has_point(&f));
+    h = hfr_primary_hit(&f, 1.0f);
+    CHECK(h.flags == 0u && isinf(h.depth));
 }
 
 int main(void)
@@ -138,7 +185,8 @@ int main(void)
     test_bilinear();
     test_elevation();
     test_normal_from_height();
-    test_tangent_to_world();
+    test_normal_from_height_skewed();
+    test_base_frame_to_world();
     test_blinn_phong_point();
     test_primary_host();
     return test_report("test_shared_math");

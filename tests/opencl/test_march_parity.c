@@ -51,17 +51,16 @@ static void make_scene(HfrScene *s, int technique)
     s->technique.silhouettes = 1;
 }
 
-static HfrHit host_hit(const HfrRenderParams *p, int x, int y)
+static HfrHit host_hit(const HfrRenderParams *p, const HfrBaseFrame *f, int x, int y)
 {
-    HfrHit base = hfr_primary_hit(&p->camera, &p->surface, p->technique.reference_plane, x, y);
+    HfrHit base = hfr_primary_hit(f, p->technique.reference_plane);
     if (!(base.flags & HFR_HIT_FLAG_HIT))
         return base;
-    HfrHeightField hf = {height, TEX, TEX, p->surface.address, p->material.convention};
-    HfrReliefRay ray = hfr_relief_ray(&p->surface, &p->material, &p->camera,
-                                      hfr_primary_direction(&p->camera, x, y), base.u, base.v,
-                                      base.depth, p->technique.reference_plane);
+    HfrHeightField hf = {height, TEX, TEX, p->material.address, p->material.convention};
+    HfrReliefRay ray = hfr_relief_ray(f, &p->material, &p->camera, hfr_primary_direction(&p->camera, x, y),
+                                      p->technique.reference_plane);
     HfrMarchResult res = hfr_technique_march(&hf, pyramid.values, &pyramid.params, &ray, &p->technique);
-    return hfr_technique_hit(&ray, &res, &p->surface, &p->technique);
+    return hfr_technique_hit(&ray, &res, &p->material, &p->technique);
 }
 
 static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int technique)
@@ -78,6 +77,7 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int techn
     hfr_render_params_make(&s, &tex, &p);
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
+    b.frames = cl_fixture_buffer(fx, sizeof(HfrBaseFrame) * W * H, NULL);
     b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * W * H, NULL);
     b.height = cl_fixture_buffer(fx, sizeof height, height);
     b.pyramid = cl_fixture_buffer(fx, (size_t)pyramid.params.total * sizeof(float), pyramid.values);
@@ -85,12 +85,17 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int techn
     CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, &p, &b, origin, size, NULL, &fx->err) == HFR_OK);
     CHECK(hfr_stage_march_enqueue(fx->ctx.queue, march, &p, &b, origin, size, NULL, &fx->err) == HFR_OK);
     static HfrHit dev[W * H];
+    static HfrBaseFrame frames[W * H];
     CHECK(cl_fixture_read(fx, b.hits, sizeof dev, dev));
-    int hits = 0, bad = 0;
+    CHECK(cl_fixture_read(fx, b.frames, sizeof frames, frames));
+    int hits = 0, bad = 0, frames_differ = 0;
     double worst = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
-            HfrHit h = host_hit(&p, x, y), d = dev[y * W + x];
+            /* the base frame: the same record from both compilers, to the bit */
+            HfrBaseFrame f = hfr_primary_frame(&p.camera, &p.surface, x, y);
+            frames_differ += memcmp(&f, &frames[y * W + x], sizeof f) != 0;
+            HfrHit h = host_hit(&p, &f, x, y), d = dev[y * W + x];
             if (h.flags != d.flags) {
                 bad++;
                 continue;
@@ -105,6 +110,8 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel march, int techn
     fprintf(stderr, "technique %d: %d hits, %d disagree, worst %.3g texel\n", technique, hits, bad, worst);
     CHECK(hits > W * H / 4);
     CHECK(bad == 0);
+    CHECK(frames_differ == 0);
+    clReleaseMemObject(b.frames);
     clReleaseMemObject(b.hits);
     clReleaseMemObject(b.height);
     clReleaseMemObject(b.pyramid);

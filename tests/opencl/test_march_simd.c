@@ -77,7 +77,7 @@ static void run(ClFixture *fx, cl_kernel primary, cl_kernel march, const HfrRend
             size_t origin[2] = {(size_t)tx, (size_t)ty};
             size_t size[2] = {(size_t)(c->width - tx < c->tile_w ? c->width - tx : c->tile_w),
                               (size_t)(c->height - ty < c->tile_h ? c->height - ty : c->tile_h)};
-            if (primary) /* the packet march computes the base-quad hits itself */
+            if (primary) /* the packet march computes the base frames itself */
                 CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
             CHECK(hfr_stage_march_enqueue(fx->ctx.queue, march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
         }
@@ -100,6 +100,7 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
     size_t n = (size_t)(c->width * c->height);
+    b.frames = cl_fixture_buffer(fx, sizeof(HfrBaseFrame) * n, NULL);
     b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * n, NULL);
     b.height = cl_fixture_buffer(fx, sizeof(float) * (size_t)(m->w * m->h), m->height);
     b.pyramid = cl_fixture_buffer(fx, (size_t)m->pyramid.params.total * sizeof(float), m->pyramid.values);
@@ -132,6 +133,7 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
     CHECK(bad == 0);
     free(a);
     free(v);
+    clReleaseMemObject(b.frames);
     clReleaseMemObject(b.hits);
     clReleaseMemObject(b.height);
     clReleaseMemObject(b.pyramid);
@@ -171,12 +173,13 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
     CHECK(hfr_kernel_variant_of(plain) == HFR_KERNEL_VARIANT_PLAIN);
     CHECK(hfr_kernel_variant_of(simd) == HFR_KERNEL_VARIANT_SIMD);
-    const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
-                       HFR_TECH_RELIEF, HFR_TECH_EXACT};
+    /* flat and normal: the base points, which the packet kernel computes from the quad itself */
+    const int ids[] = {HFR_TECH_FLAT, HFR_TECH_NORMAL, HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED,
+                       HFR_TECH_STEEP, HFR_TECH_POM, HFR_TECH_RELIEF, HFR_TECH_EXACT};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         Maps m;
         make_maps(&m, cases[k].tex_w, cases[k].tex_h, cases[k].address, cases[k].convention);
-        for (int i = 0; i < 6; i++)
+        for (int i = 0; i < (int)(sizeof ids / sizeof ids[0]); i++)
             compare(&fx, primary, plain, simd, &cases[k], &m, ids[i]);
         hfr_height_pyramid_free(&m.pyramid);
         free(m.height);

@@ -39,7 +39,8 @@ typedef struct Bench {
     HfrFrameBuffers b;
     cl_kernel primary, plain, simd;
     int w, h;
-    HfrHit *base, *native, *dev_plain, *dev_simd;
+    HfrBaseFrame *base;
+    HfrHit *native, *dev_plain, *dev_simd;
 } Bench;
 
 static double cpu_ms(void)
@@ -85,7 +86,7 @@ static void set_technique(HfrScene *s, const char *name)
     t->refine_steps = t->id == HFR_TECH_RELIEF ? 6 : 1;
 }
 
-/* Runs primary (unless the march is the packet kernel, which computes the base hits itself, as
+/* Runs primary (unless the march is the packet kernel, which computes the base frames itself, as
  * in hfr render) and march (!= NULL) over the frame tile by tile as hfr render does; returns
  * the summed march event ms. */
 static double run_tiles(Bench *bn, cl_kernel march)
@@ -147,15 +148,15 @@ static double run_device(Bench *bn, cl_kernel k, HfrHit *out, double *cpu)
 /* native_render.c's march loop. */
 static double run_native(Bench *bn)
 {
-    HfrPixelScene s = {bn->p.camera, bn->p.surface, bn->p.material, bn->p.light, bn->p.technique,
-                       bn->p.pyramid, bn->p.background};
+    HfrPixelScene s = {bn->p.camera, bn->p.material, bn->p.light, bn->p.technique, bn->p.pyramid,
+                       bn->p.background};
     HfrPixelMaps m = {bn->tex.height.pixels, bn->tex.albedo.pixels, bn->tex.normal.pixels, bn->tex.pyramid.values};
     int w = bn->w, h = bn->h;
     double t0 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 4)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
-            bn->native[y * w + x] = hfr_pixel_march(&s, &m, bn->base[y * w + x], x, y);
+            bn->native[y * w + x] = hfr_pixel_march(&s, &m, &bn->base[y * w + x], x, y);
     return 1e3 * (omp_get_wtime() - t0);
 }
 
@@ -181,6 +182,7 @@ static void setup(Bench *bn, const char *scene_path, const char *technique)
     cl_program prog = NULL;
     HfrBuildInfo info;
     memset(&bn->b, 0, sizeof bn->b);
+    bn->b.frames = cl_fixture_buffer(&bn->fx, n * sizeof(HfrBaseFrame), NULL);
     bn->b.hits = cl_fixture_buffer(&bn->fx, n * sizeof(HfrHit), NULL);
     bn->b.height = cl_fixture_buffer(&bn->fx, (size_t)bn->tex.height.width * (size_t)bn->tex.height.height * sizeof(float), bn->tex.height.pixels);
     bn->b.pyramid = cl_fixture_buffer(&bn->fx, (size_t)bn->tex.pyramid.params.total * sizeof(float), bn->tex.pyramid.values);
@@ -191,12 +193,12 @@ static void setup(Bench *bn, const char *scene_path, const char *technique)
         fprintf(stderr, "%s\n", err->message);
         exit(1);
     }
-    bn->base = malloc(n * sizeof(HfrHit));
+    bn->base = malloc(n * sizeof(HfrBaseFrame));
     bn->native = malloc(n * sizeof(HfrHit));
     bn->dev_plain = malloc(n * sizeof(HfrHit));
     bn->dev_simd = malloc(n * sizeof(HfrHit));
     run_tiles(bn, NULL);
-    clEnqueueReadBuffer(bn->fx.ctx.queue, bn->b.hits, CL_TRUE, 0, n * sizeof(HfrHit), bn->base, 0, NULL, NULL);
+    clEnqueueReadBuffer(bn->fx.ctx.queue, bn->b.frames, CL_TRUE, 0, n * sizeof(HfrBaseFrame), bn->base, 0, NULL, NULL);
 }
 
 int main(int argc, char **argv)

@@ -2,6 +2,7 @@
 #include "cl_build.h"
 #include "cl_fixture.h"
 #include "render_params.h"
+#include "shared/hfr_primary.h"
 #include "stages.h"
 #include "test_util.h"
 
@@ -11,18 +12,25 @@ typedef struct Rig {
     cl_kernel kernel;
 } Rig;
 
-/* Runs hfr_primary over the whole image through the real stage launcher. */
-static void run_primary(Rig *rig, const HfrRenderParams *p, HfrHit *hits)
+/* Runs hfr_primary over the whole image through the real stage launcher: the base frames into
+ * frames (when not NULL) and their base points' hit records into hits. */
+static void run_primary(Rig *rig, const HfrRenderParams *p, HfrHit *hits, HfrBaseFrame *frames)
 {
     size_t n = (size_t)p->camera.width * (size_t)p->camera.height;
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
-    b.hits = cl_fixture_buffer(&rig->fx, n * sizeof(HfrHit), NULL);
+    b.frames = cl_fixture_buffer(&rig->fx, n * sizeof(HfrBaseFrame), NULL);
     size_t origin[2] = {0, 0}, size[2] = {(size_t)p->camera.width, (size_t)p->camera.height};
     CHECK(hfr_stage_primary_enqueue(rig->fx.ctx.queue, rig->kernel, p, &b, origin, size, NULL,
                                     &rig->fx.err) == HFR_OK);
-    CHECK(cl_fixture_read(&rig->fx, b.hits, n * sizeof(HfrHit), hits));
-    clReleaseMemObject(b.hits);
+    HfrBaseFrame *f = malloc(n * sizeof *f);
+    CHECK(cl_fixture_read(&rig->fx, b.frames, n * sizeof *f, f));
+    for (size_t i = 0; i < n; i++)
+        hits[i] = hfr_primary_hit(&f[i], 1.0f);
+    if (frames)
+        memcpy(frames, f, n * sizeof *f);
+    free(f);
+    clReleaseMemObject(b.frames);
 }
 
 static void base_scene(HfrScene *s)
@@ -54,7 +62,8 @@ static void test_top_down(Rig *rig)
     HfrRenderParams p;
     hfr_render_params_make(&s, &tex, &p);
     HfrHit hits[25];
-    run_primary(rig, &p, hits);
+    HfrBaseFrame frames[25];
+    run_primary(rig, &p, hits, frames);
     for (int y = 0; y < 5; y++)
         for (int x = 0; x < 5; x++) {
             double sx = 2.0 * (x + 0.5) / 5 - 1, sy = 1 - 2.0 * (y + 0.5) / 5;
@@ -70,6 +79,14 @@ static void test_top_down(Rig *rig)
                 CHECK(isinf(h->depth));
             }
             CHECK(h->fetches == 0);
+            /* the quad's frame at every pixel: T = +x, N = +y (so B = N x T = -z), and the
+             * uv per world unit tiling / size along each axis */
+            const HfrBaseFrame *f = &frames[y * 5 + x];
+            CHECK(f->tx == 1.0f && f->ty == 0.0f && f->tz == 0.0f);
+            CHECK(f->nx == 0.0f && f->ny == 1.0f && f->nz == 0.0f);
+            CHECK(f->du_dt == 1.0f && f->dv_db == 1.5f && f->du_db == 0.0f);
+            hfr_float4 bt = hfr_base_frame_bitangent(f);
+            CHECK(bt.x == 0.0f && bt.y == 0.0f && bt.z == -1.0f);
         }
 }
 
@@ -91,7 +108,7 @@ static void test_oblique_centre(Rig *rig)
     HfrRenderParams p;
     hfr_render_params_make(&s, &tex, &p);
     HfrHit *hits = calloc(41 * 31, sizeof *hits);
-    run_primary(rig, &p, hits);
+    run_primary(rig, &p, hits, NULL);
     const HfrHit *c = &hits[15 * 41 + 20];
     double dist = sqrt(0.65 * 0.65 + 1.2 * 1.2 + 2.15 * 2.15);
     CHECK(c->flags & HFR_HIT_FLAG_HIT);
@@ -113,7 +130,7 @@ static void test_back_face(Rig *rig)
     HfrRenderParams p;
     hfr_render_params_make(&s, &tex, &p);
     HfrHit hits[25];
-    run_primary(rig, &p, hits);
+    run_primary(rig, &p, hits, NULL);
     int any = 0;
     for (int i = 0; i < 25; i++)
         any |= (int)(hits[i].flags & HFR_HIT_FLAG_HIT);

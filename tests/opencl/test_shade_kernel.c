@@ -3,6 +3,7 @@
 #include "cl_build.h"
 #include "cl_fixture.h"
 #include "render_params.h"
+#include "shared/hfr_primary.h"
 #include "stages.h"
 #include "test_util.h"
 
@@ -32,8 +33,12 @@ static void run_shade(Rig *rig, const HfrRenderParams *p, const HfrTextures *tex
         hits[i].depth = 2.0f;
         hits[i].flags = i == 0 ? 0u : HFR_HIT_FLAG_HIT; /* pixel 0 misses */
     }
+    HfrBaseFrame frames[W * H]; /* the quad's frame at every pixel */
+    for (int i = 0; i < W * H; i++)
+        frames[i] = hfr_primary_quad_frame(&p->surface);
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b); /* no pyramid: these scenes never use the exact technique */
+    b.frames = cl_fixture_buffer(&rig->fx, sizeof frames, frames);
     b.hits = cl_fixture_buffer(&rig->fx, sizeof hits, hits);
     b.rgba = cl_fixture_buffer(&rig->fx, sizeof(float) * 4 * W * H, NULL);
     b.height = upload(rig, &tex->height);
@@ -44,8 +49,8 @@ static void run_shade(Rig *rig, const HfrRenderParams *p, const HfrTextures *tex
                                   &rig->fx.err) == HFR_OK);
     CHECK(cl_fixture_read(&rig->fx, b.rgba, sizeof(float) * 4 * W * H, rgba));
     CHECK(cl_fixture_read(&rig->fx, b.hits, sizeof hits, out_hits));
-    cl_mem all[] = {b.hits, b.rgba, b.height, b.albedo, b.normal};
-    for (int i = 0; i < 5; i++)
+    cl_mem all[] = {b.frames, b.hits, b.rgba, b.height, b.albedo, b.normal};
+    for (int i = 0; i < 6; i++)
         clReleaseMemObject(all[i]);
 }
 

@@ -107,7 +107,8 @@ typedef struct Kernels {
     cl_kernel primary, march, plain, simd;
 } Kernels;
 
-/* primary + march (per-pixel) + one shade kernel, tile by tile; reads the colours. */
+/* primary + march (per-pixel; flat and normal keep the base point) + one shade kernel (the
+ * packet one computes the quad's frames itself), tile by tile; reads the colours. */
 static void run(ClFixture *fx, const Kernels *k, cl_kernel shade, const HfrRenderParams *p,
                 const HfrFrameBuffers *b, const Case *c, float *rgba)
 {
@@ -117,8 +118,7 @@ static void run(ClFixture *fx, const Kernels *k, cl_kernel shade, const HfrRende
             size_t size[2] = {(size_t)(c->width - tx < c->tile_w ? c->width - tx : c->tile_w),
                               (size_t)(c->height - ty < c->tile_h ? c->height - ty : c->tile_h)};
             CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, k->primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
-            if (c->technique >= HFR_TECH_PARALLAX)
-                CHECK(hfr_stage_march_enqueue(fx->ctx.queue, k->march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
+            CHECK(hfr_stage_march_enqueue(fx->ctx.queue, k->march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
             CHECK(hfr_stage_shade_enqueue(fx->ctx.queue, shade, p, b, origin, size, NULL, &fx->err) == HFR_OK);
         }
     CHECK(cl_fixture_read(fx, b->rgba, sizeof(float) * 4 * (size_t)(c->width * c->height), rgba));
@@ -140,6 +140,7 @@ static void compare(ClFixture *fx, const Kernels *k, const Case *c)
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
     size_t n = (size_t)(c->width * c->height);
+    b.frames = cl_fixture_buffer(fx, sizeof(HfrBaseFrame) * n, NULL);
     b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * n, NULL);
     b.rgba = cl_fixture_buffer(fx, sizeof(float) * 4 * n, NULL);
     b.height = upload(fx, &m.tex.height);
@@ -168,7 +169,7 @@ static void compare(ClFixture *fx, const Kernels *k, const Case *c)
     CHECK(identical == (int)n);
     free(a);
     free(v);
-    cl_mem mems[] = {b.hits, b.rgba, b.height, b.albedo, b.normal, b.pyramid};
+    cl_mem mems[] = {b.frames, b.hits, b.rgba, b.height, b.albedo, b.normal, b.pyramid};
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
         clReleaseMemObject(mems[i]);
     hfr_textures_free(&m.tex);

@@ -1,11 +1,14 @@
 /* The packet kernels' lane helpers against independent answers: hfr_simd_floor equals C's floor
  * bit for bit (signed zeros, infinities, NaNs, halves, integers, values past 2^23 and 2^31), and
- * hfr_simd_any is true exactly when some lane's sign bit is set. */
+ * hfr_simd_any is true exactly when some lane's sign bit is set; the packet kernels' fused base
+ * frames are hfr_primary_frame's records to the bit. */
 #include <float.h>
 #include <stdint.h>
 
 #include "cl_fixture.h"
+#include "render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
+#include "shared/hfr_primary.h"
 #include "test_util.h"
 
 enum { PACKETS = 64, COUNT = PACKETS * HFR_SIMD_LANES };
@@ -93,6 +96,52 @@ static void check_any(ClFixture *fx, cl_program program)
         CHECK((out[p] != 0) == want[p]);
 }
 
+/* A tilted camera over a quad with unequal sizes and tilings, so the image holds hits, misses
+ * past the quad's edges and sky: every record of the fused path equals the scalar one (a packet
+ * kernel may fuse the primary stage only if it computes exactly the same record, issue 16). */
+static void check_primary_frames(ClFixture *fx, cl_program program)
+{
+    enum { W = 48, H = 32 };
+    HfrScene s;
+    memset(&s, 0, sizeof s);
+    float pos[3] = {0.7f, 1.1f, 2.3f}, up[3] = {0, 1, 0}, at[3] = {0.2f, 0.0f, -0.4f};
+    memcpy(s.camera.position, pos, sizeof pos);
+    memcpy(s.camera.up, up, sizeof up);
+    memcpy(s.camera.look_at, at, sizeof at);
+    s.camera.fov_y_deg = 70.0f;
+    s.camera.width = W, s.camera.height = H;
+    s.surface.size[0] = 5.0f, s.surface.size[1] = 2.5f;
+    s.surface.normal[1] = 1.0f, s.surface.tangent[0] = 1.0f, s.surface.tangent[2] = 0.3f;
+    s.surface.uv_tiling[0] = 2.0f, s.surface.uv_tiling[1] = 5.0f;
+    HfrTextures tex;
+    memset(&tex, 0, sizeof tex);
+    HfrRenderParams p;
+    hfr_render_params_make(&s, &tex, &p);
+    cl_int rc;
+    cl_kernel k = clCreateKernel(program, "test_simd_primary_frames", &rc);
+    CHECK(rc == CL_SUCCESS);
+    static HfrBaseFrame got[W * H];
+    cl_mem out = cl_fixture_buffer(fx, sizeof got, NULL);
+    size_t packets = W * H / HFR_SIMD_LANES;
+    CHECK(clSetKernelArg(k, 0, sizeof p.camera, &p.camera) == CL_SUCCESS &&
+          clSetKernelArg(k, 1, sizeof p.surface, &p.surface) == CL_SUCCESS &&
+          clSetKernelArg(k, 2, sizeof out, &out) == CL_SUCCESS &&
+          clEnqueueNDRangeKernel(fx->ctx.queue, k, 1, NULL, &packets, NULL, 0, NULL, NULL) == CL_SUCCESS &&
+          cl_fixture_read(fx, out, sizeof got, got));
+    int differ = 0, points = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            HfrBaseFrame want = hfr_primary_frame(&p.camera, &p.surface, x, y);
+            points += hfr_base_frame_has_point(&want);
+            differ += memcmp(&want, &got[y * W + x], sizeof want) != 0;
+        }
+    fprintf(stderr, "fused base frames: %d of %d pixels on the quad, %d records differ\n", points, W * H, differ);
+    CHECK(points > W * H / 4 && points < W * H); /* both kinds of record were compared */
+    CHECK(differ == 0);
+    clReleaseMemObject(out);
+    clReleaseKernel(k);
+}
+
 int main(void)
 {
     ClFixture fx;
@@ -103,6 +152,7 @@ int main(void)
     if (program) {
         check_floor(&fx, program);
         check_any(&fx, program);
+        check_primary_frames(&fx, program);
         clReleaseProgram(program);
     }
     cl_fixture_close(&fx);

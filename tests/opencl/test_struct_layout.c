@@ -13,13 +13,16 @@ int main(void)
         return 1;
     const unsigned expected[] = {
         sizeof(HfrCameraParams), offsetof(HfrCameraParams, forward), offsetof(HfrCameraParams, width),
-        sizeof(HfrSurfaceParams), offsetof(HfrSurfaceParams, size_tiling), offsetof(HfrSurfaceParams, address),
+        sizeof(HfrSurfaceParams), offsetof(HfrSurfaceParams, size_tiling),
         sizeof(HfrMaterialParams), offsetof(HfrMaterialParams, height_width),
-        offsetof(HfrMaterialParams, has_normal_map), offsetof(HfrMaterialParams, depth_scale),
+        offsetof(HfrMaterialParams, has_normal_map), offsetof(HfrMaterialParams, address),
+        offsetof(HfrMaterialParams, depth_scale), offsetof(HfrMaterialParams, uv_extent_u),
         sizeof(HfrLightParams), offsetof(HfrLightParams, radiance), offsetof(HfrLightParams, ambient),
         sizeof(HfrTechniqueParams), offsetof(HfrTechniqueParams, refine_steps),
         offsetof(HfrTechniqueParams, reference_plane),
         sizeof(HfrHit), offsetof(HfrHit, depth), offsetof(HfrHit, fetches), offsetof(HfrHit, iterations),
+        sizeof(HfrBaseFrame), offsetof(HfrBaseFrame, du_dt), offsetof(HfrBaseFrame, dv_db),
+        offsetof(HfrBaseFrame, du_db),
     };
     enum { N = sizeof expected / sizeof expected[0] };
     const char *files[] = {"layout.cl"};
