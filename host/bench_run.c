@@ -126,7 +126,7 @@ static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, HfrFrame
  * the path is younger than the per-pixel ones and may be missing from a build. */
 static HfrStatus not_available(HfrBenchMeasure *m, const HfrScene *scene, HfrError *err)
 {
-    if (scene->technique.id != HFR_TECH_TESSELLATION)
+    if (!hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
         return err->status;
     m->available = 0;
     snprintf(m->note, sizeof m->note, "not available: %.200s", err->message);

@@ -302,7 +302,7 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
         return hfr_error_set(err, HFR_ERR_INTERNAL, "compare: out of host memory");
     view_overrides(run, src, angle, &o);
     config_overrides(c, &o);
-    if (c->technique != HFR_TECH_EXACT && render(run, &o, src->scene_path, &scene, &own, err) == HFR_OK)
+    if (c->technique != HFR_TECHNIQUE_EXACT && render(run, &o, src->scene_path, &scene, &own, err) == HFR_OK)
         test = &own;
     if (err->status == HFR_OK && measure(run, src, ref, test, key, px, &stats, err) == HFR_OK &&
         record(run, src, v, c, key, &stats, test, err) == HFR_OK)
@@ -330,7 +330,7 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
 {
     static Overrides o;
     static HfrScene scene;
-    const HfrCompareConfig exact = {HFR_TECH_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+    const HfrCompareConfig exact = {HFR_TECHNIQUE_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
                                     {HFR_COMPARE_TESS_NONE, 0, 0.0}};
     view_overrides(run, src, angle, &o);
     config_overrides(&exact, &o);

@@ -73,11 +73,12 @@ static HfrStatus load_cell_scene(const GridArgs *g, const char *technique, HfrSc
 static void cell_label(const HfrSceneTechnique *t, char *out, size_t size)
 {
     static const char *const refine[] = {"", " secant:", " binary:"};
-    if (t->id == HFR_TECH_TESSELLATION && t->tess_pixels > 0.0f)
+    int rasterized = hfr_technique_has(t->id, HFR_TRAIT_RASTERIZED);
+    if (rasterized && t->tess_pixels > 0.0f)
         snprintf(out, size, "%s %g px", t->name, (double)t->tess_pixels);
-    else if (t->id == HFR_TECH_TESSELLATION)
+    else if (rasterized)
         snprintf(out, size, "%s %dx%d", t->name, t->tess_level, t->tess_level);
-    else if (t->id < HFR_TECH_STEEP || t->id == HFR_TECH_EXACT)
+    else if (!hfr_technique_has(t->id, HFR_TRAIT_SEARCHES))
         snprintf(out, size, "%s", t->name);
     else if (t->refine_kind == HFR_REFINE_KIND_NONE)
         snprintf(out, size, "%s %d:%d", t->name, t->min_steps, t->max_steps);

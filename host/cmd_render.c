@@ -64,7 +64,7 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
             f->build_from_cache ? "from cache" : "compiled");
     fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
             f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
-    if (s->technique.id == HFR_TECH_TESSELLATION)
+    if (hfr_technique_has(s->technique.id, HFR_TRAIT_RASTERIZED))
         fprintf(stderr,
                 "tessellation: %d patches (%d culled), %llu vertices, %llu micro-triangles, %.1f MiB "
                 "held at once in %d chunk(s), %u pixels covered; tessellate %.3f ms, raster %.3f ms, "

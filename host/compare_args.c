@@ -60,7 +60,7 @@ HfrStatus hfr_compare_args_techniques(const char *list, HfrTechniqueId *out, int
     if (split("--techniques", list, buf, sizeof buf, items, count, err) != HFR_OK)
         return err->status;
     for (int i = 0; i < *count; i++)
-        if ((out[i] = hfr_scene_technique_find(items[i])) == HFR_TECH_COUNT)
+        if ((out[i] = hfr_scene_technique_find(items[i])) == HFR_TECHNIQUE_COUNT)
             return hfr_error_set(err, HFR_ERR_INPUT, "compare: --techniques: unknown technique \"%s\"",
                                  items[i]);
     return HFR_OK;
@@ -288,7 +288,7 @@ static HfrStatus flag(HfrCompareArgs *a, const char *opt, HfrError *err)
 static int lists_tessellation(const HfrCompareArgs *a)
 {
     for (int i = 0; i < a->technique_count; i++)
-        if (a->techniques[i] == HFR_TECH_TESSELLATION)
+        if (hfr_technique_has(a->techniques[i], HFR_TRAIT_RASTERIZED))
             return 1;
     return 0;
 }

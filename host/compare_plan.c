@@ -36,15 +36,15 @@ static HfrStatus add(const HfrCompareConfig *c, HfrCompareConfig *out, int *coun
     return HFR_OK;
 }
 
-/* The --refine items of one kind; the preset (pom secant:1, relief binary:6) when none. */
-static int refine_items(const HfrCompareArgs *a, HfrRefineKind kind, HfrCompareRefine *out)
+/* The --refine items of the preset's kind; the preset (pom secant:1, relief binary:6) when none. */
+static int refine_items(const HfrCompareArgs *a, HfrCompareRefine preset, HfrCompareRefine *out)
 {
     int n = 0;
     for (int i = 0; i < a->refine_count; i++)
-        if (a->refine[i].kind == kind)
+        if (a->refine[i].kind == preset.kind)
             out[n++] = a->refine[i];
     if (n == 0)
-        out[n++] = (HfrCompareRefine){kind, kind == HFR_REFINE_KIND_SECANT ? 1 : 6};
+        out[n++] = preset;
     return n;
 }
 
@@ -52,12 +52,13 @@ static int refine_items(const HfrCompareArgs *a, HfrRefineKind kind, HfrCompareR
 static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrCompareConfig *out,
                               int *count, HfrError *err)
 {
-    HfrCompareRefine refine[HFR_COMPARE_MAX_ITEMS];
+    HfrCompareRefine refine[HFR_COMPARE_MAX_ITEMS], preset;
+    hfr_scene_technique_refine_preset(t, &preset.kind, &preset.steps);
     int n = 1;
-    if (t == HFR_TECH_STEEP)
+    if (preset.kind == HFR_REFINE_KIND_NONE)
         refine[0] = (HfrCompareRefine){HFR_REFINE_KIND_NONE, 0};
     else
-        n = refine_items(a, t == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_BINARY, refine);
+        n = refine_items(a, preset, refine);
     for (int s = 0; s < a->steps_count; s++)
         for (int r = 0; r < n; r++) {
             HfrCompareConfig c = {t, 1, a->steps[s], 1, refine[r], {HFR_COMPARE_TESS_NONE, 0, 0.0}};
@@ -72,7 +73,7 @@ static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrComp
 static HfrStatus add_tessellations(const HfrCompareArgs *a, HfrCompareConfig *out, int *count,
                                    HfrError *err)
 {
-    HfrCompareConfig c = {HFR_TECH_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+    HfrCompareConfig c = {HFR_TECHNIQUE_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
                           {HFR_COMPARE_TESS_LEVEL, 64, 0.0}};
     if (!a->tess_level_count && !a->tess_pixels_count)
         return add(&c, out, count, err);
@@ -109,9 +110,9 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
     *count = 0;
     for (int i = 0; i < a->technique_count && err->status == HFR_OK; i++) {
         HfrTechniqueId t = a->techniques[i];
-        if (t == HFR_TECH_STEEP || t == HFR_TECH_POM || t == HFR_TECH_RELIEF) {
+        if (hfr_technique_has(t, HFR_TRAIT_SEARCHES)) {
             add_searches(a, t, out, count, err);
-        } else if (t == HFR_TECH_TESSELLATION) {
+        } else if (hfr_technique_has(t, HFR_TRAIT_RASTERIZED)) {
             add_tessellations(a, out, count, err);
         } else {
             HfrCompareConfig c = {t, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
@@ -120,8 +121,8 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
         }
     }
     /* "--refine none" asks for the unrefined search even when steep is not listed */
-    if (err->status == HFR_OK && lists_refine_none(a) && !lists_technique(a, HFR_TECH_STEEP))
-        add_searches(a, HFR_TECH_STEEP, out, count, err);
+    if (err->status == HFR_OK && lists_refine_none(a) && !lists_technique(a, HFR_TECHNIQUE_STEEP))
+        add_searches(a, HFR_TECHNIQUE_STEEP, out, count, err);
     return err->status;
 }
 

@@ -40,7 +40,7 @@ static HfrPixelScene pixel_scene(const HfrRenderParams *p)
 /* Base-quad hits, then the technique's (rows in parallel; every pixel is independent). */
 static void march_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f)
 {
-    int w = f->width, h = f->height, relief = s->tech.id >= HFR_TECHNIQUE_PARALLAX;
+    int w = f->width, h = f->height, relief = hfr_technique_has(s->tech.id, HFR_TRAIT_MARCHES);
     double t0 = omp_get_wtime();
 #pragma omp parallel for schedule(dynamic, 4)
     for (int y = 0; y < h; y++)
@@ -76,9 +76,10 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
 {
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
-    if (scene->technique.id == HFR_TECH_TESSELLATION)
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique tessellation needs an OpenCL device "
-                             "(--device host renders the per-pixel techniques only)", scene->path);
+    if (hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique %s needs an OpenCL device "
+                             "(--device host renders the per-pixel techniques only)", scene->path,
+                             scene->technique.name);
     frame->width = scene->camera.width;
     frame->height = scene->camera.height;
     size_t pixels = (size_t)frame->width * (size_t)frame->height;

@@ -133,11 +133,11 @@ static unsigned long long device_bytes(const FrameDevice *d)
     return total;
 }
 
-static int is_tessellation(const HfrRenderParams *p) { return p->technique.id == HFR_TECHNIQUE_TESSELLATION; }
-static int has_relief(const HfrRenderParams *p)
+static int is_tessellation(const HfrRenderParams *p)
 {
-    return p->technique.id >= HFR_TECHNIQUE_PARALLAX && !is_tessellation(p);
+    return hfr_technique_has(p->technique.id, HFR_TRAIT_RASTERIZED);
 }
+static int has_relief(const HfrRenderParams *p) { return hfr_technique_has(p->technique.id, HFR_TRAIT_MARCHES); }
 
 /* Runs the stages on one tile and waits, so progress reflects finished work. Tessellation has
  * filled the whole hit buffer already: its tiles are only shaded. */

@@ -70,7 +70,7 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
         {"hfr.tess.bytes", HFR_EXR_ATTR_STRING, tess[2], 0.0f},
     };
     int count = (int)(sizeof attrs / sizeof attrs[0]);
-    if (scene->technique.id != HFR_TECH_TESSELLATION)
+    if (!hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
         count -= 3; /* the tessellation counts come last */
     return hfr_exr_write_rows(path, frame->width, frame->height, &rows, attrs, count, err);
 }

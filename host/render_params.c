@@ -65,10 +65,7 @@ static void light_params(const HfrSceneLight *l, HfrLightParams *p)
     p->ambient = l->ambient;
 }
 
-/* Scene technique ids and kernel ids are kept equal; the static asserts say so. */
-_Static_assert((int)HFR_TECH_EXACT == HFR_TECHNIQUE_EXACT, "technique ids");
-_Static_assert((int)HFR_TECH_POM == HFR_TECHNIQUE_POM, "technique ids");
-_Static_assert((int)HFR_TECH_TESSELLATION == HFR_TECHNIQUE_TESSELLATION, "technique ids");
+/* Scene and kernel refine and shadow ids are kept equal; the static asserts say so. */
 _Static_assert((int)HFR_REFINE_KIND_BINARY == HFR_REFINE_BINARY, "refine ids");
 _Static_assert((int)HFR_SHADOW_SOFT == HFR_SHADOWS_SOFT, "shadow ids");
 

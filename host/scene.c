@@ -264,7 +264,7 @@ static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item,
                           f->fields ? "a technique name (string) or an object" : "a string", item);
     HfrTechniqueId id = hfr_scene_technique_find(item->valuestring);
     char list[128], hint[96];
-    if (id == HFR_TECH_COUNT)
+    if (id == HFR_TECHNIQUE_COUNT)
         return hfr_scene_field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
                            hfr_scene_hint_names(item->valuestring, hfr_scene_technique_names, hint, sizeof hint),
                            hfr_scene_join_names(hfr_scene_technique_names, list, sizeof list));

@@ -6,24 +6,13 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "shared/hfr_technique_table.h"
 
 #define HFR_SCENE_PATH_MAX 4096
 
 typedef enum HfrAddressMode { HFR_ADDRESS_WRAP = 0, HFR_ADDRESS_CLAMP = 1 } HfrAddressMode;
 typedef enum HfrHeightConvention { HFR_HEIGHT_MAP = 0, HFR_DEPTH_MAP = 1 } HfrHeightConvention;
 typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL = 0, HFR_LIGHT_POINT = 1 } HfrLightType;
-typedef enum HfrTechniqueId {
-    HFR_TECH_FLAT = 0,
-    HFR_TECH_NORMAL,
-    HFR_TECH_PARALLAX,
-    HFR_TECH_PARALLAX_LIMITED,
-    HFR_TECH_STEEP,
-    HFR_TECH_POM,
-    HFR_TECH_RELIEF,
-    HFR_TECH_EXACT,
-    HFR_TECH_TESSELLATION,
-    HFR_TECH_COUNT
-} HfrTechniqueId;
 typedef enum HfrRefineKind { HFR_REFINE_KIND_NONE = 0, HFR_REFINE_KIND_SECANT, HFR_REFINE_KIND_BINARY } HfrRefineKind;
 typedef enum HfrShadowMode { HFR_SHADOW_OFF = 0, HFR_SHADOW_HARD, HFR_SHADOW_SOFT } HfrShadowMode;
 
@@ -111,7 +100,9 @@ void hfr_scene_describe_technique(const HfrSceneTechnique *t, char *out, size_t 
 
 /* Technique names for messages and lookups. */
 const char *hfr_scene_technique_name(HfrTechniqueId id);
-/* Returns HFR_TECH_COUNT when unknown. */
+/* Returns HFR_TECHNIQUE_COUNT when unknown. */
 HfrTechniqueId hfr_scene_technique_find(const char *name);
+/* The refinement a scene that sets none gets for technique id (hfr_technique_table.h). */
+void hfr_scene_technique_refine_preset(HfrTechniqueId id, HfrRefineKind *kind, int *steps);
 
 #endif

@@ -5,15 +5,17 @@
 #include <string.h>
 
 #include "shared/hfr_limits.h"
+#include "shared/hfr_march.h"
 
 #define OFF(member) offsetof(HfrScene, member)
 
 static const char *const address_names[] = {"wrap", "clamp", NULL};
 static const char *const convention_names[] = {"height", "depth", NULL};
 static const char *const light_type_names[] = {"directional", "point", NULL};
-const char *const hfr_scene_technique_names[HFR_TECH_COUNT + 1] = {
-    "flat", "normal", "parallax", "parallax-limited", "steep", "pom", "relief", "exact",
-    "tessellation", NULL};
+#define TECHNIQUE_NAME(id, name, min_steps, max_steps, refine, refine_steps, shadows, traits) name,
+const char *const hfr_scene_technique_names[HFR_TECHNIQUE_COUNT + 1] = {
+    HFR_TECHNIQUES(TECHNIQUE_NAME) NULL};
+#undef TECHNIQUE_NAME
 static const char *const shadow_names[] = {"off", "hard", "soft", NULL};
 static const char *const refine_names[] = {"none", "secant", "binary", NULL};
 
@@ -80,11 +82,11 @@ static const HfrSceneField light_fields[] = {
     {0},
 };
 
-/* Preset-dependent defaults (refine, shadows) start at -1 and are resolved after reading. */
+/* Preset-dependent defaults (steps, refine, shadows) start at -1 and are resolved after reading. */
 static const HfrSceneField technique_fields[] = {
-    {.key = "name", .kind = K_TECHNIQUE, .flags = F_REQUIRED, .def = {HFR_TECH_FLAT}},
+    {.key = "name", .kind = K_TECHNIQUE, .flags = F_REQUIRED, .def = {HFR_TECHNIQUE_FLAT}},
     {.key = "steps", .kind = K_STEPS, .offset = OFF(technique.min_steps),
-     .range = R_CLOSED(1, HFR_MAX_LINEAR_STEPS), .def = {8, 32}},
+     .range = R_CLOSED(1, HFR_MAX_LINEAR_STEPS), .def = {-1, -1}},
     {.key = "refine", .kind = K_REFINE, .offset = OFF(technique.refine_kind),
      .range = R_CLOSED(1, HFR_MAX_REFINE_STEPS), .names = refine_names, .def = {-1, -1}},
     ENUM_D("shadows", technique.shadows, shadow_names, -1),
@@ -110,7 +112,7 @@ const HfrSceneField hfr_scene_fields[] = {
     OBJ("surface", 0, surface_fields),
     OBJ("material", 0, material_fields),
     OBJ("light", 0, light_fields),
-    {.key = "technique", .kind = K_TECHNIQUE, .fields = technique_fields, .def = {HFR_TECH_FLAT}},
+    {.key = "technique", .kind = K_TECHNIQUE, .fields = technique_fields, .def = {HFR_TECHNIQUE_FLAT}},
     OBJ("output", 0, output_fields),
     VEC("background", background, 3, R_GE0, 0, 0, 0),
     {0},
@@ -121,15 +123,15 @@ const HfrSceneField hfr_scene_fields[] = {
 
 const char *hfr_scene_technique_name(HfrTechniqueId id)
 {
-    return (id >= 0 && id < HFR_TECH_COUNT) ? hfr_scene_technique_names[id] : "unknown";
+    return (id >= 0 && id < HFR_TECHNIQUE_COUNT) ? hfr_scene_technique_names[id] : "unknown";
 }
 
 HfrTechniqueId hfr_scene_technique_find(const char *name)
 {
-    for (int i = 0; name && i < HFR_TECH_COUNT; i++)
+    for (int i = 0; name && i < HFR_TECHNIQUE_COUNT; i++)
         if (strcmp(name, hfr_scene_technique_names[i]) == 0)
             return (HfrTechniqueId)i;
-    return HFR_TECH_COUNT;
+    return HFR_TECHNIQUE_COUNT;
 }
 
 static void apply_defaults(HfrScene *scene, const HfrSceneField *fields)
@@ -160,18 +162,37 @@ static void apply_defaults(HfrScene *scene, const HfrSceneField *fields)
 
 void hfr_scene_fields_defaults(HfrScene *scene) { apply_defaults(scene, hfr_scene_fields); }
 
-/* Fills the parameters left at -1 with the technique's preset: pom = linear + secant:1
- * (Brawley & Tatarchuk 2004), relief = linear + binary:6 (Policarpo et al. 2005), steep =
- * linear alone; self-shadowing on for the searching techniques, off for the others. */
+/* A technique's presets: its row of HFR_TECHNIQUES. */
+typedef struct Preset {
+    int min_steps, max_steps, refine_kind, refine_steps, shadows;
+} Preset;
+
+#define TECHNIQUE_PRESET(id, name, min_steps, max_steps, refine, refine_steps, shadows, traits) \
+    {min_steps, max_steps, refine, refine_steps, shadows},
+static const Preset presets[HFR_TECHNIQUE_COUNT] = {HFR_TECHNIQUES(TECHNIQUE_PRESET)};
+#undef TECHNIQUE_PRESET
+
+void hfr_scene_technique_refine_preset(HfrTechniqueId id, HfrRefineKind *kind, int *steps)
+{
+    *kind = (HfrRefineKind)presets[id].refine_kind;
+    *steps = presets[id].refine_steps;
+}
+
+/* Fills the parameters left at -1 with the technique's preset (hfr_technique_table.h). A
+ * refine kind given without a count takes that kind's default count. */
 void hfr_scene_fields_presets(HfrSceneTechnique *t)
 {
-    int searches = t->id >= HFR_TECH_STEEP; /* steep .. exact, and tessellation */
-    if ((int)t->refine_kind < 0)
-        t->refine_kind = t->id == HFR_TECH_POM      ? HFR_REFINE_KIND_SECANT
-                         : t->id == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY
-                                                    : HFR_REFINE_KIND_NONE;
+    const Preset *p = &presets[t->id];
+    if (t->min_steps < 0) {
+        t->min_steps = p->min_steps;
+        t->max_steps = p->max_steps;
+    }
+    if ((int)t->refine_kind < 0) {
+        t->refine_kind = (HfrRefineKind)p->refine_kind;
+        t->refine_steps = p->refine_steps;
+    }
     if (t->refine_steps < 0)
         t->refine_steps = t->refine_kind == HFR_REFINE_KIND_BINARY ? 6 : 1;
     if ((int)t->shadows < 0)
-        t->shadows = searches ? HFR_SHADOW_HARD : HFR_SHADOW_OFF;
+        t->shadows = (HfrShadowMode)p->shadows;
 }

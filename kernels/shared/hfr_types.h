@@ -5,6 +5,7 @@
 #define HFR_TYPES_H
 
 #include "hfr_compat.h"
+#include "hfr_technique_table.h"
 
 /* Pinhole camera. A pixel (x, y), y down, looks along
  * forward + (2(x+.5)/W - 1) right - (2(y+.5)/H - 1) up, where right and up are
@@ -55,22 +56,12 @@ typedef struct HfrLightParams {
     hfr_int pad0, pad1;
 } HfrLightParams;
 
-#define HFR_TECHNIQUE_FLAT 0
-#define HFR_TECHNIQUE_NORMAL 1
-#define HFR_TECHNIQUE_PARALLAX 2
-#define HFR_TECHNIQUE_PARALLAX_LIMITED 3
-#define HFR_TECHNIQUE_STEEP 4
-#define HFR_TECHNIQUE_POM 5
-#define HFR_TECHNIQUE_RELIEF 6
-#define HFR_TECHNIQUE_EXACT 7
-#define HFR_TECHNIQUE_TESSELLATION 8 /* micro-triangles, rasterized: not a per-pixel march */
-
 #define HFR_SHADOWS_OFF 0
 #define HFR_SHADOWS_HARD 1
 #define HFR_SHADOWS_SOFT 2
 
 typedef struct HfrTechniqueParams {
-    hfr_int id;                      /* HFR_TECHNIQUE_* */
+    hfr_int id;                      /* HfrTechniqueId */
     hfr_int min_steps, max_steps;    /* linear search samples at N.V = 1 and N.V = 0 */
     hfr_int refine_kind;             /* HFR_REFINE_* (hfr_march.h) */
     hfr_int refine_steps;            /* estimates of the refinement */

@@ -64,17 +64,17 @@ static void test_defaults(void)
     HfrError err;
     CHECK(parse("a.json b.json -o out", &err) == HFR_OK);
     CHECK(args.scene_count == 2 && args.width == 320 && args.height == 240);
-    CHECK(args.technique_count == 5 && args.techniques[0] == HFR_TECH_PARALLAX &&
-          args.techniques[4] == HFR_TECH_RELIEF);
+    CHECK(args.technique_count == 5 && args.techniques[0] == HFR_TECHNIQUE_PARALLAX &&
+          args.techniques[4] == HFR_TECHNIQUE_RELIEF);
     CHECK(args.steps_count == 4 && args.steps[3].min == 64 && args.steps[3].fixed);
     CHECK(args.refine_count == 0 && args.angle_count == 0 && args.map_count == 0);
     HfrCompareConfig c[HFR_COMPARE_MAX_CONFIGS];
     int n;
     CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
     CHECK(n == 2 + 4 * 3); /* parallax, parallax-limited; steep, pom, relief x 4 steps */
-    CHECK(c[2].technique == HFR_TECH_STEEP && c[2].refine.kind == HFR_REFINE_KIND_NONE);
-    CHECK(c[6].technique == HFR_TECH_POM && c[6].refine.kind == HFR_REFINE_KIND_SECANT && c[6].refine.steps == 1);
-    CHECK(c[10].technique == HFR_TECH_RELIEF && c[10].refine.kind == HFR_REFINE_KIND_BINARY && c[10].refine.steps == 6);
+    CHECK(c[2].technique == HFR_TECHNIQUE_STEEP && c[2].refine.kind == HFR_REFINE_KIND_NONE);
+    CHECK(c[6].technique == HFR_TECHNIQUE_POM && c[6].refine.kind == HFR_REFINE_KIND_SECANT && c[6].refine.steps == 1);
+    CHECK(c[10].technique == HFR_TECHNIQUE_RELIEF && c[10].refine.kind == HFR_REFINE_KIND_BINARY && c[10].refine.steps == 6);
 }
 
 static void test_configs(void)
@@ -88,11 +88,11 @@ static void test_configs(void)
     /* pom 2 steps x 3 secants (secant = secant:1), relief 2 x 1, exact, then steep for none
      * (2 steps); the repeated pom adds nothing */
     CHECK(n == 6 + 2 + 1 + 2);
-    CHECK(c[0].technique == HFR_TECH_POM && c[0].refine.steps == 2 && c[2].refine.steps == 1);
+    CHECK(c[0].technique == HFR_TECHNIQUE_POM && c[0].refine.steps == 2 && c[2].refine.steps == 1);
     CHECK(c[3].steps.min == 4 && c[3].steps.max == 16 && !c[3].steps.fixed);
-    CHECK(c[6].technique == HFR_TECH_RELIEF && c[6].refine.steps == 3);
-    CHECK(c[8].technique == HFR_TECH_EXACT && !c[8].has_steps && !c[8].has_refine);
-    CHECK(c[9].technique == HFR_TECH_STEEP && c[10].technique == HFR_TECH_STEEP);
+    CHECK(c[6].technique == HFR_TECHNIQUE_RELIEF && c[6].refine.steps == 3);
+    CHECK(c[8].technique == HFR_TECHNIQUE_EXACT && !c[8].has_steps && !c[8].has_refine);
+    CHECK(c[9].technique == HFR_TECHNIQUE_STEEP && c[10].technique == HFR_TECHNIQUE_STEEP);
 
     HfrCompareView v = {"scenes/a.json", "sine", 30.0};
     char key[HFR_COMPARE_KEY_MAX];
@@ -116,12 +116,12 @@ static void test_tess_configs(void)
                 "--tess-level 16,64,16", &err) == HFR_OK);
     CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
     CHECK(n == 2 + 2 + 1);
-    CHECK(c[0].technique == HFR_TECH_TESSELLATION && c[0].tess.kind == HFR_COMPARE_TESS_LEVEL &&
+    CHECK(c[0].technique == HFR_TECHNIQUE_TESSELLATION && c[0].tess.kind == HFR_COMPARE_TESS_LEVEL &&
           c[0].tess.level == 16 && !c[0].has_steps && !c[0].has_refine);
     CHECK(c[1].tess.kind == HFR_COMPARE_TESS_LEVEL && c[1].tess.level == 64);
     CHECK(c[2].tess.kind == HFR_COMPARE_TESS_PIXELS && c[2].tess.pixels == 1.0);
     CHECK(c[3].tess.kind == HFR_COMPARE_TESS_PIXELS && c[3].tess.pixels == 0.5);
-    CHECK(c[4].technique == HFR_TECH_POM && c[4].tess.kind == HFR_COMPARE_TESS_NONE);
+    CHECK(c[4].technique == HFR_TECHNIQUE_POM && c[4].tess.kind == HFR_COMPARE_TESS_NONE);
 
     HfrCompareView v = {"scenes/a.json", "sine", 45.0};
     char key[HFR_COMPARE_KEY_MAX], text[64];

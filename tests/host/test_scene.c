@@ -69,7 +69,7 @@ static void test_full_scene(void)
     CHECK_VEC3(scene.light.color, 1, 0.9, 0.8);
     CHECK_NEAR(scene.light.intensity, 3, 0);
     CHECK_NEAR(scene.light.ambient, 0.05, 1e-7);
-    CHECK(scene.technique.id == HFR_TECH_NORMAL);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_NORMAL);
     CHECK(strcmp(scene.technique.name, "normal") == 0);
     CHECK_VEC3(scene.background, 0.1, 0.2, 0.3);
 }
@@ -126,7 +126,7 @@ static void test_defaults(void)
     CHECK_VEC3(scene.light.color, 1, 1, 1);
     CHECK_NEAR(scene.light.intensity, 1, 0);
     CHECK_NEAR(scene.light.ambient, 0.1, 1e-7);
-    CHECK(scene.technique.id == HFR_TECH_FLAT);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_FLAT);
     CHECK(strcmp(scene.technique.name, "flat") == 0);
     CHECK(scene.output.png[0] == '\0' && scene.output.exr[0] == '\0');
     CHECK_VEC3(scene.background, 0, 0, 0);
@@ -139,7 +139,7 @@ static void test_colour_albedo(void)
     CHECK(scene.material.albedo_map[0] == '\0');
     CHECK_VEC3(scene.material.albedo_color, 0.5, 0.25, 0);
     CHECK_VEC3(scene.light.direction, 0, -1, 0);
-    CHECK(scene.technique.id == HFR_TECH_FLAT);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_FLAT);
 }
 
 static void test_overrides(void)
@@ -162,7 +162,7 @@ static void test_overrides(void)
     CHECK_VEC3(scene.camera.up, 0, 0, -1);
     CHECK(scene.surface.address == HFR_ADDRESS_CLAMP);
     CHECK(scene.material.convention == HFR_DEPTH_MAP);
-    CHECK(scene.technique.id == HFR_TECH_NORMAL);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_NORMAL);
     CHECK(scene.light.type == HFR_LIGHT_POINT);
     CHECK_VEC3(scene.light.position, 1, 2, 3);
     char want[4096];
@@ -173,7 +173,7 @@ static void test_overrides(void)
     CHECK(load("good/full.json", tex, 2, &err) == HFR_OK);
     CHECK(strcmp(scene.material.albedo_map,
                  data_path("good/textures/albedo.png", want, sizeof want)) == 0);
-    CHECK(scene.technique.id == HFR_TECH_FLAT);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_FLAT);
 }
 
 static void check_bad_override(const char *assignment, const char *expect)
@@ -298,13 +298,13 @@ static void test_bad_cases(void)
 
 static void test_technique_lookup(void)
 {
-    CHECK(hfr_scene_technique_find("flat") == HFR_TECH_FLAT);
-    CHECK(hfr_scene_technique_find("normal") == HFR_TECH_NORMAL);
-    CHECK(hfr_scene_technique_find("Normal") == HFR_TECH_COUNT);
-    CHECK(hfr_scene_technique_find(NULL) == HFR_TECH_COUNT);
-    CHECK(strcmp(hfr_scene_technique_name(HFR_TECH_FLAT), "flat") == 0);
-    CHECK(strcmp(hfr_scene_technique_name(HFR_TECH_NORMAL), "normal") == 0);
-    CHECK(strcmp(hfr_scene_technique_name(HFR_TECH_COUNT), "unknown") == 0);
+    CHECK(hfr_scene_technique_find("flat") == HFR_TECHNIQUE_FLAT);
+    CHECK(hfr_scene_technique_find("normal") == HFR_TECHNIQUE_NORMAL);
+    CHECK(hfr_scene_technique_find("Normal") == HFR_TECHNIQUE_COUNT);
+    CHECK(hfr_scene_technique_find(NULL) == HFR_TECHNIQUE_COUNT);
+    CHECK(strcmp(hfr_scene_technique_name(HFR_TECHNIQUE_FLAT), "flat") == 0);
+    CHECK(strcmp(hfr_scene_technique_name(HFR_TECHNIQUE_NORMAL), "normal") == 0);
+    CHECK(strcmp(hfr_scene_technique_name(HFR_TECHNIQUE_COUNT), "unknown") == 0);
 }
 
 int main(void)

@@ -25,7 +25,7 @@ static void test_presets(void)
 {
     HfrError err;
     CHECK(load("\"pom\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.id == HFR_TECH_POM);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_POM);
     CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_SECANT && scene.technique.refine_steps == 1);
     CHECK(scene.technique.min_steps == 8 && scene.technique.max_steps == 32);
     CHECK(scene.technique.shadows == HFR_SHADOW_HARD);
@@ -35,7 +35,7 @@ static void test_presets(void)
     CHECK(load("\"steep\"", NULL, 0, &scene, &err) == HFR_OK);
     CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_NONE);
     CHECK(load("\"parallax-limited\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.id == HFR_TECH_PARALLAX_LIMITED && scene.technique.shadows == HFR_SHADOW_OFF);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_PARALLAX_LIMITED && scene.technique.shadows == HFR_SHADOW_OFF);
     CHECK(load("\"exact\"", NULL, 0, &scene, &err) == HFR_OK);
     CHECK(scene.technique.shadows == HFR_SHADOW_HARD);
 }
@@ -64,11 +64,11 @@ static void test_overrides(void)
     HfrError err;
     const char *sets[] = {"technique.name=\"relief\"", "technique.steps=[2, 9]", "technique.refine=\"binary:3\""};
     CHECK(load("{\"name\": \"pom\", \"shadows\": \"soft\"}", sets, 3, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.id == HFR_TECH_RELIEF && scene.technique.shadows == HFR_SHADOW_SOFT);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.shadows == HFR_SHADOW_SOFT);
     CHECK(scene.technique.min_steps == 2 && scene.technique.max_steps == 9);
     CHECK(scene.technique.refine_steps == 3);
     CHECK(load("\"steep\"", sets, 1, &scene, &err) == HFR_OK); /* a bare name in the file */
-    CHECK(scene.technique.id == HFR_TECH_RELIEF && scene.technique.refine_kind == HFR_REFINE_KIND_BINARY);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.refine_kind == HFR_REFINE_KIND_BINARY);
 }
 
 static void expect_error(const char *technique, const char *field, const char *problem)

@@ -43,9 +43,9 @@ static void make_scene(HfrScene *s, int technique)
     s->technique.id = (HfrTechniqueId)technique;
     s->technique.min_steps = 8;
     s->technique.max_steps = 32;
-    s->technique.refine_kind = technique == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT
-                             : technique == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
-    s->technique.refine_steps = technique == HFR_TECH_RELIEF ? 6 : 1;
+    s->technique.refine_kind = technique == HFR_TECHNIQUE_POM ? HFR_REFINE_KIND_SECANT
+                             : technique == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
+    s->technique.refine_steps = technique == HFR_TECHNIQUE_RELIEF ? 6 : 1;
     s->technique.reference_plane = 1.0f;
     s->technique.parallax_min_cos = 0.1f;
     s->technique.silhouettes = 1;
@@ -127,8 +127,8 @@ int main(void)
     CHECK(hfr_cl_build_program(&fx.ctx, files, 2, NULL, 1, &program, &info, &fx.err) == HFR_OK);
     CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx.err) == HFR_OK);
     CHECK(hfr_cl_build_kernel(program, "hfr_march", &march, &fx.err) == HFR_OK);
-    const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
-                       HFR_TECH_RELIEF, HFR_TECH_EXACT};
+    const int ids[] = {HFR_TECHNIQUE_PARALLAX, HFR_TECHNIQUE_PARALLAX_LIMITED, HFR_TECHNIQUE_STEEP, HFR_TECHNIQUE_POM,
+                       HFR_TECHNIQUE_RELIEF, HFR_TECHNIQUE_EXACT};
     for (int i = 0; i < 6; i++)
         compare(&fx, primary, march, ids[i]);
     clReleaseKernel(primary);

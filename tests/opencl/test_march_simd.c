@@ -60,9 +60,9 @@ static void make_scene(HfrScene *s, const Case *c, int technique)
     s->technique.id = (HfrTechniqueId)technique;
     s->technique.min_steps = 8;
     s->technique.max_steps = 32;
-    s->technique.refine_kind = technique == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT
-                             : technique == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
-    s->technique.refine_steps = technique == HFR_TECH_RELIEF ? 6 : (technique == HFR_TECH_POM ? 3 : 1);
+    s->technique.refine_kind = technique == HFR_TECHNIQUE_POM ? HFR_REFINE_KIND_SECANT
+                             : technique == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
+    s->technique.refine_steps = technique == HFR_TECHNIQUE_RELIEF ? 6 : (technique == HFR_TECHNIQUE_POM ? 3 : 1);
     s->technique.reference_plane = 0.9f;
     s->technique.parallax_min_cos = 0.1f;
     s->technique.silhouettes = c->silhouettes;
@@ -171,8 +171,8 @@ int main(void)
     CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
     CHECK(hfr_kernel_variant_of(plain) == HFR_KERNEL_VARIANT_PLAIN);
     CHECK(hfr_kernel_variant_of(simd) == HFR_KERNEL_VARIANT_SIMD);
-    const int ids[] = {HFR_TECH_PARALLAX, HFR_TECH_PARALLAX_LIMITED, HFR_TECH_STEEP, HFR_TECH_POM,
-                       HFR_TECH_RELIEF, HFR_TECH_EXACT};
+    const int ids[] = {HFR_TECHNIQUE_PARALLAX, HFR_TECHNIQUE_PARALLAX_LIMITED, HFR_TECHNIQUE_STEEP, HFR_TECHNIQUE_POM,
+                       HFR_TECHNIQUE_RELIEF, HFR_TECHNIQUE_EXACT};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         Maps m;
         make_maps(&m, cases[k].tex_w, cases[k].tex_h, cases[k].address, cases[k].convention);

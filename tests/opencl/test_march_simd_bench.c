@@ -75,14 +75,14 @@ static void set_technique(HfrScene *s, const char *name)
     HfrSceneTechnique *t = &s->technique;
     t->silhouettes = 0;
     if (strcmp(name, "exact") == 0) {
-        t->id = HFR_TECH_EXACT;
+        t->id = HFR_TECHNIQUE_EXACT;
         return;
     }
-    t->id = strcmp(name, "relief") == 0 ? HFR_TECH_RELIEF : strcmp(name, "steep") == 0 ? HFR_TECH_STEEP : HFR_TECH_POM;
+    t->id = strcmp(name, "relief") == 0 ? HFR_TECHNIQUE_RELIEF : strcmp(name, "steep") == 0 ? HFR_TECHNIQUE_STEEP : HFR_TECHNIQUE_POM;
     t->min_steps = t->max_steps = 32;
-    t->refine_kind = t->id == HFR_TECH_RELIEF ? HFR_REFINE_KIND_BINARY
-                   : t->id == HFR_TECH_POM    ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_NONE;
-    t->refine_steps = t->id == HFR_TECH_RELIEF ? 6 : 1;
+    t->refine_kind = t->id == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_KIND_BINARY
+                   : t->id == HFR_TECHNIQUE_POM    ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_NONE;
+    t->refine_steps = t->id == HFR_TECHNIQUE_RELIEF ? 6 : 1;
 }
 
 /* Runs primary (unless the march is the packet kernel, which computes the base hits itself, as

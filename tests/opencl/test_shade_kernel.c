@@ -82,7 +82,7 @@ static void base_scene(HfrScene *s)
     s->light.intensity = 2.0f;
     s->light.ambient = 0.1f;
     s->background[0] = 0.25f;
-    s->technique.id = HFR_TECH_FLAT;
+    s->technique.id = HFR_TECHNIQUE_FLAT;
 }
 
 static void check_rgb(const float c[4], double r, double g, double b, double tol)
@@ -120,7 +120,7 @@ static void test_normal_map(Rig *rig)
 {
     HfrScene s;
     base_scene(&s);
-    s.technique.id = HFR_TECH_NORMAL;
+    s.technique.id = HFR_TECHNIQUE_NORMAL;
     HfrTextures t;
     flat_textures(&t);
     float texels[4 * 4];
@@ -150,7 +150,7 @@ static void test_height_ramp(Rig *rig, HfrHeightConvention convention)
 {
     HfrScene s;
     base_scene(&s);
-    s.technique.id = HFR_TECH_NORMAL;
+    s.technique.id = HFR_TECHNIQUE_NORMAL;
     s.material.convention = convention;
     s.light.direction[0] = -0.6f;
     s.light.direction[1] = -0.8f;

@@ -27,14 +27,14 @@ enum { WRAP = HFR_ADDRESS_WRAP_MODE, CLAMP = HFR_ADDRESS_CLAMP_MODE };
 enum { HEIGHT = HFR_CONVENTION_HEIGHT, DEPTH = HFR_CONVENTION_DEPTH };
 
 static const Case cases[] = {
-    {97, 61, 40, 24, 64, 64, WRAP, HEIGHT, HFR_TECH_RELIEF, HFR_SHADOW_HARD, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
-    {97, 61, 97, 61, 64, 64, WRAP, HEIGHT, HFR_TECH_POM, HFR_SHADOW_SOFT, HFR_LIGHT_POINT, 1, 1, 0},
-    {83, 45, 33, 45, 60, 44, WRAP, DEPTH, HFR_TECH_STEEP, HFR_SHADOW_HARD, HFR_LIGHT_POINT, 1, 0, 0},
-    {71, 53, 256, 256, 60, 44, CLAMP, HEIGHT, HFR_TECH_EXACT, HFR_SHADOW_HARD, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
-    {129, 37, 17, 19, 32, 48, CLAMP, DEPTH, HFR_TECH_EXACT, HFR_SHADOW_SOFT, HFR_LIGHT_DIRECTIONAL, 1, 0, 1},
-    {64, 48, 64, 48, 64, 64, WRAP, HEIGHT, HFR_TECH_PARALLAX, HFR_SHADOW_OFF, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
-    {61, 47, 32, 32, 64, 64, WRAP, HEIGHT, HFR_TECH_FLAT, HFR_SHADOW_OFF, HFR_LIGHT_POINT, 1, 1, 1},
-    {61, 47, 61, 47, 64, 64, WRAP, HEIGHT, HFR_TECH_NORMAL, HFR_SHADOW_OFF, HFR_LIGHT_DIRECTIONAL, 0, 0, 0},
+    {97, 61, 40, 24, 64, 64, WRAP, HEIGHT, HFR_TECHNIQUE_RELIEF, HFR_SHADOW_HARD, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
+    {97, 61, 97, 61, 64, 64, WRAP, HEIGHT, HFR_TECHNIQUE_POM, HFR_SHADOW_SOFT, HFR_LIGHT_POINT, 1, 1, 0},
+    {83, 45, 33, 45, 60, 44, WRAP, DEPTH, HFR_TECHNIQUE_STEEP, HFR_SHADOW_HARD, HFR_LIGHT_POINT, 1, 0, 0},
+    {71, 53, 256, 256, 60, 44, CLAMP, HEIGHT, HFR_TECHNIQUE_EXACT, HFR_SHADOW_HARD, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
+    {129, 37, 17, 19, 32, 48, CLAMP, DEPTH, HFR_TECHNIQUE_EXACT, HFR_SHADOW_SOFT, HFR_LIGHT_DIRECTIONAL, 1, 0, 1},
+    {64, 48, 64, 48, 64, 64, WRAP, HEIGHT, HFR_TECHNIQUE_PARALLAX, HFR_SHADOW_OFF, HFR_LIGHT_DIRECTIONAL, 1, 1, 1},
+    {61, 47, 32, 32, 64, 64, WRAP, HEIGHT, HFR_TECHNIQUE_FLAT, HFR_SHADOW_OFF, HFR_LIGHT_POINT, 1, 1, 1},
+    {61, 47, 61, 47, 64, 64, WRAP, HEIGHT, HFR_TECHNIQUE_NORMAL, HFR_SHADOW_OFF, HFR_LIGHT_DIRECTIONAL, 0, 0, 0},
 };
 
 /* The maps of a case: waves plus a checker step (height), colours and tilted normals that vary
@@ -94,7 +94,7 @@ static void make_scene(HfrScene *s, const Case *c)
     s->technique.id = (HfrTechniqueId)c->technique;
     s->technique.min_steps = 8;
     s->technique.max_steps = 32;
-    s->technique.refine_kind = c->technique == HFR_TECH_POM ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_BINARY;
+    s->technique.refine_kind = c->technique == HFR_TECHNIQUE_POM ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_BINARY;
     s->technique.refine_steps = 4;
     s->technique.reference_plane = 1.0f;
     s->technique.parallax_min_cos = 0.1f;
@@ -117,7 +117,7 @@ static void run(ClFixture *fx, const Kernels *k, cl_kernel shade, const HfrRende
             size_t size[2] = {(size_t)(c->width - tx < c->tile_w ? c->width - tx : c->tile_w),
                               (size_t)(c->height - ty < c->tile_h ? c->height - ty : c->tile_h)};
             CHECK(hfr_stage_primary_enqueue(fx->ctx.queue, k->primary, p, b, origin, size, NULL, &fx->err) == HFR_OK);
-            if (c->technique >= HFR_TECH_PARALLAX)
+            if (c->technique >= HFR_TECHNIQUE_PARALLAX)
                 CHECK(hfr_stage_march_enqueue(fx->ctx.queue, k->march, p, b, origin, size, NULL, &fx->err) == HFR_OK);
             CHECK(hfr_stage_shade_enqueue(fx->ctx.queue, shade, p, b, origin, size, NULL, &fx->err) == HFR_OK);
         }
