@@ -73,6 +73,16 @@ static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __
     return 1;
 }
 
+/* hfr_technique_no_path's miss in every pixel of the block: the id has no packet path. */
+static void packet_store_no_path(const SimdBlock *b, int width, __global HfrHit *hits)
+{
+    HfrHit h = simd_miss();
+    h.iterations = HFR_HIT_NO_PATH;
+    for (int y = b->y0; y < min(b->y0 + HFR_SIMD_ROWS, b->y_end); y++)
+        for (int x = b->x0; x < min(b->x0 + HFR_SIMD_COLUMNS, b->x_end); x++)
+            hits[y * width + x] = h;
+}
+
 /* Writes the active lanes' hits as hfr_march would, and the others' misses. */
 static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimdSearch *search,
                          __global HfrHit *hits)
@@ -163,13 +173,24 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
         return;
     SimdScene s = {&cam, &surf, &mat, &tech};
     HfrHeightField hf = {height_map, mat.height_width, mat.height_height, surf.address, mat.convention};
-    if (tech.id == HFR_TECHNIQUE_EXACT) {
+    switch ((HfrTechniqueId)tech.id) { /* every id, no default: as hfr_technique_march's */
+    case HFR_TECHNIQUE_EXACT:
         packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
         return;
-    }
-    if (tech.id == HFR_TECHNIQUE_PARALLAX || tech.id == HFR_TECHNIQUE_PARALLAX_LIMITED) {
+    case HFR_TECHNIQUE_PARALLAX:
+    case HFR_TECHNIQUE_PARALLAX_LIMITED:
         packet_parallax(&s, &hf, &b, hits);
         return;
+    case HFR_TECHNIQUE_STEEP:
+    case HFR_TECHNIQUE_POM:
+    case HFR_TECHNIQUE_RELIEF:
+        packet_search(&s, &hf, &b, hits);
+        return;
+    case HFR_TECHNIQUE_FLAT:
+    case HFR_TECHNIQUE_NORMAL:
+    case HFR_TECHNIQUE_TESSELLATION:
+    case HFR_TECHNIQUE_COUNT:
+        break;
     }
-    packet_search(&s, &hf, &b, hits);
+    packet_store_no_path(&b, cam.width, hits);
 }

@@ -75,11 +75,11 @@ HFR_INLINE HfrHeightField hfr_pixel_refs_height_field(const HfrPixelRefs *s, con
     return hf;
 }
 
-/* Shading normal: the quad's for flat; otherwise the normal map, or the height map's central
+/* Shading normal: the quad's for flat (HFR_TRAIT_QUAD_NORMAL); otherwise the normal map, or the height map's central
  * differences, at the (displaced) hit coordinates. */
 HFR_INLINE hfr_float4 hfr_pixel_normal(const HfrPixelRefs *s, const HfrPixelMaps *m, float u, float v)
 {
-    if (s->tech->id == HFR_TECHNIQUE_FLAT)
+    if (hfr_technique_has(s->tech->id, HFR_TRAIT_QUAD_NORMAL))
         return s->surf->normal;
     if (s->mat->has_normal_map)
         return hfr_tangent_to_world(s->surf, hfr_normal_from_map(m->normal, s->mat, s->surf, u, v));
@@ -103,7 +103,7 @@ HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps 
         return 0.0f;
     if (s->tech->shadows == HFR_SHADOWS_SOFT)
         return hfr_shadow_soft(&hf, &r, d_hit, s->tech->shadow_steps, s->tech->shadow_softness, &fetches);
-    if (s->tech->id == HFR_TECHNIQUE_EXACT)
+    if (hfr_technique_has(s->tech->id, HFR_TRAIT_EXACT_SHADOWS))
         return hfr_shadow_exact(&hf, m->pyramid, s->pyramid, &r, d_hit, &fetches);
     return hfr_shadow_hard(&hf, &r, d_hit, s->tech->shadow_steps, &fetches);
 }

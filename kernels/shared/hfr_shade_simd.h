@@ -92,7 +92,7 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_pixel_normal(const HfrPixelRefs *s, const H
                                                   const HfrHeightField *hf, hfr_vf u, hfr_vf v)
 {
     const HfrMaterialParams *mat = s->mat;
-    if (s->tech->id == HFR_TECHNIQUE_FLAT)
+    if (hfr_technique_has(s->tech->id, HFR_TRAIT_QUAD_NORMAL))
         return hfr_simd_splat(s->surf->normal);
     if (mat->has_normal_map) {
         HfrSimdVec3 c = hfr_simd_sample3(m->normal, mat->normal_width, mat->normal_height,
@@ -184,7 +184,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_visibility(const HfrPixelRefs *s, const HfrPixel
     hfr_vf visibility;
     if (t->shadows == HFR_SHADOWS_SOFT)
         visibility = hfr_simd_shadow_soft(hf, &r, d_hit, t->shadow_steps, t->shadow_softness);
-    else if (t->id == HFR_TECHNIQUE_EXACT)
+    else if (hfr_technique_has(t->id, HFR_TRAIT_EXACT_SHADOWS))
         visibility = hfr_simd_shadow_exact(hf, m, s->pyramid, &r, d_hit, live);
     else
         visibility = hfr_simd_shadow_hard(hf, &r, d_hit, t->shadow_steps, live);

@@ -18,22 +18,43 @@ HFR_INLINE HfrMarchResult hfr_technique_exact(const HfrHeightField *hf, const HF
     return r;
 }
 
-/* pyramid / pp: the height map's max-mipmap, used by `exact` only (may be NULL otherwise). */
+/* No algorithm for the id: a miss whose steps (the hit's iterations) say so. */
+HFR_INLINE HfrMarchResult hfr_technique_no_path(void)
+{
+    HfrMarchResult r;
+    r.d = 0.0f;
+    r.fetches = 0u;
+    r.steps = HFR_HIT_NO_PATH;
+    r.found = 0u;
+    return r;
+}
+
+/* pyramid / pp: the height map's max-mipmap, used by `exact` only (may be NULL otherwise).
+ * Every id has its case and there is no default, so the compilers' -Wswitch names an id of
+ * hfr_technique_table.h left out; one that does not march reaches no algorithm. */
 HFR_INLINE HfrMarchResult hfr_technique_march(const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
                                               const HfrPyramidParams *pp, const HfrReliefRay *ray,
                                               const HfrTechniqueParams *t)
 {
-    switch (t->id) {
+    switch ((HfrTechniqueId)t->id) {
     case HFR_TECHNIQUE_EXACT:
         return hfr_technique_exact(hf, pyramid, pp, ray);
     case HFR_TECHNIQUE_PARALLAX:
         return hfr_march_parallax(hf, ray, t->reference_plane, t->parallax_min_cos);
     case HFR_TECHNIQUE_PARALLAX_LIMITED:
         return hfr_march_parallax_limited(hf, ray, t->reference_plane);
-    default: /* steep, pom, relief: presets of the same search */
+    case HFR_TECHNIQUE_STEEP: /* steep, pom, relief: presets of the same search */
+    case HFR_TECHNIQUE_POM:
+    case HFR_TECHNIQUE_RELIEF:
         return hfr_march_search(hf, ray, t->min_steps, t->max_steps, t->refine_kind,
                                 t->refine_steps);
+    case HFR_TECHNIQUE_FLAT: /* the base-quad hit is theirs */
+    case HFR_TECHNIQUE_NORMAL:
+    case HFR_TECHNIQUE_TESSELLATION: /* rasterized */
+    case HFR_TECHNIQUE_COUNT:
+        break;
     }
+    return hfr_technique_no_path();
 }
 
 /* 1 when uv lies on the quad itself: [0, tiling] in each axis. */

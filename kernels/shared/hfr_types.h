@@ -75,6 +75,9 @@ typedef struct HfrTechniqueParams {
 } HfrTechniqueParams;
 
 #define HFR_HIT_FLAG_HIT 1u
+/* HfrHit.iterations of a miss from a march that has no path for the technique (not in the
+ * march's switch, or a technique that does not march): tests catch it (test_technique_*). */
+#define HFR_HIT_NO_PATH 0xffffffffu
 
 /* One pixel of the hit buffer: what every technique produces and shading consumes. */
 typedef struct HfrHit {
