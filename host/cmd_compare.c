@@ -330,7 +330,7 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
 {
     static Overrides o;
     static HfrScene scene;
-    const HfrCompareConfig exact = {HFR_TECHNIQUE_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+    const HfrCompareConfig exact = {HFR_TECHNIQUE_EXACT, 0, {0, 0, 0}, 0, {HFR_REFINE_NONE, 0},
                                     {HFR_COMPARE_TESS_NONE, 0, 0.0}};
     view_overrides(run, src, angle, &o);
     config_overrides(&exact, &o);

@@ -80,7 +80,7 @@ static void cell_label(const HfrSceneTechnique *t, char *out, size_t size)
         snprintf(out, size, "%s %dx%d", t->name, t->tess_level, t->tess_level);
     else if (!hfr_technique_has(t->id, HFR_TRAIT_SEARCHES))
         snprintf(out, size, "%s", t->name);
-    else if (t->refine_kind == HFR_REFINE_KIND_NONE)
+    else if (t->refine_kind == HFR_REFINE_NONE)
         snprintf(out, size, "%s %d:%d", t->name, t->min_steps, t->max_steps);
     else
         snprintf(out, size, "%s %d:%d%s%d", t->name, t->min_steps, t->max_steps,

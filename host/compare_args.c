@@ -96,13 +96,13 @@ static int parse_refine_item(const char *item, HfrCompareRefine *r)
     const char *colon = strchr(item, ':');
     size_t kind_len = colon ? (size_t)(colon - item) : strlen(item);
     if (!colon && strcmp(item, "none") == 0) {
-        *r = (HfrCompareRefine){HFR_REFINE_KIND_NONE, 0};
+        *r = (HfrCompareRefine){HFR_REFINE_NONE, 0};
         return 1;
     }
     if (kind_len == 6 && strncmp(item, "secant", 6) == 0)
-        *r = (HfrCompareRefine){HFR_REFINE_KIND_SECANT, 1};
+        *r = (HfrCompareRefine){HFR_REFINE_SECANT, 1};
     else if (kind_len == 6 && strncmp(item, "binary", 6) == 0)
-        *r = (HfrCompareRefine){HFR_REFINE_KIND_BINARY, 6};
+        *r = (HfrCompareRefine){HFR_REFINE_BINARY, 6};
     else
         return 0;
     return !colon || parse_int(colon + 1, 1, HFR_MAX_REFINE_STEPS, &r->steps);
@@ -358,7 +358,7 @@ void hfr_compare_args_steps_text(const HfrCompareSteps *s, char *out, size_t siz
 void hfr_compare_args_refine_text(const HfrCompareRefine *r, char *out, size_t size)
 {
     static const char *const kinds[] = {"none", "secant", "binary"};
-    if (r->kind == HFR_REFINE_KIND_NONE)
+    if (r->kind == HFR_REFINE_NONE)
         snprintf(out, size, "none");
     else
         snprintf(out, size, "%s:%d", kinds[r->kind], r->steps);

@@ -55,8 +55,8 @@ static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrComp
     HfrCompareRefine refine[HFR_COMPARE_MAX_ITEMS], preset;
     hfr_scene_technique_refine_preset(t, &preset.kind, &preset.steps);
     int n = 1;
-    if (preset.kind == HFR_REFINE_KIND_NONE)
-        refine[0] = (HfrCompareRefine){HFR_REFINE_KIND_NONE, 0};
+    if (preset.kind == HFR_REFINE_NONE)
+        refine[0] = (HfrCompareRefine){HFR_REFINE_NONE, 0};
     else
         n = refine_items(a, preset, refine);
     for (int s = 0; s < a->steps_count; s++)
@@ -73,7 +73,7 @@ static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrComp
 static HfrStatus add_tessellations(const HfrCompareArgs *a, HfrCompareConfig *out, int *count,
                                    HfrError *err)
 {
-    HfrCompareConfig c = {HFR_TECHNIQUE_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+    HfrCompareConfig c = {HFR_TECHNIQUE_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_NONE, 0},
                           {HFR_COMPARE_TESS_LEVEL, 64, 0.0}};
     if (!a->tess_level_count && !a->tess_pixels_count)
         return add(&c, out, count, err);
@@ -99,7 +99,7 @@ static int lists_technique(const HfrCompareArgs *a, HfrTechniqueId t)
 static int lists_refine_none(const HfrCompareArgs *a)
 {
     for (int i = 0; i < a->refine_count; i++)
-        if (a->refine[i].kind == HFR_REFINE_KIND_NONE)
+        if (a->refine[i].kind == HFR_REFINE_NONE)
             return 1;
     return 0;
 }
@@ -115,7 +115,7 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
         } else if (hfr_technique_has(t, HFR_TRAIT_RASTERIZED)) {
             add_tessellations(a, out, count, err);
         } else {
-            HfrCompareConfig c = {t, 0, {0, 0, 0}, 0, {HFR_REFINE_KIND_NONE, 0},
+            HfrCompareConfig c = {t, 0, {0, 0, 0}, 0, {HFR_REFINE_NONE, 0},
                                   {HFR_COMPARE_TESS_NONE, 0, 0.0}};
             add(&c, out, count, err);
         }

@@ -34,7 +34,7 @@ static void surface_params(const HfrSceneSurface *s, HfrSurfaceParams *p)
     p->size_tiling.y = s->size[1];
     p->size_tiling.z = s->uv_tiling[0];
     p->size_tiling.w = s->uv_tiling[1];
-    p->address = s->address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE : HFR_ADDRESS_WRAP_MODE;
+    p->address = (hfr_int)s->address;
 }
 
 static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, HfrMaterialParams *p)
@@ -50,7 +50,7 @@ static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, H
     p->has_albedo_map = tex->has_albedo;
     p->has_height_map = tex->has_height;
     p->has_normal_map = tex->has_normal;
-    p->convention = m->convention == HFR_DEPTH_MAP ? HFR_CONVENTION_DEPTH : HFR_CONVENTION_HEIGHT;
+    p->convention = (hfr_int)m->convention;
     p->depth_scale = m->depth_scale;
     p->specular = m->specular;
     p->shininess = m->shininess;
@@ -58,16 +58,12 @@ static void material_params(const HfrSceneMaterial *m, const HfrTextures *tex, H
 
 static void light_params(const HfrSceneLight *l, HfrLightParams *p)
 {
-    p->type = l->type == HFR_LIGHT_POINT ? HFR_LIGHT_POINT_TYPE : HFR_LIGHT_DIRECTIONAL_TYPE;
+    p->type = (hfr_int)l->type;
     p->direction = hfr_normalize(v3(l->direction));
     p->position = v3(l->position);
     p->radiance = hfr_scale(v3(l->color), l->intensity);
     p->ambient = l->ambient;
 }
-
-/* Scene and kernel refine and shadow ids are kept equal; the static asserts say so. */
-_Static_assert((int)HFR_REFINE_KIND_BINARY == HFR_REFINE_BINARY, "refine ids");
-_Static_assert((int)HFR_SHADOW_SOFT == HFR_SHADOWS_SOFT, "shadow ids");
 
 static void technique_params(const HfrSceneTechnique *t, HfrTechniqueParams *p)
 {

@@ -174,7 +174,7 @@ static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, co
             return HFR_OK;
         char *end = NULL;
         long n = strtol(colon + 1, &end, 10);
-        if (k == HFR_REFINE_KIND_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
+        if (k == HFR_REFINE_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
             return hfr_scene_field_error(c, path, "\"%.64s\": the count after ':' must be an integer in [1, %d] "
                                "(and \"none\" takes none)", text, HFR_MAX_REFINE_STEPS);
         out[1] = (int)n;

@@ -6,15 +6,11 @@
 #include <stddef.h>
 
 #include "error.h"
-#include "shared/hfr_technique_table.h"
+/* the enums of kernels/shared (HfrTechniqueId, HfrAddressMode, ...): one per concept, host and
+ * kernels alike */
+#include "shared/hfr_types.h"
 
 #define HFR_SCENE_PATH_MAX 4096
-
-typedef enum HfrAddressMode { HFR_ADDRESS_WRAP = 0, HFR_ADDRESS_CLAMP = 1 } HfrAddressMode;
-typedef enum HfrHeightConvention { HFR_HEIGHT_MAP = 0, HFR_DEPTH_MAP = 1 } HfrHeightConvention;
-typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL = 0, HFR_LIGHT_POINT = 1 } HfrLightType;
-typedef enum HfrRefineKind { HFR_REFINE_KIND_NONE = 0, HFR_REFINE_KIND_SECANT, HFR_REFINE_KIND_BINARY } HfrRefineKind;
-typedef enum HfrShadowMode { HFR_SHADOW_OFF = 0, HFR_SHADOW_HARD, HFR_SHADOW_SOFT } HfrShadowMode;
 
 typedef struct HfrSceneCamera {
     float position[3];

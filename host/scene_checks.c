@@ -97,7 +97,7 @@ static int light_has_position(const cJSON *root)
 static HfrStatus check_light(const HfrSceneContext *c)
 {
     HfrSceneLight *l = &c->scene->light;
-    if (l->type == HFR_LIGHT_POINT) {
+    if (l->type == HFR_LIGHT_POINT_TYPE) {
         if (!light_has_position(c->root))
             return hfr_scene_field_error(c, "light.position",
                                "required field is missing (light.type is \"point\")");

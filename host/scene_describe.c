@@ -5,18 +5,18 @@
 
 static const char *refine_name(HfrRefineKind k)
 {
-    return k == HFR_REFINE_KIND_SECANT ? "secant" : k == HFR_REFINE_KIND_BINARY ? "binary" : "none";
+    return k == HFR_REFINE_SECANT ? "secant" : k == HFR_REFINE_BINARY ? "binary" : "none";
 }
 
 static const char *shadow_name(HfrShadowMode m)
 {
-    return m == HFR_SHADOW_HARD ? "hard" : m == HFR_SHADOW_SOFT ? "soft" : "off";
+    return m == HFR_SHADOWS_HARD ? "hard" : m == HFR_SHADOWS_SOFT ? "soft" : "off";
 }
 
 void hfr_scene_describe_technique(const HfrSceneTechnique *t, char *out, size_t size)
 {
     char refine[32];
-    if (t->refine_kind == HFR_REFINE_KIND_NONE)
+    if (t->refine_kind == HFR_REFINE_NONE)
         snprintf(refine, sizeof refine, "none");
     else
         snprintf(refine, sizeof refine, "%s:%d", refine_name(t->refine_kind), t->refine_steps);

@@ -5,7 +5,6 @@
 #include <string.h>
 
 #include "shared/hfr_limits.h"
-#include "shared/hfr_march.h"
 
 #define OFF(member) offsetof(HfrScene, member)
 
@@ -192,7 +191,7 @@ void hfr_scene_fields_presets(HfrSceneTechnique *t)
         t->refine_steps = p->refine_steps;
     }
     if (t->refine_steps < 0)
-        t->refine_steps = t->refine_kind == HFR_REFINE_KIND_BINARY ? 6 : 1;
+        t->refine_steps = t->refine_kind == HFR_REFINE_BINARY ? 6 : 1;
     if ((int)t->shadows < 0)
         t->shadows = (HfrShadowMode)p->shadows;
 }

@@ -84,10 +84,7 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
     }
     clamp_unit(&tex->height);
     if (hfr_height_pyramid_build(tex->height.pixels, tex->height.width, tex->height.height,
-                                 scene->surface.address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE
-                                                                             : HFR_ADDRESS_WRAP_MODE,
-                                 m->convention == HFR_DEPTH_MAP ? HFR_CONVENTION_DEPTH
-                                                                : HFR_CONVENTION_HEIGHT,
+                                 (int)scene->surface.address, (int)m->convention,
                                  &tex->pyramid, err) != HFR_OK) {
         hfr_textures_free(tex);
         return err->status;

@@ -7,10 +7,6 @@
 #include "hfr_limits.h"
 #include "hfr_relief.h"
 
-#define HFR_REFINE_NONE 0
-#define HFR_REFINE_SECANT 1
-#define HFR_REFINE_BINARY 2
-
 typedef struct HfrMarchResult {
     float d;           /* depth of the hit along the ray */
     hfr_uint fetches;  /* height fetches spent */

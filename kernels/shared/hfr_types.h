@@ -25,14 +25,12 @@ typedef struct HfrSurfaceParams {
     hfr_float4 bitangent; /* +v = normal x tangent */
     hfr_float4 normal;
     hfr_float4 size_tiling; /* x, y: size in world units; z, w: uv tiling */
-    hfr_int address;        /* HFR_ADDRESS_* */
+    hfr_int address;        /* HfrAddressMode */
     hfr_int pad0, pad1, pad2;
 } HfrSurfaceParams;
 
-#define HFR_ADDRESS_WRAP_MODE 0
-#define HFR_ADDRESS_CLAMP_MODE 1
-#define HFR_CONVENTION_HEIGHT 0
-#define HFR_CONVENTION_DEPTH 1
+typedef enum HfrAddressMode { HFR_ADDRESS_WRAP_MODE = 0, HFR_ADDRESS_CLAMP_MODE = 1 } HfrAddressMode;
+typedef enum HfrHeightConvention { HFR_CONVENTION_HEIGHT = 0, HFR_CONVENTION_DEPTH = 1 } HfrHeightConvention;
 
 /* Texture sizes and material constants. Textures are float buffers: height 1 channel,
  * albedo and normal 4 channels (linear RGBA; normal xyz in [0,1] encoding). */
@@ -44,8 +42,7 @@ typedef struct HfrMaterialParams {
     float depth_scale, specular, shininess, pad2;
 } HfrMaterialParams;
 
-#define HFR_LIGHT_DIRECTIONAL_TYPE 0
-#define HFR_LIGHT_POINT_TYPE 1
+typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL_TYPE = 0, HFR_LIGHT_POINT_TYPE = 1 } HfrLightType;
 
 typedef struct HfrLightParams {
     hfr_float4 direction; /* unit, the direction light travels (directional) */
@@ -56,16 +53,15 @@ typedef struct HfrLightParams {
     hfr_int pad0, pad1;
 } HfrLightParams;
 
-#define HFR_SHADOWS_OFF 0
-#define HFR_SHADOWS_HARD 1
-#define HFR_SHADOWS_SOFT 2
+typedef enum HfrShadowMode { HFR_SHADOWS_OFF = 0, HFR_SHADOWS_HARD = 1, HFR_SHADOWS_SOFT = 2 } HfrShadowMode;
+typedef enum HfrRefineKind { HFR_REFINE_NONE = 0, HFR_REFINE_SECANT = 1, HFR_REFINE_BINARY = 2 } HfrRefineKind;
 
 typedef struct HfrTechniqueParams {
     hfr_int id;                      /* HfrTechniqueId */
     hfr_int min_steps, max_steps;    /* linear search samples at N.V = 1 and N.V = 0 */
-    hfr_int refine_kind;             /* HFR_REFINE_* (hfr_march.h) */
+    hfr_int refine_kind;             /* HfrRefineKind */
     hfr_int refine_steps;            /* estimates of the refinement */
-    hfr_int shadows;                 /* HFR_SHADOWS_* */
+    hfr_int shadows;                 /* HfrShadowMode */
     hfr_int silhouettes;             /* 1: rays leaving the quad's [0,1]^2 before a hit miss */
     hfr_int shadow_steps;            /* linear samples along a shadow ray */
     float reference_plane;           /* height of the base quad within the relief, [0, 1] */

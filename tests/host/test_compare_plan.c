@@ -72,9 +72,9 @@ static void test_defaults(void)
     int n;
     CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
     CHECK(n == 2 + 4 * 3); /* parallax, parallax-limited; steep, pom, relief x 4 steps */
-    CHECK(c[2].technique == HFR_TECHNIQUE_STEEP && c[2].refine.kind == HFR_REFINE_KIND_NONE);
-    CHECK(c[6].technique == HFR_TECHNIQUE_POM && c[6].refine.kind == HFR_REFINE_KIND_SECANT && c[6].refine.steps == 1);
-    CHECK(c[10].technique == HFR_TECHNIQUE_RELIEF && c[10].refine.kind == HFR_REFINE_KIND_BINARY && c[10].refine.steps == 6);
+    CHECK(c[2].technique == HFR_TECHNIQUE_STEEP && c[2].refine.kind == HFR_REFINE_NONE);
+    CHECK(c[6].technique == HFR_TECHNIQUE_POM && c[6].refine.kind == HFR_REFINE_SECANT && c[6].refine.steps == 1);
+    CHECK(c[10].technique == HFR_TECHNIQUE_RELIEF && c[10].refine.kind == HFR_REFINE_BINARY && c[10].refine.steps == 6);
 }
 
 static void test_configs(void)

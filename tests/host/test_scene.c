@@ -59,12 +59,12 @@ static void test_full_scene(void)
     CHECK_VEC3(scene.surface.tangent, 1, 0, 0); /* (1,1,0) made orthogonal to the normal */
     CHECK_NEAR(scene.surface.uv_tiling[0], 2, 0);
     CHECK_NEAR(scene.surface.uv_tiling[1], 3, 0);
-    CHECK(scene.surface.address == HFR_ADDRESS_CLAMP);
-    CHECK(scene.material.convention == HFR_DEPTH_MAP);
+    CHECK(scene.surface.address == HFR_ADDRESS_CLAMP_MODE);
+    CHECK(scene.material.convention == HFR_CONVENTION_DEPTH);
     CHECK_NEAR(scene.material.depth_scale, 0.25, 0);
     CHECK_NEAR(scene.material.specular, 0.5, 0);
     CHECK_NEAR(scene.material.shininess, 64, 0);
-    CHECK(scene.light.type == HFR_LIGHT_POINT);
+    CHECK(scene.light.type == HFR_LIGHT_POINT_TYPE);
     CHECK_VEC3(scene.light.position, 1, 5, 2);
     CHECK_VEC3(scene.light.color, 1, 0.9, 0.8);
     CHECK_NEAR(scene.light.intensity, 3, 0);
@@ -112,15 +112,15 @@ static void test_defaults(void)
     CHECK_VEC3(scene.surface.tangent, 1, 0, 0);
     CHECK_NEAR(scene.surface.uv_tiling[0], 1, 0);
     CHECK_NEAR(scene.surface.uv_tiling[1], 1, 0);
-    CHECK(scene.surface.address == HFR_ADDRESS_WRAP);
+    CHECK(scene.surface.address == HFR_ADDRESS_WRAP_MODE);
     CHECK(scene.material.albedo_map[0] == '\0');
     CHECK_VEC3(scene.material.albedo_color, 0.8, 0.8, 0.8);
     CHECK(scene.material.height_map[0] == '\0' && scene.material.normal_map[0] == '\0');
     CHECK_NEAR(scene.material.depth_scale, 0.1, 1e-7);
-    CHECK(scene.material.convention == HFR_HEIGHT_MAP);
+    CHECK(scene.material.convention == HFR_CONVENTION_HEIGHT);
     CHECK_NEAR(scene.material.specular, 0.2, 1e-7);
     CHECK_NEAR(scene.material.shininess, 32, 0);
-    CHECK(scene.light.type == HFR_LIGHT_DIRECTIONAL);
+    CHECK(scene.light.type == HFR_LIGHT_DIRECTIONAL_TYPE);
     double l = sqrt(0.25 + 1 + 0.09); /* the default direction, normalised */
     CHECK_VEC3(scene.light.direction, -0.5 / l, -1 / l, -0.3 / l);
     CHECK_VEC3(scene.light.color, 1, 1, 1);
@@ -160,10 +160,10 @@ static void test_overrides(void)
     CHECK(load("good/minimal.json", overrides, 10, &err) == HFR_OK);
     CHECK_NEAR(scene.camera.fov_y_deg, 60, 0);
     CHECK_VEC3(scene.camera.up, 0, 0, -1);
-    CHECK(scene.surface.address == HFR_ADDRESS_CLAMP);
-    CHECK(scene.material.convention == HFR_DEPTH_MAP);
+    CHECK(scene.surface.address == HFR_ADDRESS_CLAMP_MODE);
+    CHECK(scene.material.convention == HFR_CONVENTION_DEPTH);
     CHECK(scene.technique.id == HFR_TECHNIQUE_NORMAL);
-    CHECK(scene.light.type == HFR_LIGHT_POINT);
+    CHECK(scene.light.type == HFR_LIGHT_POINT_TYPE);
     CHECK_VEC3(scene.light.position, 1, 2, 3);
     char want[4096];
     CHECK(strcmp(scene.output.png, data_path("good/a/b.png", want, sizeof want)) == 0);

@@ -26,18 +26,18 @@ static void test_presets(void)
     HfrError err;
     CHECK(load("\"pom\"", NULL, 0, &scene, &err) == HFR_OK);
     CHECK(scene.technique.id == HFR_TECHNIQUE_POM);
-    CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_SECANT && scene.technique.refine_steps == 1);
+    CHECK(scene.technique.refine_kind == HFR_REFINE_SECANT && scene.technique.refine_steps == 1);
     CHECK(scene.technique.min_steps == 8 && scene.technique.max_steps == 32);
-    CHECK(scene.technique.shadows == HFR_SHADOW_HARD);
+    CHECK(scene.technique.shadows == HFR_SHADOWS_HARD);
     CHECK(scene.technique.reference_plane == 1.0f && !scene.technique.silhouettes);
     CHECK(load("\"relief\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_BINARY && scene.technique.refine_steps == 6);
+    CHECK(scene.technique.refine_kind == HFR_REFINE_BINARY && scene.technique.refine_steps == 6);
     CHECK(load("\"steep\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_NONE);
+    CHECK(scene.technique.refine_kind == HFR_REFINE_NONE);
     CHECK(load("\"parallax-limited\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.id == HFR_TECHNIQUE_PARALLAX_LIMITED && scene.technique.shadows == HFR_SHADOW_OFF);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_PARALLAX_LIMITED && scene.technique.shadows == HFR_SHADOWS_OFF);
     CHECK(load("\"exact\"", NULL, 0, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.shadows == HFR_SHADOW_HARD);
+    CHECK(scene.technique.shadows == HFR_SHADOWS_HARD);
 }
 
 static void test_parameters(void)
@@ -47,12 +47,12 @@ static void test_parameters(void)
                " \"silhouettes\": true, \"reference_plane\": 0.5, \"shadow_steps\": 40}",
                NULL, 0, &scene, &err) == HFR_OK);
     CHECK(scene.technique.min_steps == 4 && scene.technique.max_steps == 64);
-    CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_SECANT && scene.technique.refine_steps == 3);
-    CHECK(scene.technique.shadows == HFR_SHADOW_SOFT && scene.technique.silhouettes == 1);
+    CHECK(scene.technique.refine_kind == HFR_REFINE_SECANT && scene.technique.refine_steps == 3);
+    CHECK(scene.technique.shadows == HFR_SHADOWS_SOFT && scene.technique.silhouettes == 1);
     CHECK(scene.technique.reference_plane == 0.5f && scene.technique.shadow_steps == 40);
     CHECK(load("{\"name\": \"pom\", \"steps\": 16, \"refine\": \"binary\"}", NULL, 0, &scene, &err) == HFR_OK);
     CHECK(scene.technique.min_steps == 16 && scene.technique.max_steps == 16);
-    CHECK(scene.technique.refine_kind == HFR_REFINE_KIND_BINARY && scene.technique.refine_steps == 6);
+    CHECK(scene.technique.refine_kind == HFR_REFINE_BINARY && scene.technique.refine_steps == 6);
     char desc[512];
     hfr_scene_describe_technique(&scene.technique, desc, sizeof desc);
     CHECK_STR_CONTAINS(desc, "technique=pom steps=16:16 refine=binary:6 shadows=hard");
@@ -64,11 +64,11 @@ static void test_overrides(void)
     HfrError err;
     const char *sets[] = {"technique.name=\"relief\"", "technique.steps=[2, 9]", "technique.refine=\"binary:3\""};
     CHECK(load("{\"name\": \"pom\", \"shadows\": \"soft\"}", sets, 3, &scene, &err) == HFR_OK);
-    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.shadows == HFR_SHADOW_SOFT);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.shadows == HFR_SHADOWS_SOFT);
     CHECK(scene.technique.min_steps == 2 && scene.technique.max_steps == 9);
     CHECK(scene.technique.refine_steps == 3);
     CHECK(load("\"steep\"", sets, 1, &scene, &err) == HFR_OK); /* a bare name in the file */
-    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.refine_kind == HFR_REFINE_KIND_BINARY);
+    CHECK(scene.technique.id == HFR_TECHNIQUE_RELIEF && scene.technique.refine_kind == HFR_REFINE_BINARY);
 }
 
 static void expect_error(const char *technique, const char *field, const char *problem)

@@ -78,7 +78,7 @@ static void test_traits_consistent(void)
         HfrRefineKind kind;
         int steps;
         hfr_scene_technique_refine_preset(id, &kind, &steps);
-        if (kind != HFR_REFINE_KIND_NONE) /* refinement refines a search */
+        if (kind != HFR_REFINE_NONE) /* refinement refines a search */
             CHECK(hfr_technique_has(id, HFR_TRAIT_SEARCHES));
     }
     CHECK(marching > 0);

@@ -43,8 +43,8 @@ static void make_scene(HfrScene *s, int technique)
     s->technique.id = (HfrTechniqueId)technique;
     s->technique.min_steps = 8;
     s->technique.max_steps = 32;
-    s->technique.refine_kind = technique == HFR_TECHNIQUE_POM ? HFR_REFINE_KIND_SECANT
-                             : technique == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_KIND_BINARY : HFR_REFINE_KIND_NONE;
+    s->technique.refine_kind = technique == HFR_TECHNIQUE_POM ? HFR_REFINE_SECANT
+                             : technique == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_BINARY : HFR_REFINE_NONE;
     s->technique.refine_steps = technique == HFR_TECHNIQUE_RELIEF ? 6 : 1;
     s->technique.reference_plane = 1.0f;
     s->technique.parallax_min_cos = 0.1f;

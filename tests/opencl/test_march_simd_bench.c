@@ -80,8 +80,8 @@ static void set_technique(HfrScene *s, const char *name)
     }
     t->id = strcmp(name, "relief") == 0 ? HFR_TECHNIQUE_RELIEF : strcmp(name, "steep") == 0 ? HFR_TECHNIQUE_STEEP : HFR_TECHNIQUE_POM;
     t->min_steps = t->max_steps = 32;
-    t->refine_kind = t->id == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_KIND_BINARY
-                   : t->id == HFR_TECHNIQUE_POM    ? HFR_REFINE_KIND_SECANT : HFR_REFINE_KIND_NONE;
+    t->refine_kind = t->id == HFR_TECHNIQUE_RELIEF ? HFR_REFINE_BINARY
+                   : t->id == HFR_TECHNIQUE_POM    ? HFR_REFINE_SECANT : HFR_REFINE_NONE;
     t->refine_steps = t->id == HFR_TECHNIQUE_RELIEF ? 6 : 1;
 }
 

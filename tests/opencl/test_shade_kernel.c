@@ -72,7 +72,7 @@ static void base_scene(HfrScene *s)
     s->surface.normal[1] = 1.0f;
     s->surface.tangent[0] = 1.0f;
     s->surface.uv_tiling[0] = s->surface.uv_tiling[1] = 1.0f;
-    s->surface.address = HFR_ADDRESS_CLAMP;
+    s->surface.address = HFR_ADDRESS_CLAMP_MODE;
     float albedo[3] = {0.5f, 0.25f, 1.0f};
     memcpy(s->material.albedo_color, albedo, sizeof albedo);
     s->material.depth_scale = 0.2f;
@@ -168,7 +168,7 @@ static void test_height_ramp(Rig *rig, HfrHeightConvention convention)
     HfrHit hits[W * H];
     float u = 0.45f, v = 0.5f;
     run_shade(rig, &p, &t, u, v, rgba, hits);
-    double g = (convention == HFR_DEPTH_MAP ? -1 : 1) * 0.08;
+    double g = (convention == HFR_CONVENTION_DEPTH ? -1 : 1) * 0.08;
     double n_dot_l = (0.8 - 0.6 * g) / sqrt(1 + g * g);
     check_rgb(rgba[6], 0.5 * (0.1 + 2 * n_dot_l), 0.25 * (0.1 + 2 * n_dot_l), 0.1 + 2 * n_dot_l, 1e-5);
 }
@@ -184,8 +184,8 @@ int main(void)
     CHECK(hfr_cl_build_kernel(rig.program, "hfr_shade", &rig.kernel, &rig.fx.err) == HFR_OK);
     test_flat(&rig);
     test_normal_map(&rig);
-    test_height_ramp(&rig, HFR_HEIGHT_MAP);
-    test_height_ramp(&rig, HFR_DEPTH_MAP);
+    test_height_ramp(&rig, HFR_CONVENTION_HEIGHT);
+    test_height_ramp(&rig, HFR_CONVENTION_DEPTH);
     clReleaseKernel(rig.kernel);
     clReleaseProgram(rig.program);
     cl_fixture_close(&rig.fx);

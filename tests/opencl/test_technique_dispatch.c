@@ -54,7 +54,7 @@ static void params_of(const Setup *s, int id, HfrRenderParams *p)
     scene.technique.id = (HfrTechniqueId)id;
     scene.technique.min_steps = 8;
     scene.technique.max_steps = 32;
-    scene.technique.refine_kind = HFR_REFINE_KIND_BINARY;
+    scene.technique.refine_kind = HFR_REFINE_BINARY;
     scene.technique.refine_steps = 6;
     scene.technique.reference_plane = 1.0f;
     scene.technique.parallax_min_cos = 0.1f;
