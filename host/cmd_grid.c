@@ -18,8 +18,6 @@ static const char *usage =
     "                [--width W --height H] [--device D] [--set key.path=value]... [--quiet]\n"
     "  every technique by default; W x H is the size of one cell\n";
 
-static const char *default_techniques = "flat,normal,parallax,parallax-limited,steep,pom,relief,exact";
-
 typedef struct GridArgs {
     HfrRenderArgs render;
     char techniques[512];
@@ -28,9 +26,19 @@ typedef struct GridArgs {
 } GridArgs;
 
 /* Takes --techniques and --columns out of argv; the rest are render's options. */
+/* Every technique of the table but the rasterized one, slow at cell sizes: named when wanted. */
+static void default_techniques(char *out, size_t size)
+{
+    size_t n = 0;
+    out[0] = '\0';
+    for (int id = 0; id < HFR_TECHNIQUE_COUNT && n < size; id++)
+        if (!hfr_technique_has(id, HFR_TRAIT_RASTERIZED))
+            n += (size_t)snprintf(out + n, size - n, "%s%s", n ? "," : "", hfr_scene_technique_name(id));
+}
+
 static HfrStatus parse(int argc, char **argv, GridArgs *g, char **rest, int *rest_count, HfrError *err)
 {
-    snprintf(g->techniques, sizeof g->techniques, "%s", default_techniques);
+    default_techniques(g->techniques, sizeof g->techniques);
     g->columns = 4;
     *rest_count = 0;
     for (int i = 0; i < argc; i++) {
