@@ -139,7 +139,10 @@ static unsigned long long device_bytes(const FrameDevice *d)
     return total;
 }
 
-static int is_tessellation(const HfrRenderParams *p) { return p->technique.id == HFR_TECHNIQUE_TESSELLATION; }
+static int is_tessellation(const HfrRenderParams *p)
+{
+    return hfr_technique_has(p->technique.id, HFR_TRAIT_RASTERIZED);
+}
 
 /* Runs the stages on one tile and waits, so progress reflects finished work: the base frames
  * (the packet kernels compute them themselves), the technique's hits (tessellation has filled

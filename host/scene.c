@@ -174,7 +174,7 @@ static HfrStatus read_refine(const Ctx *c, const Field *f, const cJSON *item, co
             return HFR_OK;
         char *end = NULL;
         long n = strtol(colon + 1, &end, 10);
-        if (k == HFR_REFINE_KIND_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
+        if (k == HFR_REFINE_NONE || end == colon + 1 || *end != '\0' || !in_range(&f->range, (double)n))
             return hfr_scene_field_error(c, path, "\"%.64s\": the count after ':' must be an integer in [1, %d] "
                                "(and \"none\" takes none)", text, HFR_MAX_REFINE_STEPS);
         out[1] = (int)n;
@@ -264,7 +264,7 @@ static HfrStatus read_technique(const Ctx *c, const Field *f, const cJSON *item,
                           f->fields ? "a technique name (string) or an object" : "a string", item);
     HfrTechniqueId id = hfr_scene_technique_find(item->valuestring);
     char list[128], hint[96];
-    if (id == HFR_TECH_COUNT)
+    if (id == HFR_TECHNIQUE_COUNT)
         return hfr_scene_field_error(c, path, "unknown technique \"%.64s\"%s; known: %s", item->valuestring,
                            hfr_scene_hint_names(item->valuestring, hfr_scene_technique_names, hint, sizeof hint),
                            hfr_scene_join_names(hfr_scene_technique_names, list, sizeof list));

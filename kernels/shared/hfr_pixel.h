@@ -34,13 +34,14 @@ HFR_INLINE HfrHeightField hfr_pixel_height_field(const HfrPixelScene *s, const H
     return hf;
 }
 
-/* The technique's hit for pixel (x, y) from its base frame f (the base point itself where the
- * technique has no relief). */
+/* The technique's hit for pixel (x, y) from its base frame f: the base point itself for the
+ * techniques without relief (HFR_TRAIT_BASE_POINT), else its march's (hfr_technique_march: a
+ * miss marked HFR_HIT_NO_PATH for an id with no march). */
 HFR_INLINE HfrHit hfr_pixel_march(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *f,
                                   int x, int y)
 {
     HfrHit base = hfr_primary_hit(f, s->tech.reference_plane);
-    if (!(base.flags & HFR_HIT_FLAG_HIT) || !hfr_technique_has_relief(&s->tech))
+    if (!(base.flags & HFR_HIT_FLAG_HIT) || hfr_technique_has(s->tech.id, HFR_TRAIT_BASE_POINT))
         return base;
     HfrHeightField hf = hfr_pixel_height_field(s, m);
     HfrReliefRay ray = hfr_relief_ray(f, &s->mat, &s->cam, hfr_primary_direction(&s->cam, x, y),
@@ -77,12 +78,13 @@ HFR_INLINE HfrHeightField hfr_pixel_refs_height_field(const HfrPixelRefs *s, con
     return hf;
 }
 
-/* Shading normal: the base surface's for flat; otherwise the normal map, or the height map's
- * central differences, at the (displaced) hit coordinates, in the pixel's base frame f. */
+/* Shading normal: the base surface's for flat (HFR_TRAIT_QUAD_NORMAL); otherwise the normal
+ * map, or the height map's central differences, at the (displaced) hit coordinates, in the
+ * pixel's base frame f. */
 HFR_INLINE hfr_float4 hfr_pixel_normal(const HfrPixelRefs *s, const HfrPixelMaps *m,
                                        const HfrBaseFrame *f, float u, float v)
 {
-    if (s->tech->id == HFR_TECHNIQUE_FLAT)
+    if (hfr_technique_has(s->tech->id, HFR_TRAIT_QUAD_NORMAL))
         return hfr_base_frame_normal(f);
     if (s->mat->has_normal_map)
         return hfr_base_frame_to_world(f, hfr_normal_from_map(m->normal, s->mat, f, u, v));
@@ -106,7 +108,7 @@ HFR_INLINE float hfr_pixel_visibility(const HfrPixelRefs *s, const HfrPixelMaps 
         return 0.0f;
     if (s->tech->shadows == HFR_SHADOWS_SOFT)
         return hfr_shadow_soft(&hf, &r, d_hit, s->tech->shadow_steps, s->tech->shadow_softness, &fetches);
-    if (s->tech->id == HFR_TECHNIQUE_EXACT)
+    if (hfr_technique_has(s->tech->id, HFR_TRAIT_EXACT_SHADOWS))
         return hfr_shadow_exact(&hf, m->pyramid, s->pyramid, &r, d_hit, &fetches);
     return hfr_shadow_hard(&hf, &r, d_hit, s->tech->shadow_steps, &fetches);
 }

@@ -6,6 +6,7 @@
 #define HFR_TYPES_H
 
 #include "hfr_compat.h"
+#include "hfr_technique_table.h"
 
 /* Pinhole camera. A pixel (x, y), y down, looks along
  * forward + (2(x+.5)/W - 1) right - (2(y+.5)/H - 1) up, where right and up are
@@ -29,10 +30,8 @@ typedef struct HfrSurfaceParams {
     hfr_float4 size_tiling; /* x, y: size in world units; z, w: uv tiling */
 } HfrSurfaceParams;
 
-#define HFR_ADDRESS_WRAP_MODE 0
-#define HFR_ADDRESS_CLAMP_MODE 1
-#define HFR_CONVENTION_HEIGHT 0
-#define HFR_CONVENTION_DEPTH 1
+typedef enum HfrAddressMode { HFR_ADDRESS_WRAP_MODE = 0, HFR_ADDRESS_CLAMP_MODE = 1 } HfrAddressMode;
+typedef enum HfrHeightConvention { HFR_CONVENTION_HEIGHT = 0, HFR_CONVENTION_DEPTH = 1 } HfrHeightConvention;
 
 /* Texture sizes and material constants. Textures are float buffers: height 1 channel,
  * albedo and normal 4 channels (linear RGBA; normal xyz in [0,1] encoding). */
@@ -48,8 +47,7 @@ typedef struct HfrMaterialParams {
     float pad3, pad4;
 } HfrMaterialParams;
 
-#define HFR_LIGHT_DIRECTIONAL_TYPE 0
-#define HFR_LIGHT_POINT_TYPE 1
+typedef enum HfrLightType { HFR_LIGHT_DIRECTIONAL_TYPE = 0, HFR_LIGHT_POINT_TYPE = 1 } HfrLightType;
 
 typedef struct HfrLightParams {
     hfr_float4 direction; /* unit, the direction light travels (directional) */
@@ -60,26 +58,15 @@ typedef struct HfrLightParams {
     hfr_int pad0, pad1;
 } HfrLightParams;
 
-#define HFR_TECHNIQUE_FLAT 0
-#define HFR_TECHNIQUE_NORMAL 1
-#define HFR_TECHNIQUE_PARALLAX 2
-#define HFR_TECHNIQUE_PARALLAX_LIMITED 3
-#define HFR_TECHNIQUE_STEEP 4
-#define HFR_TECHNIQUE_POM 5
-#define HFR_TECHNIQUE_RELIEF 6
-#define HFR_TECHNIQUE_EXACT 7
-#define HFR_TECHNIQUE_TESSELLATION 8 /* micro-triangles, rasterized: not a per-pixel march */
-
-#define HFR_SHADOWS_OFF 0
-#define HFR_SHADOWS_HARD 1
-#define HFR_SHADOWS_SOFT 2
+typedef enum HfrShadowMode { HFR_SHADOWS_OFF = 0, HFR_SHADOWS_HARD = 1, HFR_SHADOWS_SOFT = 2 } HfrShadowMode;
+typedef enum HfrRefineKind { HFR_REFINE_NONE = 0, HFR_REFINE_SECANT = 1, HFR_REFINE_BINARY = 2 } HfrRefineKind;
 
 typedef struct HfrTechniqueParams {
-    hfr_int id;                      /* HFR_TECHNIQUE_* */
+    hfr_int id;                      /* HfrTechniqueId */
     hfr_int min_steps, max_steps;    /* linear search samples at N.V = 1 and N.V = 0 */
-    hfr_int refine_kind;             /* HFR_REFINE_* (hfr_march.h) */
+    hfr_int refine_kind;             /* HfrRefineKind */
     hfr_int refine_steps;            /* estimates of the refinement */
-    hfr_int shadows;                 /* HFR_SHADOWS_* */
+    hfr_int shadows;                 /* HfrShadowMode */
     hfr_int silhouettes;             /* 1: rays leaving the quad's [0,1]^2 before a hit miss */
     hfr_int shadow_steps;            /* linear samples along a shadow ray */
     float reference_plane;           /* height of the base quad within the relief, [0, 1] */
@@ -89,6 +76,9 @@ typedef struct HfrTechniqueParams {
 } HfrTechniqueParams;
 
 #define HFR_HIT_FLAG_HIT 1u
+/* HfrHit.iterations of a miss from a march that has no path for the technique (not in the
+ * march's switch, or a technique that does not march): tests catch it (test_technique_*). */
+#define HFR_HIT_NO_PATH 0xffffffffu
 
 /* One pixel of the base frame: where the pixel's primary ray meets the base surface (before
  * any relief) and the surface's tangent frame there. Every stage after the primary one reads
