@@ -37,6 +37,9 @@ add_library(hfr_core_base STATIC
   cl_launch.c
   render_params.c
   program_cache.c
+  hash64.c
+  derived_map_cache.c
+  derived_maps.c
   kernel_assembly.c
   ${HFR_KERNEL_SOURCES_C}
   render.c

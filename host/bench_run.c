@@ -159,7 +159,7 @@ static HfrStatus native_sample(const HfrScene *scene, HfrBenchMeasure *m, int i,
 {
     HfrFrame f;
     double start = hfr_clock_seconds();
-    if (hfr_native_render_frame(scene, &f, err) != HFR_OK)
+    if (hfr_native_render_frame(scene, 1, &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
         m->samples[i] = sample_of(&f);

@@ -62,6 +62,11 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
     fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
     fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
             f->build_from_cache ? "from cache" : "compiled");
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        char line[1024];
+        hfr_derived_report_describe(id, &f->derived[id], s->technique.name, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+    }
     fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
             f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
     if (s->technique.id == HFR_TECH_TESSELLATION)
@@ -218,7 +223,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrFrame frame;
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
-        hfr_native_render_frame(&scene, &frame, err);
+        hfr_native_render_frame(&scene, !args.no_cache, &frame, err);
     } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
         HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                                 .force_progress = args.progress, .memory_cap = args.memory_cap,

@@ -74,7 +74,9 @@ HfrStatus hfr_file_write_atomic(const char *path, const void *data, size_t size,
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
     hfr_file_track_temp(tmp);
     size_t put = fwrite(data, 1, size, f);
-    int failed = put != size || fflush(f) != 0;
+    /* fsync before the rename: after a crash the final name holds the old file or the whole
+     * new one, never a renamed but still empty one (ext4's delayed allocation) */
+    int failed = put != size || fflush(f) != 0 || fsync(fileno(f)) != 0;
     int e = errno;
     failed |= fclose(f) != 0;
     hfr_file_track_temp(NULL);
@@ -83,6 +85,21 @@ HfrStatus hfr_file_write_atomic(const char *path, const void *data, size_t size,
         return hfr_error_set(err, HFR_ERR_IO, "%s: write failed: %s", path, strerror(e));
     }
     return hfr_file_commit(tmp, path, err);
+}
+
+int hfr_file_make_dirs(const char *dir)
+{
+    char path[4096];
+    if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
+        return 0;
+    for (char *p = path + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(path, 0755) != 0 && errno != EEXIST)
+                return 0;
+            *p = '/';
+        }
+    return (mkdir(path, 0755) == 0 || errno == EEXIST) && hfr_file_is_dir(path);
 }
 
 char *hfr_path_relative_to(const char *base_file, const char *rel)

@@ -70,6 +70,29 @@ static void build_level(const HfrPyramidParams *pp, int k, float *values)
         }
 }
 
+/* All levels into values, the arguments already checked and pp laid out for them. */
+static void build_all(const float *texels, int width, int height, int address, int convention,
+                      const HfrPyramidParams *pp, float *values)
+{
+    build_cells(texels, width, height, address, convention, values);
+    for (int k = 0; k + 1 < pp->level_count; k++)
+        build_level(pp, k, values);
+}
+
+HfrStatus hfr_height_pyramid_fill(const float *texels, int width, int height, int address,
+                                  int convention, float *values, HfrError *err)
+{
+    HfrStatus st = check_args(texels, width, height, address, convention, err);
+    HfrPyramidParams pp;
+    if (st != HFR_OK)
+        return st;
+    if (!hfr_pyramid_layout(width, height, &pp))
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "height pyramid: layout of %dx%d failed",
+                             width, height);
+    build_all(texels, width, height, address, convention, &pp, values);
+    return HFR_OK;
+}
+
 HfrStatus hfr_height_pyramid_build(const float *texels, int width, int height, int address,
                                    int convention, HfrHeightPyramid *out, HfrError *err)
 {
@@ -87,9 +110,7 @@ HfrStatus hfr_height_pyramid_build(const float *texels, int width, int height, i
         return hfr_error_set(err, HFR_ERR_INTERNAL,
                              "height pyramid: out of host memory (%d floats)", total);
     }
-    build_cells(texels, width, height, address, convention, out->values);
-    for (int k = 0; k + 1 < out->params.level_count; k++)
-        build_level(&out->params, k, out->values);
+    build_all(texels, width, height, address, convention, &out->params, out->values);
     return HFR_OK;
 }
 

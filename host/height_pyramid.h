@@ -18,6 +18,10 @@ typedef struct HfrHeightPyramid {
  * when out of memory; `out` is then zeroed. */
 HfrStatus hfr_height_pyramid_build(const float *texels, int width, int height, int address,
                                    int convention, HfrHeightPyramid *out, HfrError *err);
+/* The same into values, which holds hfr_pyramid_layout(width, height)'s total floats (the
+ * derived-map registry allocates it, host/derived_maps.c). Same errors; values then undefined. */
+HfrStatus hfr_height_pyramid_fill(const float *texels, int width, int height, int address,
+                                  int convention, float *values, HfrError *err);
 /* Releases the values; safe on a zeroed or already freed pyramid. */
 void hfr_height_pyramid_free(HfrHeightPyramid *pyramid);
 

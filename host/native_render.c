@@ -72,7 +72,8 @@ static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, HfrFrame *f
     f->shade_ms = 1e3 * (omp_get_wtime() - t0);
 }
 
-HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrError *err)
+HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
+                                  HfrError *err)
 {
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
@@ -83,8 +84,13 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
     frame->height = scene->camera.height;
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
     HfrTextures tex;
-    if (hfr_textures_load(scene, &tex, err) != HFR_OK)
+    if (hfr_textures_load_images(scene, &tex, err) != HFR_OK)
         return err->status;
+    if (hfr_textures_derive(scene, disk_cache, &tex, err) != HFR_OK) {
+        hfr_textures_free(&tex);
+        return err->status;
+    }
+    memcpy(frame->derived, tex.derived, sizeof frame->derived);
     frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
     frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
     if (!frame->rgba || !frame->hits) {

@@ -12,7 +12,9 @@
 int hfr_native_render_selected(const char *selector);
 /* A device record describing the host (for --verbose and the EXR header). */
 void hfr_native_render_describe(HfrClDevice *device);
-/* Same outputs as hfr_render_frame; primary_ms/march_ms/shade_ms are wall times of each loop. */
-HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrError *err);
+/* Same outputs as hfr_render_frame; primary_ms/march_ms/shade_ms are wall times of each loop.
+ * disk_cache 0 (--no-cache): derived maps are built, the disk cache left alone. */
+HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
+                                  HfrError *err);
 
 #endif

@@ -91,26 +91,12 @@ int hfr_program_cache_load(const HfrProgramCacheKey *key, unsigned char **binary
     return 1;
 }
 
-static int make_dirs(const char *dir)
-{
-    char path[4096];
-    snprintf(path, sizeof path, "%s", dir);
-    for (char *p = path + 1; *p; p++)
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(path, 0755) != 0 && errno != EEXIST)
-                return 0;
-            *p = '/';
-        }
-    return mkdir(path, 0755) == 0 || errno == EEXIST;
-}
-
 HfrStatus hfr_program_cache_store(const HfrProgramCacheKey *key, const unsigned char *binary,
                                   size_t size, HfrError *err)
 {
     char dir[4096], hash[33];
     hfr_program_cache_dir(dir, sizeof dir);
-    if (!make_dirs(dir))
+    if (!hfr_file_make_dirs(dir))
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot create cache folder: %s", dir, strerror(errno));
     uint32_t key_len = (uint32_t)strlen(key->text);
     uint64_t bin_size = size;

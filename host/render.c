@@ -24,8 +24,15 @@ typedef struct FrameDevice {
     cl_program program;
     cl_kernel primary, march, shade;
     HfrFrameBuffers buffers;
-    int textures_kept; /* buffers.height .. pyramid came from the context (texture_cache.h) */
+    int textures_kept; /* buffers.height .. normal came from the context (texture_cache.h) */
 } FrameDevice;
+
+/* Where derived map id goes among the kernels' buffers: a new kind adds its case. */
+static cl_mem *derived_buffer(HfrFrameBuffers *b, HfrDerivedMapId id)
+{
+    (void)id; /* the max-mipmap is the only one so far */
+    return &b->pyramid;
+}
 
 /* Each host array is freed as soon as the device has its copy: the device's copies are all the
  * render needs, and at most one texture is held twice at a time (on a CPU device, both copies in
@@ -40,18 +47,32 @@ static HfrStatus upload_image(cl_context context, HfrImage *img, const char *wha
     return st;
 }
 
-static HfrStatus upload_textures(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
-                                 HfrError *err)
+static HfrStatus upload_images(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                               HfrError *err)
 {
     if (upload_image(context, &tex->height, "height map", &b->height, err) ||
         upload_image(context, &tex->albedo, "albedo", &b->albedo, err) ||
         upload_image(context, &tex->normal, "normal map", &b->normal, err))
         return err->status;
-    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                                        (size_t)tex->pyramid.params.total * sizeof(float),
-                                        tex->pyramid.values, "height pyramid", &b->pyramid, err);
-    hfr_height_pyramid_free(&tex->pyramid);
-    return st;
+    return HFR_OK;
+}
+
+/* Each derived map the device does not hold yet: the technique's, or a 1-float placeholder. */
+static HfrStatus upload_derived(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                                HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT && err->status == HFR_OK; id++) {
+        cl_mem *buf = derived_buffer(b, id);
+        if (*buf)
+            continue; /* kept on the device */
+        size_t count;
+        float *values = (float *)hfr_textures_derived_values(tex, id, &count);
+        hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                             count * sizeof(float), values, hfr_derived_map_kind(id)->name, buf,
+                             err);
+        hfr_textures_drop_derived(tex, id);
+    }
+    return err->status;
 }
 
 /* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place. */
@@ -96,7 +117,8 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, Fr
 static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels, FrameDevice *d,
                               HfrFrame *frame, HfrError *err)
 {
-    if ((!d->textures_kept && upload_textures(ctx->context, tex, &d->buffers, err)) ||
+    if ((!d->textures_kept && upload_images(ctx->context, tex, &d->buffers, err)) ||
+        upload_derived(ctx->context, tex, &d->buffers, err) ||
         frame_buffers(ctx->context, pixels, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
@@ -293,6 +315,75 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
     return err->status;
 }
 
+/* The source of a derived map back from the device, for kept textures whose host copies are
+ * gone (a frame that needs a map the earlier frames did not). */
+static HfrStatus read_source(HfrClContext *ctx, const FrameDevice *d, const HfrTextures *meta,
+                             HfrImage *img, HfrError *err)
+{
+    img->width = meta->height.width;
+    img->height = meta->height.height;
+    img->channels = 1;
+    size_t bytes = (size_t)img->width * (size_t)img->height * sizeof(float);
+    img->pixels = malloc(bytes);
+    if (!img->pixels)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory reading the height map back");
+    cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.height, CL_TRUE, 0, bytes, img->pixels,
+                                    0, NULL, NULL);
+    return rc == CL_SUCCESS ? HFR_OK : hfr_cl_errors_fail(err, "clEnqueueReadBuffer(height map)", rc);
+}
+
+/* Map id for the frame: the context's device copy (key: NULL when not caching), else made on
+ * the host (derived_maps.h) from the source as loaded or read back. */
+static HfrStatus derive_one(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                            const char *key, HfrDerivedMapId id, HfrTextures *tex, FrameDevice *d,
+                            HfrError *err)
+{
+    HfrDerivedMap map;
+    memset(&map, 0, sizeof map);
+    int needed = hfr_derived_map_needed(id, scene);
+    hfr_derived_map_params(id, scene, map.params);
+    if (needed && key &&
+        hfr_texture_cache_get_derived(ctx, key, id, map.params, derived_buffer(&d->buffers, id))) {
+        map.report.origin = HFR_DERIVED_KEPT;
+        return hfr_textures_attach(tex, id, &map, err);
+    }
+    HfrImage back;
+    memset(&back, 0, sizeof back);
+    const HfrImage *src = hfr_textures_source(tex, hfr_derived_map_kind(id)->source);
+    if (needed && d->textures_kept && read_source(ctx, d, tex, &back, err) == HFR_OK)
+        src = &back;
+    if (err->status == HFR_OK &&
+        hfr_derived_map_make(id, scene, src, !opt->no_cache, &map, err) == HFR_OK)
+        hfr_textures_attach(tex, id, &map, err);
+    hfr_derived_map_free(&map);
+    hfr_image_free(&back);
+    return err->status;
+}
+
+static HfrStatus derive_maps(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                             const char *key, HfrTextures *tex, FrameDevice *d, HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT && err->status == HFR_OK; id++)
+        derive_one(ctx, scene, opt, key, id, tex, d, err);
+    return err->status;
+}
+
+/* The frame's textures and the derived maps it made, for the context's next frame. */
+static void keep_for_next_frame(HfrClContext *ctx, const HfrScene *scene, const char *key,
+                                const HfrTextures *meta, FrameDevice *d)
+{
+    if (!d->textures_kept)
+        hfr_texture_cache_put(ctx, key, meta, &d->buffers);
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        HfrDerivedOrigin o = meta->derived[id].origin;
+        if (o != HFR_DERIVED_BUILT && o != HFR_DERIVED_LOADED)
+            continue;
+        int32_t params[HFR_DERIVED_PARAMS];
+        hfr_derived_map_params(id, scene, params);
+        hfr_texture_cache_put_derived(ctx, key, id, params, *derived_buffer(&d->buffers, id));
+    }
+}
+
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err)
 {
@@ -311,11 +402,16 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         return err->status;
     }
     d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
-    if (!d.textures_kept && hfr_textures_load(scene, &tex, err) != HFR_OK) {
+    if (!d.textures_kept && hfr_textures_load_images(scene, &tex, err) != HFR_OK) {
         device_release(&d);
         return err->status;
     }
-    HfrTextures meta = tex; /* sizes and flags, for the cache: the upload frees tex */
+    if (derive_maps(ctx, scene, opt, keyed ? key : NULL, &tex, &d, err) != HFR_OK) {
+        device_release(&d);
+        hfr_textures_free(&tex);
+        return err->status;
+    }
+    HfrTextures meta = tex; /* sizes, flags, reports, for the cache: the upload frees tex */
     if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
         device_release(&d);
         hfr_textures_free(&tex);
@@ -332,8 +428,9 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
     frame->device_bytes = device_bytes(&d);
     frame->textures_kept = d.textures_kept;
-    if (err->status == HFR_OK && keyed && !d.textures_kept)
-        hfr_texture_cache_put(ctx, key, &meta, &d.buffers);
+    memcpy(frame->derived, meta.derived, sizeof frame->derived);
+    if (err->status == HFR_OK && keyed)
+        keep_for_next_frame(ctx, scene, key, &meta, &d);
     device_release(&d);
     hfr_textures_free(&tex);
     if (err->status != HFR_OK)

@@ -4,6 +4,7 @@
 #define HFR_RENDER_H
 
 #include "cl_runtime.h"
+#include "derived_maps.h"
 #include "scene.h"
 #include "shared/hfr_types.h"
 
@@ -43,7 +44,8 @@ typedef struct HfrFrame {
     int build_from_cache;
     int textures_kept; /* the textures were the context's, kept from an earlier frame */
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
-    unsigned long long device_bytes; /* the frame's device buffers: textures, pyramid, hits, colour */
+    unsigned long long device_bytes; /* the frame's device buffers: textures, derived maps, hits, colour */
+    HfrDerivedReport derived[HFR_DERIVED_MAP_COUNT]; /* how each derived map was got */
     HfrTessStats tess;
 } HfrFrame;
 

@@ -8,10 +8,16 @@
 
 #define KEY_SIZE (3 * HFR_SCENE_PATH_MAX + 256)
 
+typedef struct KeptDerived {
+    cl_mem mem; /* NULL: none kept */
+    int32_t params[HFR_DERIVED_PARAMS];
+} KeptDerived;
+
 struct HfrTextureCache {
     char key[KEY_SIZE];
     HfrTextures meta;
-    cl_mem height, albedo, normal, pyramid;
+    cl_mem height, albedo, normal;
+    KeptDerived derived[HFR_DERIVED_MAP_COUNT];
 };
 
 /* path|bytes|mtime of one map ("-" for none); 0 when it cannot be stat'ed. */
@@ -35,8 +41,7 @@ int hfr_texture_cache_key(const HfrScene *scene, char *key, size_t size)
         !file_identity(m->albedo_map, parts[1], sizeof parts[1]) ||
         !file_identity(m->normal_map, parts[2], sizeof parts[2]))
         return 0;
-    int n = snprintf(key, size, "%s%s%saddress=%d convention=%d", parts[0], parts[1], parts[2],
-                     (int)scene->surface.address, (int)m->convention);
+    int n = snprintf(key, size, "%s%s%s", parts[0], parts[1], parts[2]);
     return n > 0 && (size_t)n < size;
 }
 
@@ -47,16 +52,22 @@ static void retain_into(cl_mem from, cl_mem *to)
     *to = from;
 }
 
+/* The kept textures of this key, or NULL. */
+static struct HfrTextureCache *kept(HfrClContext *ctx, const char *key)
+{
+    struct HfrTextureCache *c = ctx->textures;
+    return c && strcmp(c->key, key) == 0 ? c : NULL;
+}
+
 int hfr_texture_cache_get(HfrClContext *ctx, const char *key, HfrTextures *meta, HfrFrameBuffers *b)
 {
-    const struct HfrTextureCache *c = ctx->textures;
-    if (!c || strcmp(c->key, key) != 0)
+    const struct HfrTextureCache *c = kept(ctx, key);
+    if (!c)
         return 0;
     *meta = c->meta;
     retain_into(c->height, &b->height);
     retain_into(c->albedo, &b->albedo);
     retain_into(c->normal, &b->normal);
-    retain_into(c->pyramid, &b->pyramid);
     return 1;
 }
 
@@ -65,10 +76,13 @@ void hfr_texture_cache_forget(HfrClContext *ctx)
     struct HfrTextureCache *c = ctx->textures;
     if (!c)
         return;
-    cl_mem mems[] = {c->height, c->albedo, c->normal, c->pyramid};
+    cl_mem mems[] = {c->height, c->albedo, c->normal};
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
         if (mems[i])
             clReleaseMemObject(mems[i]);
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++)
+        if (c->derived[id].mem)
+            clReleaseMemObject(c->derived[id].mem);
     free(c);
     ctx->textures = NULL;
 }
@@ -89,6 +103,29 @@ void hfr_texture_cache_put(HfrClContext *ctx, const char *key, const HfrTextures
     retain_into(b->height, &c->height);
     retain_into(b->albedo, &c->albedo);
     retain_into(b->normal, &c->normal);
-    retain_into(b->pyramid, &c->pyramid);
     ctx->textures = c;
+}
+
+int hfr_texture_cache_get_derived(HfrClContext *ctx, const char *key, HfrDerivedMapId id,
+                                  const int32_t params[HFR_DERIVED_PARAMS], cl_mem *mem)
+{
+    const struct HfrTextureCache *c = kept(ctx, key);
+    if (!c || !c->derived[id].mem ||
+        memcmp(c->derived[id].params, params, sizeof c->derived[id].params) != 0)
+        return 0;
+    retain_into(c->derived[id].mem, mem);
+    return 1;
+}
+
+void hfr_texture_cache_put_derived(HfrClContext *ctx, const char *key, HfrDerivedMapId id,
+                                   const int32_t params[HFR_DERIVED_PARAMS], cl_mem mem)
+{
+    struct HfrTextureCache *c = kept(ctx, key);
+    if (!c)
+        return;
+    KeptDerived *d = &c->derived[id];
+    if (d->mem)
+        clReleaseMemObject(d->mem);
+    retain_into(mem, &d->mem);
+    memcpy(d->params, params, sizeof d->params);
 }

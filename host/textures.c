@@ -64,7 +64,7 @@ static HfrStatus load_one(const HfrScene *scene, const char *field, const char *
 
 /* All three maps are decoded first and the image helper released before any is reshaped: the
  * helper never runs beside more than the decoded maps (image_io.h). */
-HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+HfrStatus hfr_textures_load_images(const HfrScene *scene, HfrTextures *tex, HfrError *err)
 {
     memset(tex, 0, sizeof *tex);
     const HfrSceneMaterial *m = &scene->material;
@@ -83,16 +83,76 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
         return err->status;
     }
     clamp_unit(&tex->height);
-    if (hfr_height_pyramid_build(tex->height.pixels, tex->height.width, tex->height.height,
-                                 scene->surface.address == HFR_ADDRESS_CLAMP ? HFR_ADDRESS_CLAMP_MODE
-                                                                             : HFR_ADDRESS_WRAP_MODE,
-                                 m->convention == HFR_DEPTH_MAP ? HFR_CONVENTION_DEPTH
-                                                                : HFR_CONVENTION_HEIGHT,
-                                 &tex->pyramid, err) != HFR_OK) {
-        hfr_textures_free(tex);
-        return err->status;
+    return HFR_OK;
+}
+
+const HfrImage *hfr_textures_source(const HfrTextures *tex, HfrDerivedSource source)
+{
+    (void)source; /* the height map is the one source so far */
+    return &tex->height;
+}
+
+static HfrStatus attach_max_mip(HfrTextures *tex, HfrDerivedMap *map, HfrError *err)
+{
+    HfrHeightPyramid *p = &tex->pyramid;
+    hfr_height_pyramid_free(p);
+    if (map->report.origin == HFR_DERIVED_NOT_NEEDED) {
+        p->values = calloc(1, sizeof(float));
+        p->params.total = 1;
+        return p->values ? HFR_OK : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    }
+    hfr_pyramid_layout(tex->height.width, tex->height.height, &p->params);
+    p->values = map->values; /* NULL when kept on the device */
+    map->values = NULL;
+    map->count = 0;
+    return HFR_OK;
+}
+
+HfrStatus hfr_textures_attach(HfrTextures *tex, HfrDerivedMapId id, HfrDerivedMap *map,
+                              HfrError *err)
+{
+    /* the max-mipmap is the only kind so far: a cone map adds its slot to these three */
+    tex->derived[id] = map->report;
+    return attach_max_mip(tex, map, err);
+}
+
+const float *hfr_textures_derived_values(const HfrTextures *tex, HfrDerivedMapId id,
+                                         size_t *count)
+{
+    (void)id;
+    *count = (size_t)tex->pyramid.params.total;
+    return tex->pyramid.values;
+}
+
+void hfr_textures_drop_derived(HfrTextures *tex, HfrDerivedMapId id)
+{
+    (void)id;
+    free(tex->pyramid.values);
+    tex->pyramid.values = NULL;
+}
+
+HfrStatus hfr_textures_derive(const HfrScene *scene, int disk_cache, HfrTextures *tex,
+                              HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        HfrDerivedMap map;
+        const HfrImage *src = hfr_textures_source(tex, hfr_derived_map_kind(id)->source);
+        if (hfr_derived_map_make(id, scene, src, disk_cache, &map, err) != HFR_OK)
+            return err->status;
+        if (hfr_textures_attach(tex, id, &map, err) != HFR_OK) {
+            hfr_derived_map_free(&map);
+            return err->status;
+        }
     }
     return HFR_OK;
+}
+
+HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+{
+    if (hfr_textures_load_images(scene, tex, err) == HFR_OK &&
+        hfr_textures_derive(scene, 1, tex, err) != HFR_OK)
+        hfr_textures_free(tex);
+    return err->status;
 }
 
 void hfr_textures_free(HfrTextures *tex)

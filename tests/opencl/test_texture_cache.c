@@ -1,6 +1,8 @@
 /* The context's texture cache (host/texture_cache.c): a second frame of the same files reuses
  * the device textures and renders bit-identically; a file rewritten (new modification time)
- * or removed, --no-cache, and forgetting all load from disk again. */
+ * or removed, --no-cache, and forgetting all load from disk again. Derived maps: a frame that
+ * needs the max-mipmap after one that did not makes it from the kept height map (read back),
+ * the next keeps it, another address mode does not, and every frame equals a fresh context's. */
 #define _POSIX_C_SOURCE 200809L
 #include <fcntl.h>
 #include <stdlib.h>
@@ -65,6 +67,54 @@ static int same_frame(const HfrFrame *a, const HfrFrame *b)
            memcmp(a->hits, b->hits, n * sizeof(HfrHit)) == 0;
 }
 
+static HfrDerivedOrigin max_mip(const HfrFrame *f) { return f->derived[HFR_DERIVED_MAX_MIP].origin; }
+
+static void load_scene(ClFixture *fx, const char *technique, const char *address, HfrScene *scene)
+{
+    char path[2048], tech[64], addr[64];
+    path_in_dir(path, sizeof path, "scene.json");
+    snprintf(tech, sizeof tech, "technique.name=%s", technique);
+    snprintf(addr, sizeof addr, "surface.address=%s", address);
+    const char *sets[] = {tech, addr};
+    CHECK(hfr_scene_load(path, sets, 2, scene, &fx->err) == HFR_OK);
+}
+
+/* A frame of scene from a context that kept nothing, to compare with. */
+static void fresh_frame(ClFixture *fx, const HfrScene *scene, HfrFrame *f)
+{
+    hfr_texture_cache_forget(&fx->ctx);
+    CHECK(render(fx, scene, 0, f) && !f->textures_kept);
+}
+
+static void test_derived(ClFixture *fx)
+{
+    static HfrScene relief, exact, clamp;
+    load_scene(fx, "relief", "wrap", &relief);
+    load_scene(fx, "exact", "wrap", &exact);
+    load_scene(fx, "exact", "clamp", &clamp);
+    HfrFrame want_exact, want_clamp, f;
+    fresh_frame(fx, &exact, &want_exact);
+    fresh_frame(fx, &clamp, &want_clamp);
+    hfr_texture_cache_forget(&fx->ctx);
+    CHECK(render(fx, &relief, 0, &f) && max_mip(&f) == HFR_DERIVED_NOT_NEEDED);
+    hfr_render_frame_free(&f);
+    CHECK(render(fx, &exact, 0, &f) && f.textures_kept); /* from the kept height map */
+    CHECK(max_mip(&f) == HFR_DERIVED_BUILT || max_mip(&f) == HFR_DERIVED_LOADED);
+    CHECK(same_frame(&f, &want_exact));
+    hfr_render_frame_free(&f);
+    CHECK(render(fx, &relief, 0, &f) && f.textures_kept && max_mip(&f) == HFR_DERIVED_NOT_NEEDED);
+    hfr_render_frame_free(&f);
+    CHECK(render(fx, &exact, 0, &f) && f.textures_kept && max_mip(&f) == HFR_DERIVED_KEPT);
+    CHECK(same_frame(&f, &want_exact));
+    hfr_render_frame_free(&f);
+    CHECK(render(fx, &clamp, 0, &f) && f.textures_kept && max_mip(&f) != HFR_DERIVED_KEPT);
+    CHECK(same_frame(&f, &want_clamp));
+    hfr_render_frame_free(&f);
+    hfr_render_frame_free(&want_exact);
+    hfr_render_frame_free(&want_clamp);
+    hfr_texture_cache_forget(&fx->ctx);
+}
+
 int main(void)
 {
     CHECK(test_temp_dir_make(dir, sizeof dir, "texture-cache"));
@@ -92,6 +142,7 @@ int main(void)
     hfr_texture_cache_forget(&fx.ctx);
     CHECK(render(&fx, &scene, 0, &other) && !other.textures_kept);
     hfr_render_frame_free(&other);
+    test_derived(&fx);
     /* a map removed after a cached frame: the render fails as without a cache */
     char path[2048];
     path_in_dir(path, sizeof path, "height.png");
