@@ -81,15 +81,20 @@ static void store_built(const HfrDerivedCacheKey *key, HfrDerivedMap *out)
     size_t room = sizeof out->report.note - used;
     HfrError store_err;
     hfr_error_clear(&store_err);
+    double start = hfr_clock_seconds();
     if (hfr_derived_cache_store(key, out->values, &store_err) == HFR_OK)
-        snprintf(note, room, "%sstored in the disk cache", used ? ", " : "");
+        snprintf(note, room, "%sstored in the disk cache in %.1f ms", used ? ", " : "",
+                 1e3 * (hfr_clock_seconds() - start));
     else
         snprintf(note, room, "%snot stored: %s", used ? "; " : "", store_err.message);
 }
 
+/* report.ms: the key's hashing and the load on a hit, the hashing, the failed load and the
+ * build otherwise (the store is timed in its note). */
 static HfrStatus build_or_load(const HfrDerivedMapKind *k, const HfrImage *src, int disk_cache,
                                HfrDerivedMap *out, HfrError *err)
 {
+    double start = hfr_clock_seconds();
     HfrDerivedCacheKey key;
     HfrDerivedCacheResult cached = HFR_DERIVED_CACHE_MISS;
     if (disk_cache) {
@@ -98,6 +103,7 @@ static HfrStatus build_or_load(const HfrDerivedMapKind *k, const HfrImage *src, 
         cached = load_cached(&key, out);
         if (cached == HFR_DERIVED_CACHE_HIT) {
             out->report.origin = HFR_DERIVED_LOADED;
+            out->report.ms = 1e3 * (hfr_clock_seconds() - start);
             return HFR_OK;
         }
     } else {
@@ -108,6 +114,7 @@ static HfrStatus build_or_load(const HfrDerivedMapKind *k, const HfrImage *src, 
     if (k->build(src->pixels, src->width, src->height, out->params, out->values, &inner) != HFR_OK)
         return hfr_error_set(err, inner.status, "%s: %s", k->name, inner.message);
     out->report.origin = HFR_DERIVED_BUILT;
+    out->report.ms = 1e3 * (hfr_clock_seconds() - start);
     /* not over a non-regular file at the entry's path: the map stays in memory only */
     if (disk_cache && cached != HFR_DERIVED_CACHE_REFUSED)
         store_built(&key, out);
@@ -122,19 +129,15 @@ HfrStatus hfr_derived_map_make(HfrDerivedMapId id, const HfrScene *scene, const 
     k->params(scene, out->params);
     if (!k->needed_by(&scene->technique))
         return HFR_OK;
-    double start = hfr_clock_seconds();
     out->count = k->floats(source->width, source->height);
     out->values = out->count ? malloc(out->count * sizeof(float)) : NULL;
     if (!out->values)
         return hfr_error_set(err, out->count ? HFR_ERR_INTERNAL : HFR_ERR_INPUT,
                              "%s: cannot make one for a %dx%d map", k->name, source->width,
                              source->height);
-    if (build_or_load(k, source, disk_cache, out, err) != HFR_OK) {
+    if (build_or_load(k, source, disk_cache, out, err) != HFR_OK)
         hfr_derived_map_free(out);
-        return err->status;
-    }
-    out->report.ms = 1e3 * (hfr_clock_seconds() - start);
-    return HFR_OK;
+    return err->status;
 }
 
 void hfr_derived_map_free(HfrDerivedMap *map)

@@ -31,7 +31,7 @@ typedef enum HfrDerivedOrigin {
 
 typedef struct HfrDerivedReport {
     HfrDerivedOrigin origin;
-    double ms;      /* building or loading it, the key's hashing included */
+    double ms;      /* building or loading it, the key's hashing included (not the store) */
     char note[640]; /* why the disk cache was not read or written; empty when nothing to say */
 } HfrDerivedReport;
 
