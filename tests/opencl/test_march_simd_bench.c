@@ -164,15 +164,18 @@ static void setup(Bench *bn, const char *scene_path, const char *technique)
     const char *ov[] = {"camera.width=1920", "camera.height=1080"};
     HfrScene scene;
     HfrError *err = &bn->fx.err;
-    if (!cl_fixture_open(&bn->fx) || hfr_scene_load(scene_path, ov, 2, &scene, err) ||
-        hfr_textures_load(&scene, &bn->tex, err)) {
+    if (!cl_fixture_open(&bn->fx) || hfr_scene_load(scene_path, ov, 2, &scene, err)) {
+        fprintf(stderr, "%s\n", err->message);
+        exit(1);
+    }
+    set_technique(&scene, technique); /* before the textures: exact's needs its max-mipmap */
+    if (hfr_textures_load(&scene, &bn->tex, err)) {
         fprintf(stderr, "%s\n", err->message);
         exit(1);
     }
     /* the native runs' threads pinned as --device host pins them (PoCL's: in cl_fixture_open),
      * after the texture helper has been started and ended, for the rest of the process */
     hfr_cpu_affinity_openmp_begin();
-    set_technique(&scene, technique);
     hfr_render_params_make(&scene, &bn->tex, &bn->p);
     bn->w = scene.camera.width;
     bn->h = scene.camera.height;
