@@ -31,6 +31,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+# xxHash's XXH64: the derived-map cache's keys and checksums over whole textures.
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(OpenCL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(MATH_LIBRARY m)

@@ -17,7 +17,7 @@ add_library(hfr_base STATIC
 )
 target_include_directories(hfr_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels
                            ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(hfr_base PUBLIC PkgConfig::OPENEXR PkgConfig::CJSON ${MATH_LIBRARY})
+target_link_libraries(hfr_base PUBLIC PkgConfig::OPENEXR PkgConfig::CJSON PkgConfig::XXHASH ${MATH_LIBRARY})
 
 # image_io.h's OpenImageIO half, two ways: in process (the tests, the fuzzers, the helper), and
 # as requests to the helper process hfr-image (hfr itself: DESIGN.md, "Image I/O in a helper").
@@ -37,6 +37,8 @@ add_library(hfr_core_base STATIC
   cl_launch.c
   render_params.c
   program_cache.c
+  derived_map_cache.c
+  derived_maps.c
   kernel_assembly.c
   ${HFR_KERNEL_SOURCES_C}
   render.c
