@@ -19,12 +19,10 @@ target_include_directories(hfr_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT
                            ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(hfr_base PUBLIC PkgConfig::OPENEXR PkgConfig::CJSON ${MATH_LIBRARY})
 
-# image_io.h's OpenImageIO half, two ways: in process (the tests, the fuzzers, the helper), and
-# as requests to the helper process hfr-image (hfr itself: DESIGN.md, "Image I/O in a helper").
+# image_io.h's OpenImageIO half, in process (hfr, the tests and the fuzzers alike): the one
+# C++ file, kept out of hfr_base so that the plain-C tiers build without OpenImageIO.
 add_library(hfr_image_oiio STATIC image_io_oiio.cpp image_png.c)
 target_link_libraries(hfr_image_oiio PUBLIC hfr_base PkgConfig::OIIO)
-add_library(hfr_image_client STATIC image_io_client.c image_wire.c image_png.c)
-target_link_libraries(hfr_image_client PUBLIC hfr_base)
 
 # hfr_io: hfr_base with images in process; the host test tier links it.
 add_library(hfr_io INTERFACE)
@@ -62,7 +60,7 @@ target_include_directories(hfr_core_base PUBLIC
   ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(hfr_core_base PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core_base PUBLIC hfr_base OpenCL::OpenCL OpenMP::OpenMP_C)
-# hfr_core: the library with images in process, for the tests; hfr links the helper client.
+# hfr_core: the whole library, images included; hfr and the tests link it.
 add_library(hfr_core INTERFACE)
 target_link_libraries(hfr_core INTERFACE hfr_core_base hfr_image_oiio)
 
@@ -74,7 +72,4 @@ include(report.cmake OPTIONAL)
 include(exact.cmake OPTIONAL)
 
 add_executable(hfr main.c)
-target_link_libraries(hfr PRIVATE hfr_core_base hfr_image_client)
-add_executable(hfr-image image_helper_main.c image_wire.c)
-target_link_libraries(hfr-image PRIVATE hfr_image_oiio)
-add_dependencies(hfr hfr-image) # hfr starts it from its own folder
+target_link_libraries(hfr PRIVATE hfr_core)

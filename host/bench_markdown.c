@@ -148,11 +148,16 @@ static void process_section(Text *t, const HfrBenchReport *r)
     put(t, ", median of %d runs after a warm-up: %.3f s (", p->render_runs, p->render_median_s);
     for (int i = 0; i < p->render_runs; i++)
         put(t, "%s%.3f", i ? ", " : "", p->render_wall_s[i]);
-    put(t, ")\n- peak host memory of `hfr render` at %dx%d: %.1f MB (its image helper's included: "
-           "the larger of its own VmHWM and its resident size while a helper ran plus the helper's "
-           "peak; wait4's ru_maxrss, which also counts this process's image forked into the child, "
-           "%.1f MB)\n",
-        p->peak_width, p->peak_height, (double)p->peak_rss_kb * 1024.0 / 1e6,
+    put(t, ")\n- peak anonymous memory of `hfr render` at %dx%d: %.1f MB (RssAnon sampled where "
+           "its frame's memory peaks), bound %.1f MB = textures %.1f MB + derived maps %.1f MB + "
+           "%dx%d pixels x %zu B (%.1f MB) + %.0f MB; its VmHWM, libraries' pages included, "
+           "%.1f MB; wait4's ru_maxrss, which also counts this process's image forked into the "
+           "child, %.1f MB\n",
+        p->peak_width, p->peak_height, (double)p->peak_anon_kb * 1024.0 / 1e6,
+        hfr_bench_memory_bound_bytes(p) / 1e6, p->texture_bytes / 1e6, p->derived_bytes / 1e6,
+        p->peak_width, p->peak_height, p->pixel_bytes,
+        (double)p->peak_width * (double)p->peak_height * (double)p->pixel_bytes / 1e6,
+        HFR_BENCH_MEMORY_ALLOWANCE_BYTES / 1e6, (double)p->peak_vmhwm_kb * 1024.0 / 1e6,
         (double)p->peak_wait4_kb * 1024.0 / 1e6);
     put(t, "- peak host memory of this bench process: %.1f MB\n\n", (double)p->self_peak_kb * 1024.0 / 1e6);
 }

@@ -47,15 +47,28 @@ static void read_all(int fd, char *text, size_t size)
     text[used] = '\0';
 }
 
-/* The child's peak, its image helper's included, from its --verbose memory line (hfr render's
- * print_memory), or -1. */
-static long verbose_peak_kb(const char *text)
+static long kib_of_mb(double mb) { return (long)(mb * 1e6 / 1024.0 + 0.5); }
+
+/* The child's figures from its --verbose memory line (hfr render's print_memory), all left at -1
+ * where it has none. */
+static void parse_memory_line(const char *text, HfrBenchChild *child)
 {
+    child->anon_peak_kb = child->vmhwm_kb = -1;
+    child->texture_mb = child->derived_mb = -1.0;
     const char *line = strstr(text, "memory: peak ");
-    double mb = 0.0;
-    if (!line || sscanf(line, "memory: peak %lf MB resident", &mb) != 1)
-        return -1;
-    return (long)(mb * 1e6 / 1024.0 + 0.5);
+    double anon, tex, derived;
+    if (!line || sscanf(line, "memory: peak %lf MB anonymous (heap and device buffers, sampled "
+                              "where the frame's memory peaks) for textures %lf MB, derived maps %lf MB",
+                        &anon, &tex, &derived) != 3)
+        return;
+    const char *hwm = strstr(line, "; VmHWM ");
+    double vmhwm;
+    if (!hwm || sscanf(hwm, "; VmHWM %lf MB resident", &vmhwm) != 1)
+        return;
+    child->anon_peak_kb = kib_of_mb(anon);
+    child->vmhwm_kb = kib_of_mb(vmhwm);
+    child->texture_mb = tex;
+    child->derived_mb = derived;
 }
 
 HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *child, HfrError *err)
@@ -93,7 +106,7 @@ HfrStatus hfr_bench_memory_run_child(const char *const *args, HfrBenchChild *chi
     if (got < 0)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "bench: wait4: %s", strerror(errno));
     child->max_rss_kb = ru.ru_maxrss;
-    child->peak_kb = verbose_peak_kb(text);
+    parse_memory_line(text, child);
     child->exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (child->exit_status != 0) {
         fputs(text, stderr); /* the render's own one-line error */

@@ -1,7 +1,10 @@
-/* Memory and whole-process measurements: a child `hfr` run's wall time and peak resident set
- * (wait4's rusage), and this process's own peak. */
+/* Memory and whole-process measurements: a child `hfr` run's wall time, its peak anonymous
+ * memory and that memory's budget terms (from its --verbose memory line), wait4's rusage, and
+ * this process's own peak. */
 #ifndef HFR_BENCH_MEMORY_H
 #define HFR_BENCH_MEMORY_H
+
+#include <stddef.h>
 
 #include "error.h"
 
@@ -9,7 +12,10 @@ typedef struct HfrBenchChild {
     double wall_s;   /* fork to exit */
     long max_rss_kb; /* wait4's ru_maxrss (KiB): Linux folds in the forked image of this
                       * process, which the child held until its exec */
-    long peak_kb;    /* the child's peak with its image helper's (KiB), from its --verbose memory line; -1 */
+    /* From its --verbose memory line (hfr render's print_memory); -1 where it printed none: */
+    long anon_peak_kb;   /* its peak anonymous memory (KiB) */
+    long vmhwm_kb;       /* its VmHWM, libraries' pages included (KiB) */
+    double texture_mb, derived_mb; /* its frame's maps and max-mipmap (MB, 10^6 bytes) */
     int exit_status;
 } HfrBenchChild;
 
@@ -21,8 +27,13 @@ typedef struct HfrBenchProcess {
     double render_wall_s[HFR_BENCH_MAX_CHILD_RUNS];
     double render_median_s;
     int render_width, render_height;            /* 0: the scene's own size */
-    long peak_rss_kb;                           /* the render at peak_width x peak_height: its peak, helper's included */
-    long peak_wait4_kb;                         /* the same render's wait4 ru_maxrss */
+    /* the render at peak_width x peak_height: its peak anonymous memory and the terms of that
+     * peak's bound (bench_targets.c), its VmHWM and wait4 ru_maxrss for comparison */
+    long peak_anon_kb;
+    double texture_bytes, derived_bytes;
+    size_t pixel_bytes;                         /* hfr_render_frame_pixel_bytes() */
+    long peak_vmhwm_kb;
+    long peak_wait4_kb;
     int peak_width, peak_height;
     long self_peak_kb;                          /* the bench process itself */
 } HfrBenchProcess;

@@ -184,10 +184,17 @@ static cJSON *process_json(const HfrBenchProcess *p)
     cJSON_AddNumberToObject(r, "median_s", p->render_median_s);
     cJSON_AddNumberToObject(r, "width", p->render_width);
     cJSON_AddNumberToObject(r, "height", p->render_height);
-    cJSON *m = cJSON_AddObjectToObject(o, "peak_host_memory");
+    /* the child's peak anonymous memory and its bound's terms (bench_targets.h) */
+    cJSON *m = cJSON_AddObjectToObject(o, "peak_anon_memory");
     cJSON_AddNumberToObject(m, "width", p->peak_width);
     cJSON_AddNumberToObject(m, "height", p->peak_height);
-    cJSON_AddNumberToObject(m, "peak_kib", (double)p->peak_rss_kb); /* the child's peak, its image helper's included */
+    cJSON_AddNumberToObject(m, "peak_anon_kib", (double)p->peak_anon_kb);
+    cJSON_AddNumberToObject(m, "texture_bytes", p->texture_bytes);
+    cJSON_AddNumberToObject(m, "derived_bytes", p->derived_bytes);
+    cJSON_AddNumberToObject(m, "pixel_bytes", (double)p->pixel_bytes);
+    cJSON_AddNumberToObject(m, "allowance_bytes", HFR_BENCH_MEMORY_ALLOWANCE_BYTES);
+    cJSON_AddNumberToObject(m, "bound_bytes", hfr_bench_memory_bound_bytes(p));
+    cJSON_AddNumberToObject(m, "vmhwm_kib", (double)p->peak_vmhwm_kb);
     cJSON_AddNumberToObject(m, "wait4_max_rss_kib", (double)p->peak_wait4_kb);
     cJSON_AddNumberToObject(o, "bench_peak_rss_kib", (double)p->self_peak_kb);
     return o;

@@ -78,16 +78,37 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
         snprintf(t->note, sizeof t->note, "the measured builds did not all come from the cache");
 }
 
+double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc)
+{
+    double frame = (double)proc->peak_width * (double)proc->peak_height * (double)proc->pixel_bytes;
+    return proc->texture_bytes + proc->derived_bytes + frame + HFR_BENCH_MEMORY_ALLOWANCE_BYTES;
+}
+
+/* The bound follows the render's own textures and frame size, so the goal is worked out here;
+ * the child's line lacking (peak_anon_kb < 0) leaves it not measured. */
+static void memory_target(const HfrBenchProcess *proc, HfrBenchTarget *t)
+{
+    char name[80];
+    snprintf(name, sizeof name, "peak anonymous memory of a %dx%d render", proc->peak_width,
+             proc->peak_height);
+    int available = proc->peak_anon_kb > 0 && proc->texture_bytes >= 0.0 && proc->derived_bytes >= 0.0;
+    double bound = hfr_bench_memory_bound_bytes(proc) / 1e6;
+    target(t, name, bound, 1, "MB", "");
+    snprintf(t->goal, sizeof t->goal, "<= %.1f MB", bound);
+    measure(t, available, (double)proc->peak_anon_kb * 1024.0 / 1e6, bound, 1);
+    snprintf(t->note, sizeof t->note, "bound: textures %.1f + derived maps %.1f + %dx%d px x %zu B "
+             "%.1f + %.0f MB; VmHWM %.1f MB (libraries' pages)", proc->texture_bytes / 1e6,
+             proc->derived_bytes / 1e6, proc->peak_width, proc->peak_height, proc->pixel_bytes,
+             (double)proc->peak_width * (double)proc->peak_height * (double)proc->pixel_bytes / 1e6,
+             HFR_BENCH_MEMORY_ALLOWANCE_BYTES / 1e6, (double)proc->peak_vmhwm_kb * 1024.0 / 1e6);
+}
+
 static void process_targets(const HfrBenchProcess *proc, HfrBenchTarget *out, int *n)
 {
     HfrBenchTarget *t = target(&out[(*n)++], "`hfr render` of the default scene, end to end, warm cache",
                                1.0, 1, "s", "median wall time of the child process");
     measure(t, proc->render_runs > 0, proc->render_median_s, 1.0, 1);
-    char name[64];
-    snprintf(name, sizeof name, "peak host memory of a %dx%d render", proc->peak_width, proc->peak_height);
-    t = target(&out[(*n)++], name, 300.0, 1, "MB",
-               "the child `hfr render`'s peak resident set, its image helper's included (1 MB = 10^6 bytes)");
-    measure(t, proc->peak_rss_kb > 0, (double)proc->peak_rss_kb * 1024.0 / 1e6, 300.0, 1);
+    memory_target(proc, &out[(*n)++]);
 }
 
 int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,

@@ -18,6 +18,14 @@ typedef struct HfrBenchTarget {
     char note[160];
 } HfrBenchTarget;
 
+/* The peak anonymous memory a render may reach: its textures, their derived maps (the
+ * max-mipmap), its frame's per-pixel buffers and this allowance for the rest (the libraries'
+ * heaps, PoCL's and OpenImageIO's working memory, a texture's host copy beside its upload).
+ * README, "Memory". */
+#define HFR_BENCH_MEMORY_ALLOWANCE_BYTES 80e6
+/* Bytes: texture_bytes + derived_bytes + peak_width * peak_height * pixel_bytes + the allowance. */
+double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc);
+
 /* Returns the number of targets written to out. */
 int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                             const HfrBenchProcess *proc, HfrBenchTarget *out);

@@ -12,7 +12,7 @@
 #include "clock.h"
 #include "commands.h"
 #include "file_util.h"
-#include "image_io.h"
+#include "render.h"
 
 static const char *usage =
     "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D] [--quiet]\n"
@@ -175,8 +175,8 @@ static int render_args(const BenchArgs *a, const char *dir, int w, int h, char b
     return n;
 }
 
-/* `hfr render` end to end (a warm-up fills the kernel cache) and a render's peak memory, each
- * as a child process so that its own start-up, output writing and memory count. */
+/* `hfr render` end to end (a warm-up fills the kernel cache) and a render's peak anonymous
+ * memory, each as a child process so that its own start-up, output writing and memory count. */
 static HfrStatus run_process(const BenchArgs *a, const HfrBenchPlan *plan, const char *dir,
                              HfrBenchProcess *p, HfrError *err)
 {
@@ -200,9 +200,13 @@ static HfrStatus run_process(const BenchArgs *a, const HfrBenchPlan *plan, const
     render_args(a, dir, p->peak_width, p->peak_height, bufs, args);
     if (hfr_bench_memory_run_child(args, &child, err) != HFR_OK)
         return err->status;
-    /* the child's VmHWM: wait4's ru_maxrss also counts this process's image, forked into
-     * the child before its exec */
-    p->peak_rss_kb = child.peak_kb > 0 ? child.peak_kb : child.max_rss_kb;
+    /* the child's own figures: wait4's ru_maxrss also counts this process's image, forked into
+     * the child before its exec, and libraries' pages as VmHWM does */
+    p->peak_anon_kb = child.anon_peak_kb;
+    p->texture_bytes = child.texture_mb * 1e6;
+    p->derived_bytes = child.derived_mb * 1e6;
+    p->pixel_bytes = hfr_render_frame_pixel_bytes();
+    p->peak_vmhwm_kb = child.vmhwm_kb;
     p->peak_wait4_kb = child.max_rss_kb;
     remove(bufs[0]);
     remove(bufs[1]);
@@ -292,11 +296,5 @@ HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
     hfr_bench_cases_make(a.quick, &plan);
     if (a.runs > 0)
         plan.runs = a.runs;
-    /* One image helper for all the frames: like loading PoCL's libraries, starting it is a cost
-     * per process, not per frame (the `hfr render` children pay it, in their end-to-end time). */
-    hfr_image_io_keep(1);
-    run_bench(&a, &plan, err);
-    hfr_image_io_keep(0);
-    hfr_image_io_release();
-    return err->status;
+    return run_bench(&a, &plan, err);
 }

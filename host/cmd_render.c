@@ -74,26 +74,31 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
                 f->tess.raster_ms, f->tess.resolve_ms);
 }
 
-/* Where a render's memory went, for --verbose, once everything is written. The peak counts
- * the image helper too (image_io.h): the larger of hfr's own VmHWM (what getrusage's ru_maxrss
- * reports) and what hfr held while a helper ran plus that helper's peak; hfr bench reads it.
- * File-backed pages are the libraries' code and data, mapped from their files (PoCL's LLVM
- * makes most of them in hfr, OpenImageIO's dependencies in the helper); anonymous pages are
- * hfr's own buffers plus the libraries' heaps. */
-static void print_memory(void)
+/* Where a render's memory went, for --verbose, once everything is written; hfr bench reads the
+ * first two figures. The peak is anonymous memory (proc_memory.h): hfr's heap and buffers, a CPU
+ * device's buffers among them, and the libraries' heaps, not the libraries' file-backed code
+ * and data (PoCL's LLVM and OpenImageIO's dependencies are most of VmHWM). Its budget's terms
+ * follow: what the frame's textures, derived maps and per-pixel buffers take. */
+static void print_memory(const HfrFrame *f)
 {
     HfrProcMemory m;
-    if (!hfr_proc_memory_read(&m))
+    hfr_proc_memory_sample_anon(); /* so the peak is never below the figure at exit */
+    long anon_peak = hfr_proc_memory_anon_peak_kb();
+    if (!hfr_proc_memory_read(&m) || anon_peak < 0)
         return;
-    long beside = hfr_image_io_peak_beside_kb();
-    long peak = beside > m.peak_kb ? beside : m.peak_kb;
     const double mb = 1024.0 / 1e6;
+    size_t per_pixel = hfr_render_frame_pixel_bytes();
     fprintf(stderr,
-            "memory: peak %.1f MB resident, the image helper's included (hfr alone %.1f MB VmHWM, "
-            "hfr + helper at most %.1f MB); at exit %.1f MB: %.1f MB file-backed (libraries' code "
-            "and data), %.1f MB anonymous (hfr's buffers, libraries' heaps)\n",
-            (double)peak * mb, (double)m.peak_kb * mb, (double)beside * mb, (double)m.rss_kb * mb,
-            (double)m.file_kb * mb, (double)m.anon_kb * mb);
+            "memory: peak %.1f MB anonymous (heap and device buffers, sampled where the frame's "
+            "memory peaks) for textures %.3f MB, derived maps %.3f MB, %dx%d pixels x %zu B = "
+            "%.1f MB; VmHWM %.1f MB resident, libraries' pages included; at exit %.1f MB: "
+            "%.1f MB file-backed (libraries' code and data), %.1f MB anonymous (hfr's buffers, "
+            "libraries' heaps)\n",
+            (double)anon_peak * mb, (double)f->texture_bytes / 1e6, (double)f->derived_bytes / 1e6,
+            f->width, f->height, per_pixel,
+            (double)f->width * (double)f->height * (double)per_pixel / 1e6,
+            (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
+            (double)m.anon_kb * mb);
 }
 
 /* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
@@ -140,21 +145,8 @@ static void name_final_file(HfrError *err, const char *tmp, const char *final_pa
     snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
 }
 
-/* A frame whose buffers (48 bytes a pixel) take at most this keeps one image helper from its
- * textures to its PNG: a second helper start (~0.2 s) is most of a small render's time, and
- * with a frame this small hfr and the helper stay under ~300 MB together with the 1024² maps
- * of the shipped scenes (the default 640x480 scene: see the README's memory paragraph).
- * Larger frames end the helper before the frame exists (image_io.h). */
-#define KEEP_HELPER_FRAME_BYTES ((size_t)16 << 20)
-
-static int small_frame(const HfrScene *s)
-{
-    size_t pixels = (size_t)s->camera.width * (size_t)s->camera.height;
-    return pixels * (sizeof(HfrHit) + 4 * sizeof(float)) <= KEEP_HELPER_FRAME_BYTES;
-}
-
-/* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written by
- * the image helper (image_io.h), which so never runs beside the whole frame. */
+/* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written from
+ * the colour alone. */
 static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame,
                                const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
 {
@@ -169,8 +161,6 @@ static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame
         hfr_file_track_temp(png_tmp), tracked++;
         hfr_render_output_png(png_tmp, frame, err);
     }
-    hfr_image_io_keep(0);
-    hfr_image_io_release();
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
         png_tmp[0] = '\0';
     if (err->status == HFR_OK && exr && hfr_file_commit(exr_tmp, exr, err) == HFR_OK)
@@ -211,8 +201,6 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         return err->status;
     if (png && exr && strcmp(png, exr) == 0)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
-    hfr_image_io_keep(small_frame(&scene));
-    hfr_image_io_prepare(); /* the image helper loads while the device opens */
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;
@@ -235,6 +223,6 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     }
     hfr_cl_runtime_close(&ctx);
     if (err->status == HFR_OK && args.verbose)
-        print_memory();
+        print_memory(&frame);
     return err->status;
 }

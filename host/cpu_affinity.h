@@ -17,8 +17,8 @@ int hfr_cpu_affinity_pin_pocl(void);
  * threads pinned, 0 if none. */
 int hfr_cpu_affinity_openmp_begin(void);
 /* Gives the calling thread back the CPUs it had before hfr_cpu_affinity_openmp_begin: left on
- * CPU 0, it confined what it did and started afterwards, the image helper and the bench's child
- * `hfr render` included, to one CPU. No-op without a matching begin. */
+ * CPU 0, it confined what it did and started afterwards, the bench's child `hfr render`
+ * included, to one CPU. No-op without a matching begin. */
 void hfr_cpu_affinity_openmp_end(void);
 
 #endif

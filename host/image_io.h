@@ -1,6 +1,6 @@
-/* Image input and output: textures and PNG previews through OpenImageIO (image_io_oiio.cpp,
- * the only C++ file; in hfr itself through its helper process, image_io_client.c),
- * multi-channel EXR with AOVs through OpenEXRCore (exr_io.c). */
+/* Image input and output: textures and PNG previews through OpenImageIO, in process
+ * (image_io_oiio.cpp, the only C++ file), multi-channel EXR with AOVs through OpenEXRCore
+ * (exr_io.c). */
 #ifndef HFR_IMAGE_IO_H
 #define HFR_IMAGE_IO_H
 
@@ -57,22 +57,6 @@ HfrStatus hfr_image_write_png_rows(const char *path, int width, int height, int 
  * with DejaVu Sans or the font file $HFR_FONT names. For labelled grids. */
 HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,
                               const float rgb[3], HfrError *err);
-
-/* hfr runs OpenImageIO in a helper process (image_io_client.c, DESIGN.md); the tests and the
- * helper itself run it in process (image_io_oiio.cpp), where these two do nothing.
- * Release ends the helper (the next call starts another); call it before holding large buffers,
- * so the helper's ~120 MB of libraries are never resident beside them. */
-void hfr_image_io_release(void);
-/* keep = 1: release leaves the helper running until keep = 0 and a release (or exit): for a
- * small job, one helper start instead of several (~0.2 s each). While kept, the peak counts
- * hfr's own VmHWM beside the helper's. */
-void hfr_image_io_keep(int keep);
-/* Starts the helper ahead of the first call, so that its libraries load while hfr does other
- * work (a failure to start is reported by that call). */
-void hfr_image_io_prepare(void);
-/* The most hfr and a helper held resident together (KiB; hfr's resident size as sampled after
- * each reply, plus the helper's peak): 0 where no helper ran. */
-long hfr_image_io_peak_beside_kb(void);
 
 /* EXR: single part, planar float channels, lossless (ZIP) compression. */
 typedef struct HfrExrChannel {

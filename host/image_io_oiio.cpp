@@ -359,12 +359,6 @@ extern "C" HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImag
     return guarded(path, err, [&] { return load(path, kind, out, err); });
 }
 
-/* In process there is no helper to end. */
-extern "C" void hfr_image_io_release(void) {}
-extern "C" void hfr_image_io_prepare(void) {}
-extern "C" void hfr_image_io_keep(int) {}
-extern "C" long hfr_image_io_peak_beside_kb(void) { return 0; }
-
 extern "C" HfrStatus hfr_image_write_png_rows(const char *path, int width, int height,
                                               int channels, int bits, int srgb,
                                               HfrImageFillRows fill, void *user, HfrError *err)

@@ -1,6 +1,6 @@
-/* image_io.h's whole-image PNG writers and hfr_image_free, the same for both implementations:
- * the image goes to hfr_image_write_png_rows (which each implements) as rows read through its
- * own stride, so no copy of it is made. */
+/* image_io.h's whole-image PNG writers and hfr_image_free, in C: the image goes to
+ * hfr_image_write_png_rows (image_io_oiio.cpp) as rows read through its own stride, so no copy
+ * of it is made. */
 #include "image_png.h"
 
 #include <stdlib.h>

@@ -1,6 +1,5 @@
-/* What both halves of image_io.h share for PNGs (image_io_oiio.cpp in process,
- * image_io_client.c through the helper): the argument checks, in the order their messages are
- * given. Whole images are written as rows by image_png.c. */
+/* The PNG writer's argument checks (image_io_oiio.cpp calls them), in the order their messages
+ * are given. Whole images are written as rows by image_png.c. */
 #ifndef HFR_IMAGE_PNG_H
 #define HFR_IMAGE_PNG_H
 

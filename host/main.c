@@ -11,6 +11,20 @@
 #include "file_util.h"
 #include "version.h"
 
+/* OpenImageIO 2.4 leaks a libpng read error's message (31 bytes a truncated PNG: docs/hardening.md,
+ * "What was found"), now in hfr's own process. Read only by sanitizer builds. LeakSanitizer's
+ * fast unwinder stops in libstdc++ (no frame pointers), so the suppression also names the frame
+ * it sees there, as tests/fuzz/fuzz_texture.c does; the slow unwinder would see OIIO's frames
+ * but slows every allocation of PoCL's LLVM. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
+{
+    return "leak:PngReadCallback\nleak:basic_string*_M_assign\n";
+}
+/* The suppression is expected: do not list it after every leak check. */
+const char *__lsan_default_options(void);
+const char *__lsan_default_options(void) { return "print_suppressions=0"; }
+
 static const char *usage =
     "usage: hfr COMMAND [options]\n"
     "commands:\n"

@@ -9,6 +9,7 @@
 
 #include "cpu_affinity.h"
 #include "frame_pool.h"
+#include "proc_memory.h"
 #include "render_params.h"
 #include "shared/hfr_pixel.h"
 #include "textures.h"
@@ -96,11 +97,14 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, HfrFrame *frame, HfrErr
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
     HfrPixelScene s = pixel_scene(&params);
+    frame->texture_bytes = hfr_textures_map_bytes(&tex);
+    frame->derived_bytes = hfr_textures_derived_bytes(&tex);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
     hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
     march_all(&s, &m, frame);
     shade_all(&s, &m, frame);
     hfr_cpu_affinity_openmp_end();
+    hfr_proc_memory_sample_anon(); /* the maps and the frame, all held */
     hfr_textures_free(&tex);
     frame->seconds = omp_get_wtime() - start;
     return HFR_OK;

@@ -21,3 +21,15 @@ int hfr_proc_memory_read(HfrProcMemory *m)
     fclose(f);
     return m->peak_kb >= 0 && m->rss_kb >= 0 && m->anon_kb >= 0 && m->file_kb >= 0;
 }
+
+static long anon_peak_kb = -1;
+
+void hfr_proc_memory_sample_anon(void)
+{
+    HfrProcMemory m;
+    hfr_proc_memory_read(&m);
+    if (m.anon_kb > anon_peak_kb)
+        anon_peak_kb = m.anon_kb;
+}
+
+long hfr_proc_memory_anon_peak_kb(void) { return anon_peak_kb; }

@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "render.h"
 #include "clock.h"
+#include "proc_memory.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,6 +37,7 @@ static HfrStatus upload_image(cl_context context, HfrImage *img, const char *wha
     size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
     HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
                                         img->pixels, what, buf, err);
+    hfr_proc_memory_sample_anon(); /* on a CPU device both copies are host memory */
     hfr_image_free(img);
     return st;
 }
@@ -50,6 +52,7 @@ static HfrStatus upload_textures(cl_context context, HfrTextures *tex, HfrFrameB
     HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                                         (size_t)tex->pyramid.params.total * sizeof(float),
                                         tex->pyramid.values, "height pyramid", &b->pyramid, err);
+    hfr_proc_memory_sample_anon();
     hfr_height_pyramid_free(&tex->pyramid);
     return st;
 }
@@ -66,9 +69,9 @@ static HfrStatus frame_buffers(cl_context context, size_t pixels, HfrFrame *fram
     return HFR_OK;
 }
 
-/* The program and its kernels. They need no texture, so a frame builds them first: a new
- * process's image helper is still starting up then (linking OpenImageIO's ~260 libraries takes
- * it ~0.2 s), and the build (~15-30 ms from the cache) is hidden behind the wait for the textures. */
+/* The program and its kernels. They need no texture, so a frame builds them first (when the
+ * textures were decoded by a separate process, the build hid behind its start; in process,
+ * neither order waits for the other: docs/decisions.md). */
 static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
                               HfrFrame *frame, HfrError *err)
 {
@@ -290,6 +293,7 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
          hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
         render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
         read_back(ctx, d, pixels, err);
+    hfr_proc_memory_sample_anon(); /* textures, derived maps and the frame's buffers, all held */
     return err->status;
 }
 
@@ -316,6 +320,8 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         return err->status;
     }
     HfrTextures meta = tex; /* sizes and flags, for the cache: the upload frees tex */
+    frame->texture_bytes = hfr_textures_map_bytes(&meta);
+    frame->derived_bytes = hfr_textures_derived_bytes(&meta);
     if (check_device_memory(ctx, scene, &tex, opt, pixels, err) != HFR_OK) {
         device_release(&d);
         hfr_textures_free(&tex);
@@ -349,6 +355,12 @@ void hfr_render_frame_free(HfrFrame *frame)
     hfr_frame_pool_give(frame->hits, pixels * sizeof(HfrHit));
     frame->rgba = NULL;
     frame->hits = NULL;
+}
+
+/* One term for each array hfr_render_frame takes per pixel (and hfr_render_frame_free gives back). */
+size_t hfr_render_frame_pixel_bytes(void)
+{
+    return sizeof(HfrHit) + 4 * sizeof(float);
 }
 
 void hfr_render_frame_drop_hits(HfrFrame *frame)

@@ -44,12 +44,17 @@ typedef struct HfrFrame {
     int textures_kept; /* the textures were the context's, kept from an earlier frame */
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
     unsigned long long device_bytes; /* the frame's device buffers: textures, pyramid, hits, colour */
+    unsigned long long texture_bytes, derived_bytes; /* the maps, their max-mipmap (textures.h) */
     HfrTessStats tess;
 } HfrFrame;
 
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
                            HfrFrame *frame, HfrError *err);
 void hfr_render_frame_free(HfrFrame *frame);
+/* Bytes a pixel of the frame's per-pixel buffers, summed: the hit record (HfrHit, 32 B) and the
+ * colour (linear RGBA floats, 16 B). What a frame's size adds to its memory beyond the textures
+ * (the bench's memory bound, README "Memory"). */
+size_t hfr_render_frame_pixel_bytes(void);
 /* Frees the hit buffer now, its memory back to the system (not to the frame pool): for a
  * one-frame command whose outputs from here on need only the colour. */
 void hfr_render_frame_drop_hits(HfrFrame *frame);

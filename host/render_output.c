@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "image_io.h"
+#include "proc_memory.h"
 #include "version.h"
 
 HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err)
@@ -21,10 +22,13 @@ static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv
                                                     "height.Y", "fetches.Y", "iterations.Y"};
 
 /* One chunk of rows of the EXR's planar channels, from the interleaved colour and the hit
- * buffer: the writer asks chunk by chunk, so no planar copy of the frame is ever made. */
+ * buffer: the writer asks chunk by chunk, so no planar copy of the frame is ever made. Each
+ * chunk samples the anonymous memory: the frame, the chunk's planes and the encoder's buffers
+ * are all held here (a 1080p frame is 68 chunks, ~1 ms of readings). */
 static void fill_rows(const void *user, int y, int rows, float *const *planes)
 {
     const HfrFrame *frame = user;
+    hfr_proc_memory_sample_anon();
     size_t first = (size_t)y * (size_t)frame->width, n = (size_t)rows * (size_t)frame->width;
     for (size_t i = 0; i < n; i++) {
         const HfrHit *h = &frame->hits[first + i];

@@ -1,5 +1,6 @@
 #include "textures.h"
 
+#include "proc_memory.h"
 #include "shared/hfr_types.h"
 
 #include <stdlib.h>
@@ -21,6 +22,7 @@ static int reshape(HfrImage *img, int channels)
             int from = c < img->channels ? c : (c == 3 ? -1 : (img->channels >= 3 ? c : 0));
             out[i * (size_t)channels + (size_t)c] = from < 0 ? 1.0f : src[from];
         }
+    hfr_proc_memory_sample_anon(); /* both copies held */
     free(img->pixels);
     img->pixels = out;
     img->channels = channels;
@@ -62,8 +64,8 @@ static HfrStatus load_one(const HfrScene *scene, const char *field, const char *
     return HFR_OK;
 }
 
-/* All three maps are decoded first and the image helper released before any is reshaped: the
- * helper never runs beside more than the decoded maps (image_io.h). */
+/* All three maps are decoded first, then reshaped: a map that fails to decode is reported
+ * before any work on the others. */
 HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
 {
     memset(tex, 0, sizeof *tex);
@@ -74,7 +76,7 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
                  &tex->has_albedo, err) == HFR_OK)
         load_one(scene, "material.normal_map", m->normal_map, HFR_IMAGE_DATA, 4, &tex->normal,
                  &tex->has_normal, err);
-    hfr_image_io_release();
+    hfr_proc_memory_sample_anon(); /* the three maps as decoded */
     if (err->status == HFR_OK &&
         (!reshape(&tex->height, 1) || !reshape(&tex->albedo, 4) || !reshape(&tex->normal, 4)))
         hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
@@ -92,6 +94,7 @@ HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *e
         hfr_textures_free(tex);
         return err->status;
     }
+    hfr_proc_memory_sample_anon(); /* the maps and their max-mipmap */
     return HFR_OK;
 }
 
@@ -101,4 +104,20 @@ void hfr_textures_free(HfrTextures *tex)
     hfr_image_free(&tex->albedo);
     hfr_image_free(&tex->normal);
     hfr_height_pyramid_free(&tex->pyramid);
+}
+
+static unsigned long long image_bytes(const HfrImage *img)
+{
+    return (unsigned long long)img->width * (unsigned long long)img->height *
+           (unsigned long long)img->channels * sizeof(float);
+}
+
+unsigned long long hfr_textures_map_bytes(const HfrTextures *tex)
+{
+    return image_bytes(&tex->height) + image_bytes(&tex->albedo) + image_bytes(&tex->normal);
+}
+
+unsigned long long hfr_textures_derived_bytes(const HfrTextures *tex)
+{
+    return (unsigned long long)tex->pyramid.params.total * sizeof(float);
 }

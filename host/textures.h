@@ -16,5 +16,10 @@ typedef struct HfrTextures {
 
 HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err);
 void hfr_textures_free(HfrTextures *tex);
+/* Bytes of the three maps as loaded (floats, 1 or 4 channels) and of what is derived from them
+ * (the max-mipmap): a frame holds both on the device. From the sizes, which a free clears:
+ * call them on the loaded maps, or on a copy of the struct made before the free. */
+unsigned long long hfr_textures_map_bytes(const HfrTextures *tex);
+unsigned long long hfr_textures_derived_bytes(const HfrTextures *tex);
 
 #endif

@@ -17,7 +17,7 @@ cmp -s "$OUT_FILE" "$SCRATCH/r.md" || fail "stdout is not the markdown written t
 expect_stderr_contains "bench: wrote $SCRATCH/r.json"
 
 check "the JSON parses and has the expected keys"
-python3 - "$SCRATCH/r.json" <<'PY' || fail "results.json is not what bench/README.md describes"
+python3 - "$SCRATCH/r.json" "$SCENE" <<'PY' || fail "results.json is not what bench/README.md describes"
 import json, statistics, sys
 d = json.load(open(sys.argv[1]))
 def need(obj, keys, where):
@@ -117,7 +117,32 @@ for t in d["targets"]:
     assert t["result"] in ("PASS", "MISS", "not measured"), t
 p = d["process"]
 assert p["render"]["runs"] == 2 and len(p["render"]["wall_s"]) == 2
-assert p["peak_host_memory"]["peak_kib"] > 0 and p["peak_host_memory"]["wait4_max_rss_kib"] > 0
+m = p["peak_anon_memory"]
+need(m, ["width", "height", "peak_anon_kib", "texture_bytes", "derived_bytes", "pixel_bytes",
+         "allowance_bytes", "bound_bytes", "vmhwm_kib", "wait4_max_rss_kib"], "peak_anon_memory")
+assert m["peak_anon_kib"] > 0 and m["wait4_max_rss_kib"] > 0, m
+# anonymous pages are part of the resident set: never above VmHWM (rounding to 0.1 MB)
+assert m["peak_anon_kib"] <= m["vmhwm_kib"] + 100, m
+# the scene's maps as floats: its height map 1 channel, its albedo 4, no normal map (a 1x1
+# placeholder of 4); the child prints them to 1 kB
+import os, struct
+scene = json.load(open(sys.argv[2]))["material"]
+def png_size(name):
+    with open(os.path.join(os.path.dirname(sys.argv[2]), name), "rb") as f:
+        return struct.unpack(">II", f.read(24)[16:24])
+assert "normal_map" not in scene, scene
+(hw, hh), (aw, ah) = png_size(scene["height_map"]), png_size(scene["albedo"])
+texels = hw * hh + 4 * aw * ah + 4
+assert abs(m["texture_bytes"] - 4 * texels) <= 500, (m["texture_bytes"], 4 * texels)
+assert 4 * hw * hh <= m["derived_bytes"] <= 2 * 4 * hw * hh, m  # its levels: a node a cell at the first
+assert m["pixel_bytes"] == 48, m
+want = m["texture_bytes"] + m["derived_bytes"] + m["width"] * m["height"] * m["pixel_bytes"] + m["allowance_bytes"]
+assert abs(m["bound_bytes"] - want) <= 1e-6 * want, (m["bound_bytes"], want)
+t = [t for t in d["targets"] if t["name"].startswith("peak anonymous memory of a")][0]
+assert t["name"] == f"peak anonymous memory of a {m['width']}x{m['height']} render", t
+assert t["goal"] == f"<= {want / 1e6:.1f} MB", (t["goal"], want)
+assert abs(t["value"] - m["peak_anon_kib"] * 1024 / 1e6) <= 1e-9 * t["value"], (t, m)
+assert t["result"] == ("PASS" if t["value"] <= want / 1e6 else "MISS"), t
 PY
 
 check "the markdown has the cases, scaling, targets and environment"

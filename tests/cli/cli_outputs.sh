@@ -129,16 +129,17 @@ grep -qE '^device: .+' "$ERR_FILE" || fail "--verbose: no 'device:' line"
 grep -qE '^scene: .*default_scene\.json.*64x48' "$ERR_FILE" || fail "--verbose: no 'scene: ... 64x48' line"
 grep -qE '^kernel build: [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no 'kernel build: N s' line"
 grep -qE '^kernels: .*frame [0-9.]+ s' "$ERR_FILE" || fail "--verbose: no kernel timing line"
-# The memory line: the peak, the image helper's included (the larger of hfr's own VmHWM and
-# hfr + helper, which ran: the textures and the PNG go through it), and, at exit, what is
-# resident: file-backed plus anonymous (plus shared memory, which the line leaves out; rounding
-# to 0.1 MB each).
-mem_re='^memory: peak ([0-9.]+) MB resident, the image helper.s included \(hfr alone ([0-9.]+) MB VmHWM, hfr \+ helper at most ([0-9.]+) MB\); at exit ([0-9.]+) MB: ([0-9.]+) MB file-backed .*, ([0-9.]+) MB anonymous'
-grep -qE "$mem_re" "$ERR_FILE" || fail "--verbose: no 'memory: peak N MB ...' line"
-grep -E "$mem_re" "$ERR_FILE" | sed -E "s/$mem_re.*/\1 \2 \3 \4 \5 \6/" |
-    awk '{ top = $2 > $3 ? $2 : $3
-           exit !($1 == top && $3 > 0 && $2 >= $4 && $5 > 0 && $6 > 0 && $5 + $6 <= $4 + 0.2) }' ||
-    fail "--verbose: memory figures do not add up (peak = max(hfr alone, hfr + helper), hfr alone >= at exit >= file-backed + anonymous)"
+# The memory line: the peak anonymous memory and its budget's terms (the maps as floats: the
+# 256x256 albedo's 4 channels, the 512x512 height map's 1, a 1x1 normal placeholder's 4; the
+# max-mipmap; 64x48 pixels at 48 B), VmHWM, and, at exit, what is resident: file-backed plus
+# anonymous (plus shared memory, which the line leaves out; rounding to 0.1 MB each).
+mem_re='^memory: peak ([0-9.]+) MB anonymous \(heap and device buffers, sampled where the frame.s memory peaks\) for textures ([0-9.]+) MB, derived maps ([0-9.]+) MB, 64x48 pixels x 48 B = ([0-9.]+) MB; VmHWM ([0-9.]+) MB resident, libraries. pages included; at exit ([0-9.]+) MB: ([0-9.]+) MB file-backed .*, ([0-9.]+) MB anonymous'
+grep -qE "$mem_re" "$ERR_FILE" || fail "--verbose: no 'memory: peak N MB anonymous ...' line"
+grep -E "$mem_re" "$ERR_FILE" | sed -E "s/$mem_re.*/\1 \2 \3 \4 \5 \6 \7 \8/" |
+    awk '{ tex = (256 * 256 * 4 + 512 * 512 + 4) * 4 / 1e6
+           exit !($2 > tex - 0.001 && $2 < tex + 0.001 && $3 > 0 && $4 == 0.1 &&
+                  $1 >= $8 && $1 >= $2 && $5 >= $1 && $5 >= $6 && $7 > 0 && $7 + $8 <= $6 + 0.2) }' ||
+    fail "--verbose: memory figures do not add up (textures as loaded, anonymous peak >= anonymous at exit and the textures, VmHWM >= peak and at exit >= file-backed + anonymous)"
 
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
@@ -180,6 +181,15 @@ run "$HFR" render "$SCENE" "${SMALL[@]}" --tile 0 -o "$SCRATCH/out/tile0.png"
 expect_rc 2
 expect_one_line_stderr "--tile 0"
 expect_no_file "$SCRATCH/out/tile0.png"
+
+check "hfr alone in a folder (nothing beside it) decodes its textures and writes both images"
+mkdir -p "$SCRATCH/alone"
+cp "$HFR" "$SCRATCH/alone/hfr"
+run "$SCRATCH/alone/hfr" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/alone.png" --exr "$SCRATCH/out/alone.exr"
+expect_rc 0
+expect_stdout_exactly "$SCRATCH/out/alone.png" "$SCRATCH/out/alone.exr"
+expect_image_size "$SCRATCH/out/alone.png" 64x48
+[ "$(ls "$SCRATCH/alone")" = hfr ] || fail "the lone hfr left files beside itself"
 
 expect_no_temps "$SCRATCH/out"
 pass

@@ -264,8 +264,11 @@ static void test_scaling_and_targets(void)
     memset(&proc, 0, sizeof proc);
     proc.render_runs = 3;
     proc.render_median_s = 1.5;     /* MISS: <= 1 s */
-    proc.peak_rss_kb = 200 * 1000;  /* 204.8 MB: PASS */
+    /* bound: 40 + 2 + 1920 * 1080 * 48 / 1e6 (99.5328) + 80 = 221.5328 MB */
+    proc.texture_bytes = 40e6, proc.derived_bytes = 2e6, proc.pixel_bytes = 48;
+    proc.peak_anon_kb = 200 * 1000; /* 204.8 MB: PASS */
     proc.peak_width = 1920, proc.peak_height = 1080;
+    CHECK_NEAR(hfr_bench_memory_bound_bytes(&proc), 221.5328e6, 1.0);
     HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
     int count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
     CHECK(count == 6);
@@ -279,6 +282,16 @@ static void test_scaling_and_targets(void)
     CHECK(t[3].available && t[3].pass);                                   /* 5 ms build */
     CHECK(t[4].available && !t[4].pass);
     CHECK(t[5].available && t[5].pass && fabs(t[5].value - 204.8) < 1e-9);
+    CHECK(strcmp(t[5].goal, "<= 221.5 MB") == 0);
+    proc.peak_anon_kb = 216 * 1000; /* 221.184 MB: under the bound by 0.35 MB */
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(t[5].available && t[5].pass);
+    proc.pixel_bytes = 40; /* a smaller frame's budget: 204.944 MB */
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(t[5].available && !t[5].pass && strcmp(t[5].goal, "<= 204.9 MB") == 0);
+    proc.peak_anon_kb = -1; /* the child printed no memory line */
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(!t[5].available && !t[5].pass);
 }
 
 /* Runs of a rotation whose rounds were slowed unevenly: run j of every case takes

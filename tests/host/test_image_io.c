@@ -169,6 +169,58 @@ static void test_png_channels(int bits, int channels)
     hfr_image_free(&back);
 }
 
+/* More rows than the writer's band (32, image_io_oiio.cpp) and a height no multiple of it: every
+ * band, the short last one included, is asked for once and in order, and lands in its rows. */
+typedef struct BandLog {
+    int next_y, calls, bad;
+} BandLog;
+
+static int fill_bands(void *user, int y, int rows, float *dst)
+{
+    BandLog *log = user;
+    log->bad += y != log->next_y || rows < 1 || rows > 32;
+    log->next_y = y + rows;
+    log->calls++;
+    for (int i = 0; i < rows * 3 * 2; i++)
+        dst[i] = (float)code_at((size_t)y * 6 + (size_t)i, 16) / 65535.0f;
+    return 1;
+}
+
+static void test_png_bands(void)
+{
+    enum { W = 2, H = 100 };
+    char path[4096];
+    tmp_path(path, sizeof path, "bands.png");
+    BandLog log = {0, 0, 0};
+    HfrImage back = {0};
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(hfr_image_write_png_rows(path, W, H, 3, 16, 0, fill_bands, &log, &err) == HFR_OK);
+    CHECK(log.calls == 4 && log.bad == 0 && log.next_y == H);
+    CHECK(hfr_image_load(path, HFR_IMAGE_DATA, &back, &err) == HFR_OK);
+    CHECK(back.pixels && back.width == W && back.height == H && back.channels == 3);
+    int mismatches = 0;
+    for (size_t i = 0; back.pixels && back.channels == 3 && i < (size_t)W * H * 3; i++)
+        mismatches += back.pixels[i] != (float)code_at(i, 16) / 65535.0f;
+    CHECK(mismatches == 0);
+    hfr_image_free(&back);
+}
+
+/* A label lights pixels of the image it is drawn into (the font is DejaVu Sans, or $HFR_FONT). */
+static void test_label(void)
+{
+    HfrImage img = {64, 32, 3, calloc(64 * 32 * 3, sizeof(float))};
+    const float white[3] = {1.0f, 1.0f, 1.0f};
+    HfrError err;
+    hfr_error_clear(&err);
+    CHECK(img.pixels && hfr_image_draw_text(&img, 2, 2, 20, "hfr", white, &err) == HFR_OK);
+    int lit = 0;
+    for (int i = 0; img.pixels && i < 64 * 32 * 3; i++)
+        lit += img.pixels[i] > 0.5f;
+    CHECK(lit > 20);
+    free(img.pixels);
+}
+
 /* ---- sRGB -------------------------------------------------------------------------------- */
 
 static const double srgb_inputs[] = {0.0,  0.0005, 0.0031308, 0.004, 0.01, 0.05, 0.18,
@@ -532,6 +584,8 @@ int main(void)
     test_png_channels(8, 3);
     test_png_channels(16, 3);
     test_png_channels(8, 1);
+    test_png_bands();
+    test_label();
     test_srgb(8);
     test_srgb(16);
     test_exr_aov_round_trip();

@@ -170,7 +170,7 @@ static void setup(Bench *bn, const char *scene_path, const char *technique)
         exit(1);
     }
     /* the native runs' threads pinned as --device host pins them (PoCL's: in cl_fixture_open),
-     * after the texture helper has been started and ended, for the rest of the process */
+     * after the textures are loaded, for the rest of the process */
     hfr_cpu_affinity_openmp_begin();
     set_technique(&scene, technique);
     hfr_render_params_make(&scene, &bn->tex, &bn->p);
