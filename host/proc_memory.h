@@ -19,7 +19,8 @@ int hfr_proc_memory_read(HfrProcMemory *m);
 /* The process's peak anonymous memory: its heap and mmap'd buffers (on a CPU OpenCL device the
  * device buffers too), not the libraries' file-backed pages. Linux reports RssAnon as it is now
  * and keeps no peak of it, so hfr samples it where a frame's memory is highest (each texture
- * decoded and uploaded beside its host copy, the frame's buffers rendered, the EXR encoding)
+ * decoded and uploaded beside its host copy, the micro-geometry of a tessellated frame, the
+ * frame's buffers rendered, the EXR encoding)
  * and keeps the most seen: sample takes one reading (a read of /proc/self/status, ~20 us),
  * peak returns the most seen in KiB, -1 before any reading. */
 void hfr_proc_memory_sample_anon(void);

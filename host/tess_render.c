@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cl_launch.h"
+#include "proc_memory.h"
 #include "tess_plan.h"
 #include "tess_stages.h"
 
@@ -109,6 +110,7 @@ HfrStatus hfr_tess_render_hits(HfrClContext *ctx, const HfrScene *scene, const H
     if (hfr_tess_kernels_create(ctx, !opt->no_cache, &d.k, &frame->build_seconds, err) == HFR_OK &&
         allocate(ctx, &plan, p, &d, err) == HFR_OK)
         run(ctx, &d, &plan, p, b, frame, err);
+    hfr_proc_memory_sample_anon(); /* the micro-geometry and raster buffers beside the frame's */
     release(&d);
     hfr_tess_plan_free(&plan);
     return err->status;
