@@ -9,6 +9,7 @@
 
 #include "cpu_affinity.h"
 #include "frame_pool.h"
+#include "proc_memory.h"
 #include "render_params.h"
 #include "shared/hfr_pixel.h"
 #include "textures.h"
@@ -95,6 +96,7 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFram
     frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
     frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
     HfrBaseFrame *frames = malloc(pixels * sizeof(HfrBaseFrame));
+    frame->base_frames = 1;
     if (!frame->rgba || !frame->hits || !frames) {
         free(frames);
         hfr_textures_free(&tex);
@@ -105,11 +107,14 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFram
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
     HfrPixelScene s = pixel_scene(&params);
+    frame->texture_bytes = hfr_textures_map_bytes(&tex);
+    frame->derived_bytes = hfr_textures_derived_bytes(&tex);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
     hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
     march_all(&s, &params.surface, &m, frames, frame);
     shade_all(&s, &m, frames, frame);
     hfr_cpu_affinity_openmp_end();
+    hfr_proc_memory_sample_anon(); /* the maps and the frame, all held */
     free(frames);
     hfr_textures_free(&tex);
     frame->seconds = omp_get_wtime() - start;

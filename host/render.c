@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "render.h"
 #include "clock.h"
+#include "proc_memory.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,6 +45,7 @@ static HfrStatus upload_image(cl_context context, HfrImage *img, const char *wha
     size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
     HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
                                         img->pixels, what, buf, err);
+    hfr_proc_memory_sample_anon(); /* on a CPU device both copies are host memory */
     hfr_image_free(img);
     return st;
 }
@@ -71,6 +73,7 @@ static HfrStatus upload_derived(cl_context context, HfrTextures *tex, HfrFrameBu
         hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                              count * sizeof(float), values, hfr_derived_map_kind(id)->name, buf,
                              err);
+        hfr_proc_memory_sample_anon(); /* on a CPU device both copies are host memory */
         hfr_textures_drop_derived(tex, id);
     }
     return err->status;
@@ -93,9 +96,9 @@ static HfrStatus frame_buffers(cl_context context, size_t pixels, int base_frame
     return HFR_OK;
 }
 
-/* The program and its kernels. They need no texture, so a frame builds them first: a new
- * process's image helper is still starting up then (linking OpenImageIO's ~260 libraries takes
- * it ~0.2 s), and the build (~15-30 ms from the cache) is hidden behind the wait for the textures. */
+/* The program and its kernels. They need no texture, so a frame builds them first (when the
+ * textures were decoded by a separate process, the build hid behind its start; in process,
+ * neither order waits for the other: docs/decisions.md). */
 static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
                               HfrFrame *frame, HfrError *err)
 {
@@ -123,9 +126,10 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, Fr
 static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels, FrameDevice *d,
                               HfrFrame *frame, HfrError *err)
 {
+    frame->base_frames = !d->simd;
     if ((!d->textures_kept && upload_images(ctx->context, tex, &d->buffers, err)) ||
         upload_derived(ctx->context, tex, &d->buffers, err) ||
-        frame_buffers(ctx->context, pixels, !d->simd, frame, &d->buffers, err))
+        frame_buffers(ctx->context, pixels, frame->base_frames, frame, &d->buffers, err))
         return err->status;
     return HFR_OK;
 }
@@ -318,6 +322,7 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
          hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
         render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
         read_back(ctx, d, pixels, err);
+    hfr_proc_memory_sample_anon(); /* textures, derived maps and the frame's buffers, all held */
     return err->status;
 }
 
@@ -418,6 +423,8 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
         return err->status;
     }
     HfrTextures meta = tex; /* sizes, flags, reports, for the cache: the upload frees tex */
+    frame->texture_bytes = hfr_textures_map_bytes(&meta);
+    frame->derived_bytes = hfr_textures_derived_bytes(&meta);
     if (check_device_memory(ctx, scene, &tex, opt, pixels, !d.simd, err) != HFR_OK) {
         device_release(&d);
         hfr_textures_free(&tex);
@@ -452,6 +459,12 @@ void hfr_render_frame_free(HfrFrame *frame)
     hfr_frame_pool_give(frame->hits, pixels * sizeof(HfrHit));
     frame->rgba = NULL;
     frame->hits = NULL;
+}
+
+/* One term for each array hfr_render_frame takes per pixel (and hfr_render_frame_free gives back). */
+size_t hfr_render_frame_pixel_bytes(const HfrFrame *frame)
+{
+    return (frame->base_frames ? sizeof(HfrBaseFrame) : 0u) + sizeof(HfrHit) + 4 * sizeof(float);
 }
 
 void hfr_render_frame_drop_hits(HfrFrame *frame)
