@@ -5,7 +5,7 @@
  * launch: work-item (i, j) takes the block at (x_begin + i * HFR_SIMD_COLUMNS,
  * y_begin + j * HFR_SIMD_ROWS), lane k its pixel (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
  * The colours equal hfr_shade's (tests/opencl/test_shade_simd.c). */
-#include "shared/hfr_shade_simd.h"
+#include "packet/hfr_shade_simd.h"
 
 /* A packet's hits; lanes without one (a miss, or past the launch's edge) hold uv 0, so their
  * taps stay inside the maps. */

@@ -22,6 +22,8 @@ typedef float4 hfr_float4;
 #define hfr_floor floor
 #define hfr_pow pow
 #define hfr_fabs fabs
+#define hfr_exp2 exp2
+#define hfr_log2 log2
 #define hfr_min fmin
 #define hfr_max fmax
 #define hfr_clamp clamp
@@ -45,6 +47,8 @@ typedef struct hfr_float4 {
 #define hfr_floor floorf
 #define hfr_pow powf
 #define hfr_fabs fabsf
+#define hfr_exp2 exp2f
+#define hfr_log2 log2f
 
 #define hfr_min fminf
 #define hfr_max fmaxf

@@ -65,16 +65,9 @@ HFR_INLINE hfr_float4 hfr_to_light(const HfrLightParams *light, hfr_float4 p)
  * only x <= 0 needs a guard (log2(0) = -inf would give exp2(-inf) = 0 anyway, but NaN and
  * negative x would not). The relative error vs pow is a few ulp times s log2 x, far inside
  * the colour tolerances; the host build uses the same formula, so host and device agree. */
-#ifdef __OPENCL_C_VERSION__
-#define HFR_SHADING_EXP2 exp2
-#define HFR_SHADING_LOG2 log2
-#else
-#define HFR_SHADING_EXP2 exp2f
-#define HFR_SHADING_LOG2 log2f
-#endif
 HFR_INLINE float hfr_specular_pow(float x, float s)
 {
-    return x > 0.0f ? HFR_SHADING_EXP2(s * HFR_SHADING_LOG2(x)) : 0.0f;
+    return x > 0.0f ? hfr_exp2(s * hfr_log2(x)) : 0.0f;
 }
 
 /* Blinn-Phong: albedo (ambient + V E max(N.L, 0)) + V ks E max(N.H, 0)^shininess, with E the

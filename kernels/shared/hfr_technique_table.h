@@ -2,8 +2,9 @@
  * kernels generate from it the ids (HfrTechniqueId), the scene names, the presets and the
  * traits, so no code needs to know the order of the ids (docs/decisions.md, "One technique
  * table"). A technique that marches per pixel also needs its case in each march dispatch
- * (hfr_technique_march, hfr_march_simd): tests/host/test_technique_table.c and
- * tests/opencl/test_technique_dispatch.c fail until it has them. */
+ * (hfr_technique_march, hfr_march_simd; in the packet one, packet_fallback until it has packet
+ * code): tests/host/test_technique_table.c and tests/opencl/test_technique_dispatch.c fail
+ * until it has them. */
 #ifndef HFR_TECHNIQUE_TABLE_H
 #define HFR_TECHNIQUE_TABLE_H
 

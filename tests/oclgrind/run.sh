@@ -41,9 +41,9 @@ export HFR_KERNEL_VARIANT=plain
 if [ "$PACKET" -eq 1 ]; then
     cp -r "$SRC/kernels" "$SCRATCH/kernels"
     inline='#define HFR_SIMD_INLINE static inline __attribute__((always_inline))'
-    grep -qF "$inline" "$SCRATCH/kernels/shared/hfr_march_simd.h" ||
+    grep -qF "$inline" "$SCRATCH/kernels/packet/hfr_march_simd.h" ||
         fail "HFR_SIMD_INLINE's definition not found in hfr_march_simd.h (update run.sh)"
-    sed -i "s|$inline|#define HFR_SIMD_INLINE static inline|" "$SCRATCH/kernels/shared/hfr_march_simd.h"
+    sed -i "s|$inline|#define HFR_SIMD_INLINE static inline|" "$SCRATCH/kernels/packet/hfr_march_simd.h"
     export HFR_KERNEL_DIR=$SCRATCH/kernels HFR_KERNEL_VARIANT=simd
 fi
 # -cl-opt-disable: Oclgrind 21.10 cannot run the optimiser's output (clCreateKernel fails on

@@ -131,12 +131,38 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
             c->width, c->height, m->w, m->h, c->tile_w, c->tile_h, technique, hits, bad, (size_t)identical, n, worst);
     CHECK(hits > (int)n / 8);
     CHECK(bad == 0);
+    CHECK(identical == (int)n); /* to the bit, misses and hits */
     free(a);
     free(v);
     clReleaseMemObject(b.frames);
     clReleaseMemObject(b.hits);
     clReleaseMemObject(b.height);
     clReleaseMemObject(b.pyramid);
+}
+
+/* march_simd.cl built with technique id forced through packet_fallback, against hfr_march. */
+static void check_fallback(ClFixture *fx, int id)
+{
+    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
+    char options[64];
+    snprintf(options, sizeof options, "-DHFR_PACKET_FALLBACK_ID=%d", id);
+    cl_program program = NULL;
+    cl_kernel primary = NULL, plain = NULL, simd = NULL;
+    HfrBuildInfo info;
+    CHECK(hfr_cl_build_program(&fx->ctx, files, 3, options, 1, &program, &info, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_march", &plain, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx->err) == HFR_OK);
+    Maps m;
+    make_maps(&m, cases[0].tex_w, cases[0].tex_h, cases[0].address, cases[0].convention);
+    fprintf(stderr, "fallback: ");
+    compare(fx, primary, plain, simd, &cases[0], &m, id);
+    hfr_height_pyramid_free(&m.pyramid);
+    free(m.height);
+    clReleaseKernel(primary);
+    clReleaseKernel(plain);
+    clReleaseKernel(simd);
+    clReleaseProgram(program);
 }
 
 static void check_choice(void)
@@ -189,6 +215,11 @@ int main(void)
     clReleaseKernel(plain);
     clReleaseKernel(simd);
     clReleaseProgram(program);
+    /* the per-lane fallback of a technique with no packet code: pom (a search) and exact (the
+     * max-mipmap's buffers and params) forced through it give the per-pixel kernel's hits */
+    const int forced[] = {HFR_TECHNIQUE_POM, HFR_TECHNIQUE_EXACT};
+    for (int i = 0; i < 2; i++)
+        check_fallback(&fx, forced[i]);
     cl_fixture_close(&fx);
     return test_report("test_march_simd");
 }

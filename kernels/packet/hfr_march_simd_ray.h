@@ -7,8 +7,8 @@
 #define HFR_MARCH_SIMD_RAY_H
 
 #include "hfr_march_simd.h"
-#include "hfr_primary.h"
-#include "hfr_technique.h"
+#include "shared/hfr_primary.h"
+#include "shared/hfr_technique.h"
 
 /* A packet's rays with everything hfr_technique_hit needs. */
 typedef struct HfrSimdRays {
@@ -60,6 +60,22 @@ HFR_SIMD_INLINE HfrSimdFrame hfr_simd_frame_splat(const HfrBaseFrame *f)
     s.n.x = (hfr_vf)n.x, s.n.y = (hfr_vf)n.y, s.n.z = (hfr_vf)n.z;
     s.du_dt = (hfr_vf)f->du_dt, s.dv_db = (hfr_vf)f->dv_db, s.du_db = (hfr_vf)f->du_db;
     return s;
+}
+
+/* The lanes' frames as HfrBaseFrame records, lane k into out[k]. */
+HFR_SIMD_INLINE void hfr_simd_frame_store(const HfrSimdFrame *f, HfrBaseFrame out[HFR_SIMD_LANES])
+{
+    float u[HFR_SIMD_LANES], v[HFR_SIMD_LANES], depth[HFR_SIMD_LANES];
+    float t[3][HFR_SIMD_LANES], n[3][HFR_SIMD_LANES], j[3][HFR_SIMD_LANES];
+    hfr_vstore(f->u, 0, u), hfr_vstore(f->v, 0, v), hfr_vstore(f->depth, 0, depth);
+    hfr_vstore(f->t.x, 0, t[0]), hfr_vstore(f->t.y, 0, t[1]), hfr_vstore(f->t.z, 0, t[2]);
+    hfr_vstore(f->n.x, 0, n[0]), hfr_vstore(f->n.y, 0, n[1]), hfr_vstore(f->n.z, 0, n[2]);
+    hfr_vstore(f->du_dt, 0, j[0]), hfr_vstore(f->dv_db, 0, j[1]), hfr_vstore(f->du_db, 0, j[2]);
+    for (int k = 0; k < HFR_SIMD_LANES; k++) {
+        HfrBaseFrame r = {u[k], v[k], depth[k], j[0][k], t[0][k], t[1][k], t[2][k], j[1][k],
+                          n[0][k], n[1][k], n[2][k], j[2][k]};
+        out[k] = r;
+    }
 }
 
 HFR_SIMD_INLINE hfr_vf hfr_simd_dot3(HfrSimdVec3 a, HfrSimdVec3 b)

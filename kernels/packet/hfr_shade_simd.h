@@ -11,7 +11,7 @@
 
 #include "hfr_exact_simd.h"
 #include "hfr_march_simd_ray.h"
-#include "hfr_pixel.h"
+#include "shared/hfr_pixel.h"
 
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_vec3(hfr_vf x, hfr_vf y, hfr_vf z)
 {

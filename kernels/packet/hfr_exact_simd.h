@@ -22,7 +22,7 @@
 #ifndef HFR_EXACT_SIMD_H
 #define HFR_EXACT_SIMD_H
 
-#include "hfr_exact.h"
+#include "shared/hfr_exact.h"
 #include "hfr_march_simd.h"
 
 /* Nodes per row (or rows) of a level, ceil(n / 2^level): hfr_pyramid_layout's sizes in closed

@@ -17,8 +17,8 @@
 #ifndef HFR_MARCH_SIMD_H
 #define HFR_MARCH_SIMD_H
 
-#include "hfr_march.h"
-#include "hfr_march_simd_lanes.h"
+#include "shared/hfr_march.h"
+#include "shared/hfr_march_simd_lanes.h"
 
 /* Inlined into the kernel: PoCL's LLVM leaves these large helpers as calls otherwise, and a
  * call passes its 16-wide vectors through memory; static, so no out-of-line copy is left in
