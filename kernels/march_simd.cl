@@ -3,7 +3,7 @@
  * per-pixel kernel (march.cl) one pixel at a time. It also does the primary stage's work: it
  * computes the quad's base frames itself (hfr_simd_primary_frame, the records hfr_primary
  * writes) and writes every pixel of the launch, so hfr_primary does not run before it
- * (host/render.c). Same arguments as hfr_march, with the quad in place of the base-frame buffer,
+ * (host/render/render.c). Same arguments as hfr_march, with the quad in place of the base-frame buffer,
  * plus the pixels [x_begin, x_end) x [y_begin, y_end) of the launch: work-item (i, j) takes the
  * block at (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
  * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).

@@ -18,14 +18,19 @@ function(hfr_add_cli_test name script)
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+# The rooms of host/ include each other one way only, by room, and CMake lists every source
+# (docs/architecture.md).
+add_test(NAME room_deps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/room_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(room_deps PROPERTIES LABELS host)
 include(host/tests.cmake)
 include(opencl/tests.cmake)
 include(cli/tests.cmake)
 # Kernels under Oclgrind (label oclgrind) and the fuzz harnesses (docs/hardening.md).
-include(oclgrind/tests.cmake OPTIONAL)
+include(oclgrind/tests.cmake)
 # The corpus and regression replays run in every build; HFR_FUZZ=ON builds libFuzzer binaries.
 option(HFR_FUZZ_TESTS "Build the fuzz harnesses (replay runners, or libFuzzer with HFR_FUZZ)" ON)
 if(HFR_FUZZ_TESTS OR HFR_FUZZ)
-  include(fuzz/tests.cmake OPTIONAL)
+  include(fuzz/tests.cmake)
 endif()
-include(valgrind/tests.cmake OPTIONAL)
+include(valgrind/tests.cmake)

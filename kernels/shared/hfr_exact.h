@@ -266,7 +266,7 @@ HFR_INLINE int hfr_exact_same_node(int ax, int ay, int bx, int by, int w, int h,
 }
 
 /* The first intersection of `ray` with the height field `hf`, whose max-mipmap is `pyramid`
- * laid out by `pp` (host/height_pyramid.c). Quadtree descent along the ray (Tevs et al. 2008,
+ * laid out by `pp` (host/render/height_pyramid.c). Quadtree descent along the ray (Tevs et al. 2008,
  * sec. 4): at a node, if the ray's depth where it leaves the node's footprint is still less
  * than the node's minimum surface depth (1 - max elevation), no hit is possible there and the
  * whole node is skipped; otherwise the ray first advances to that minimum depth (no hit can

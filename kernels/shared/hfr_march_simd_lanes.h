@@ -13,7 +13,7 @@
 #define HFR_SIMD_ROWS 4
 #endif
 #define HFR_SIMD_COLUMNS (HFR_SIMD_LANES / HFR_SIMD_ROWS)
-/* Blocks per work-group of the packet kernels, side by side in a row (host/kernel_variant.c). */
+/* Blocks per work-group of the packet kernels, side by side in a row (host/cl/kernel_variant.c). */
 #define HFR_SIMD_GROUP_BLOCKS 8
 
 #endif

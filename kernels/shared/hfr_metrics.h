@@ -1,6 +1,6 @@
 /* Per-pixel error of a technique's hit against the reference hit (hfr compare). Compiled by the
  * host (unit tests) and by OpenCL C (kernels/metrics.cl); the host reduces the per-pixel records
- * into a results row (host/compare_metrics.c). */
+ * into a results row (host/study/compare_metrics.c). */
 #ifndef HFR_METRICS_H
 #define HFR_METRICS_H
 

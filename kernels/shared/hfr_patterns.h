@@ -7,7 +7,7 @@
  * uv = ((i + 0.5) / N, (j + 0.5) / N); j = 0 is the first row of the file; height in [0, 1],
  * 1 = highest. Every pattern is periodic over the texture, so it tiles with wrap addressing.
  * The parameter meanings, ranges and defaults are documented in docs/gen.md and in the
- * host table (host/gen_patterns.c), which owns validation. */
+ * host table (host/gen/gen_patterns.c), which owns validation. */
 #ifndef HFR_PATTERNS_H
 #define HFR_PATTERNS_H
 

@@ -1,5 +1,5 @@
 /* One pixel's march and shade, written once for the OpenCL kernels (march.cl, shade.cl) and
- * the native host renderer (host/native_render.c), so both run the very same code. */
+ * the native host renderer (host/render/native_render.c), so both run the very same code. */
 #ifndef HFR_PIXEL_H
 #define HFR_PIXEL_H
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Derived maps (host/derived_maps.c) across processes: with a fresh cache folder the first
+# Derived maps (host/render/derived_maps.c) across processes: with a fresh cache folder the first
 # exact render builds the max-mipmap and stores it, a second process loads it instead and
 # renders identically; pom does not need it; --no-cache builds and writes nothing; a truncated
 # entry is rebuilt and overwritten; a folder at the entry's path is left alone. --verbose says

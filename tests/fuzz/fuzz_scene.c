@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "fuzz_util.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 #define MAX_OVERRIDES 4
 

@@ -13,8 +13,8 @@
 #include <string.h>
 
 #include "fuzz_util.h"
-#include "height_pyramid.h"
-#include "image_io.h"
+#include "render/height_pyramid.h"
+#include "io/image_io.h"
 #include "shared/hfr_shading.h"
 
 /* Larger files are skipped: a decoder's cost per byte is not what we are after. */

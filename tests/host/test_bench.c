@@ -4,12 +4,12 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "bench_cases.h"
-#include "bench_fit.h"
-#include "bench_report.h"
-#include "bench_run.h"
-#include "bench_scaling.h"
-#include "bench_targets.h"
+#include "bench/bench_cases.h"
+#include "bench/bench_fit.h"
+#include "bench/bench_report.h"
+#include "bench/bench_run.h"
+#include "bench/bench_scaling.h"
+#include "bench/bench_targets.h"
 #include "test_util.h"
 
 static void test_fit_exact_line(void)

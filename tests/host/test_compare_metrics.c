@@ -2,7 +2,7 @@
  * kernels/shared/hfr_metrics.h (compiled as C) and the host reduction. */
 #include <stdlib.h>
 
-#include "compare_metrics.h"
+#include "study/compare_metrics.h"
 #include "test_util.h"
 
 #define W 16

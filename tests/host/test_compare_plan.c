@@ -2,7 +2,7 @@
  * sweep expands to, their keys, and the camera orbit. */
 #include <stdlib.h>
 
-#include "compare_plan.h"
+#include "study/compare_plan.h"
 #include "test_util.h"
 
 static HfrCompareArgs args;

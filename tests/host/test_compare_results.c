@@ -5,8 +5,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "compare_results.h"
-#include "file_util.h"
+#include "study/compare_results.h"
+#include "base/file_util.h"
 #include "test_util.h"
 
 static char dir[4096], csv[4200], jsonl[4200];

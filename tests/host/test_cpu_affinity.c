@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "cpu_affinity.h"
+#include "base/cpu_affinity.h"
 #include "test_util.h"
 
 static int owns_all(const cpu_set_t *m, int online)

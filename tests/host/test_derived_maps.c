@@ -1,4 +1,4 @@
-/* The derived-map registry and its disk cache (host/derived_maps.c, derived_map_cache.c): a
+/* The derived-map registry and its disk cache (host/render/derived_maps.c, derived_map_cache.c): a
  * map is built once and loaded after; a corrupt, truncated or foreign entry is rebuilt and
  * overwritten; every parameter and texel is in the key; a folder, link or FIFO at an entry's
  * path is neither read through nor replaced; --no-cache and a technique that does not need the
@@ -8,9 +8,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "derived_maps.h"
-#include "file_util.h"
-#include "height_pyramid.h"
+#include "render/derived_maps.h"
+#include "base/file_util.h"
+#include "render/height_pyramid.h"
 #include "shared/hfr_types.h"
 #include "test_temp_dir.h"
 #include "test_util.h"

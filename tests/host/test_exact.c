@@ -1,11 +1,11 @@
-/* The exact intersector (kernels/shared/hfr_exact.h) and its max-mipmap (host/height_pyramid.c)
+/* The exact intersector (kernels/shared/hfr_exact.h) and its max-mipmap (host/render/height_pyramid.c)
  * against closed-form answers: the pyramid against brute-force maxima, flat maps, planes, a
  * step edge and a single-texel bump (a known quadratic root), error handling, and the bounds on
  * traversal work. The comparison with an independent brute force on many maps is in
  * test_exact_brute.c. */
 #include <stdlib.h>
 
-#include "height_pyramid.h"
+#include "render/height_pyramid.h"
 #include "shared/hfr_exact.h"
 #include "test_util.h"
 

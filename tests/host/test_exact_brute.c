@@ -21,8 +21,8 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "height_pyramid.h"
-#include "image_io.h"
+#include "render/height_pyramid.h"
+#include "io/image_io.h"
 #include "shared/hfr_exact.h"
 #include "test_util.h"
 

@@ -1,10 +1,10 @@
-/* The frame pool (host/frame_pool.c): a given array comes back for the same size and an
+/* The frame pool (host/base/frame_pool.c): a given array comes back for the same size and an
  * alignment it meets, never for another size; what it cannot keep is freed (ASan/LSan see
  * leaks and double frees); drain empties it. */
 #include <stdint.h>
 #include <stdlib.h>
 
-#include "frame_pool.h"
+#include "base/frame_pool.h"
 #include "test_util.h"
 
 static void test_reuse_by_size(void)

@@ -1,7 +1,7 @@
 /* Image I/O against known answers: PNG code values k/255 and k/65535, the closed-form sRGB
  * curves, bit-exact EXR channels by name, and clean failures that name the file. */
 #define _POSIX_C_SOURCE 200809L
-#include "image_io.h"
+#include "io/image_io.h"
 
 #include <dirent.h>
 #include <errno.h>

@@ -5,7 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "kernel_assembly.h"
+#include "cl/kernel_assembly.h"
 #include "test_util.h"
 
 static char dir[1024];

@@ -4,7 +4,7 @@
 #define _DEFAULT_SOURCE /* M_PI */
 #include <stdlib.h>
 
-#include "height_pyramid.h"
+#include "render/height_pyramid.h"
 #include "shared/hfr_technique.h"
 #include "test_util.h"
 

@@ -5,10 +5,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "report_embed.h"
-#include "report_results.h"
-#include "report_summary.h"
-#include "report_text.h"
+#include "study/report_embed.h"
+#include "study/report_results.h"
+#include "study/report_summary.h"
+#include "study/report_text.h"
 #include "test_util.h"
 
 /* The required columns, in docs/compare.md's order, with two optional ones between. */

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 #include "test_util.h"
 
 static char path[1024];

@@ -3,8 +3,8 @@
  * hfr_pixel_march runs for march.cl and the native renderer, must reach an algorithm exactly
  * when its row says it marches (a row nobody wired comes back marked HFR_HIT_NO_PATH instead of
  * running another technique's search); names round-trip; the traits are consistent. */
-#include "height_pyramid.h"
-#include "scene.h"
+#include "render/height_pyramid.h"
+#include "scene/scene.h"
 #include "shared/hfr_technique.h"
 #include "test_util.h"
 

@@ -1,7 +1,7 @@
 # Host tier: plain C against hfr_io / shared headers, no OpenCL.
-include(host/image_io.cmake OPTIONAL)
-include(host/scene.cmake OPTIONAL)
-include(host/core.cmake OPTIONAL)
-include(host/exact.cmake OPTIONAL)
-include(host/report.cmake OPTIONAL)
-include(host/bench.cmake OPTIONAL)
+include(host/image_io.cmake)
+include(host/scene.cmake)
+include(host/core.cmake)
+include(host/exact.cmake)
+include(host/report.cmake)
+include(host/bench.cmake)

@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cl_errors.h"
-#include "cl_runtime.h"
-#include "file_util.h"
+#include "cl/cl_errors.h"
+#include "cl/cl_runtime.h"
+#include "base/file_util.h"
 
 typedef struct ClFixture {
     HfrClContext ctx;

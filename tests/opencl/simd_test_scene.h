@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "scene.h"
+#include "scene/scene.h"
 
 /* A 2x2 quad tiled twice, y up, seen from (0.3, cam_y, cam_z) toward the origin. */
 static inline void simd_test_scene(HfrScene *s, int width, int height, float cam_y, float cam_z,

@@ -2,8 +2,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
-#include "cl_errors.h"
-#include "cl_runtime.h"
+#include "cl/cl_errors.h"
+#include "cl/cl_runtime.h"
 #include "test_util.h"
 
 static void test_error_names(void)

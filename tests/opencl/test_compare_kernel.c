@@ -4,9 +4,9 @@
 #include <stdlib.h>
 
 #include "cl_fixture.h"
-#include "compare_metrics.h"
-#include "render.h"
-#include "scene.h"
+#include "study/compare_metrics.h"
+#include "render/render.h"
+#include "scene/scene.h"
 #include "test_util.h"
 
 #define W 37 /* odd sizes: no work-group size divides them */

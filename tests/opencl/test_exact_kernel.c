@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "cl_fixture.h"
-#include "height_pyramid.h"
+#include "render/height_pyramid.h"
 #include "shared/hfr_exact.h"
 #include "test_util.h"
 

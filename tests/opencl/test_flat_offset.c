@@ -3,8 +3,8 @@
 #include <stdlib.h>
 
 #include "cl_fixture.h"
-#include "render.h"
-#include "scene.h"
+#include "render/render.h"
+#include "scene/scene.h"
 #include "test_util.h"
 
 static HfrStatus render(ClFixture *fx, const char *technique, const char *position, HfrFrame *f)

@@ -7,10 +7,10 @@
 #include <sys/stat.h>
 
 #include "cl_fixture.h"
-#include "gen_device.h"
-#include "gen_output.h"
-#include "gen_patterns.h"
-#include "image_io.h"
+#include "gen/gen_device.h"
+#include "gen/gen_output.h"
+#include "gen/gen_patterns.h"
+#include "io/image_io.h"
 #include "test_util.h"
 
 static ClFixture fx;

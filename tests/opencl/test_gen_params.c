@@ -1,6 +1,6 @@
 /* Host tier: resolution of `hfr gen` PATTERN / --size / --seed / --set into parameters, and
  * its one-line errors (docs/gen.md). */
-#include "gen_patterns.h"
+#include "gen/gen_patterns.h"
 #include "test_util.h"
 
 static HfrGenParams out[HFR_PATTERN_COUNT];

@@ -3,7 +3,7 @@
  * test_gen_kernel compares the two). */
 #include <stdlib.h>
 
-#include "gen_patterns.h"
+#include "gen/gen_patterns.h"
 #include "test_util.h"
 
 typedef struct Map {

@@ -3,13 +3,13 @@
 #define _DEFAULT_SOURCE
 #include <stdlib.h>
 
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "height_pyramid.h"
-#include "render_params.h"
+#include "render/height_pyramid.h"
+#include "render/render_params.h"
 #include "shared/hfr_primary.h"
 #include "shared/hfr_technique.h"
-#include "stages.h"
+#include "render/stages.h"
 #include "test_util.h"
 
 enum { W = 96, H = 64, TEX = 64 };

@@ -19,16 +19,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "cl_launch.h"
-#include "cpu_affinity.h"
-#include "render.h"
-#include "render_params.h"
+#include "cl/cl_launch.h"
+#include "base/cpu_affinity.h"
+#include "render/render.h"
+#include "render/render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
 #include "shared/hfr_pixel.h"
-#include "stages.h"
-#include "textures.h"
+#include "render/stages.h"
+#include "render/textures.h"
 
 enum { MAX_REPS = 64 };
 

@@ -1,9 +1,9 @@
 /* Primary rays on the device against hand-derived answers. */
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "render_params.h"
+#include "render/render_params.h"
 #include "shared/hfr_primary.h"
-#include "stages.h"
+#include "render/stages.h"
 #include "test_util.h"
 
 typedef struct Rig {

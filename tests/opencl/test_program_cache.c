@@ -5,9 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "program_cache.h"
+#include "cl/program_cache.h"
 #include "test_util.h"
 
 static char kernel_dir[1024];

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "cl_fixture.h"
-#include "tess_stages.h"
+#include "render/tess/tess_stages.h"
 #include "test_util.h"
 
 enum { W = 40, H = 30 };

@@ -5,10 +5,10 @@
 #include <unistd.h>
 
 #include "cl_fixture.h"
-#include "image_io.h"
-#include "render.h"
-#include "render_output.h"
-#include "scene.h"
+#include "io/image_io.h"
+#include "render/render.h"
+#include "render/render_output.h"
+#include "scene/scene.h"
 #include "test_util.h"
 #include "test_temp_dir.h"
 

@@ -1,10 +1,10 @@
 /* Shading on the device against closed-form Blinn-Phong values: flat, normal map, and the
  * normal derived from a linear ramp height map (height and depth conventions). */
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "render_params.h"
+#include "render/render_params.h"
 #include "shared/hfr_primary.h"
-#include "stages.h"
+#include "render/stages.h"
 #include "test_util.h"
 
 enum { W = 5, H = 5 };

@@ -8,12 +8,12 @@
 #define _DEFAULT_SOURCE
 #include <stdlib.h>
 
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
-#include "height_pyramid.h"
-#include "render_params.h"
+#include "render/height_pyramid.h"
+#include "render/render_params.h"
 #include "simd_test_scene.h"
-#include "stages.h"
+#include "render/stages.h"
 #include "test_util.h"
 
 typedef struct Case {

@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include "cl_fixture.h"
-#include "image_io.h"
-#include "render.h"
-#include "scene.h"
+#include "io/image_io.h"
+#include "render/render.h"
+#include "scene/scene.h"
 #include "test_util.h"
 #include "test_temp_dir.h"
 

@@ -6,7 +6,7 @@
 #include <stdint.h>
 
 #include "cl_fixture.h"
-#include "render_params.h"
+#include "render/render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
 #include "shared/hfr_primary.h"
 #include "test_util.h"

@@ -1,7 +1,7 @@
 /* The device compiler must lay out every shared struct exactly as the host does. */
 #include <stddef.h>
 
-#include "cl_build.h"
+#include "cl/cl_build.h"
 #include "cl_fixture.h"
 #include "shared/hfr_types.h"
 #include "test_util.h"

@@ -8,16 +8,16 @@
 #include <unistd.h>
 
 #include "cl_fixture.h"
-#include "image_io.h"
-#include "render.h"
-#include "render_params.h"
-#include "scene.h"
+#include "io/image_io.h"
+#include "render/render.h"
+#include "render/render_params.h"
+#include "scene/scene.h"
 #include "shared/hfr_tess.h"
-#include "tess_plan.h"
-#include "tess_stages.h"
+#include "render/tess/tess_plan.h"
+#include "render/tess/tess_stages.h"
 #include "test_util.h"
 #include "test_temp_dir.h"
-#include "textures.h"
+#include "render/textures.h"
 
 static ClFixture fx;
 static HfrTessKernels kernels;

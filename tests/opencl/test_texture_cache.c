@@ -1,4 +1,4 @@
-/* The context's texture cache (host/texture_cache.c): a second frame of the same files reuses
+/* The context's texture cache (host/render/texture_cache.c): a second frame of the same files reuses
  * the device textures and renders bit-identically; a file rewritten (new modification time)
  * or removed, --no-cache, and forgetting all load from disk again. Derived maps: a frame that
  * needs the max-mipmap after one that did not makes it from the kept height map (read back),
@@ -10,12 +10,12 @@
 #include <unistd.h>
 
 #include "cl_fixture.h"
-#include "image_io.h"
-#include "render.h"
-#include "scene.h"
+#include "io/image_io.h"
+#include "render/render.h"
+#include "scene/scene.h"
 #include "test_util.h"
 #include "test_temp_dir.h"
-#include "texture_cache.h"
+#include "render/texture_cache.h"
 
 static char dir[1024];
 

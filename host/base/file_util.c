@@ -1,0 +1,174 @@
+#define _POSIX_C_SOURCE 200809L
+#include "base/file_util.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrError *err)
+{
+    *data = NULL;
+    if (size)
+        *size = 0;
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: is a directory, not a file", path);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    char *buf = malloc((size_t)st.st_size + 1);
+    size_t got = buf ? fread(buf, 1, (size_t)st.st_size, f) : 0;
+    int failed = !buf || ferror(f);
+    fclose(f);
+    if (failed) {
+        free(buf);
+        return hfr_error_set(err, HFR_ERR_IO, "%s: read failed", path);
+    }
+    buf[got] = '\0';
+    *data = buf;
+    if (size)
+        *size = got;
+    return HFR_OK;
+}
+
+HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size, HfrError *err)
+{
+    static unsigned counter;
+    const char *slash = strrchr(final_path, '/');
+    const char *base = slash ? slash + 1 : final_path;
+    const char *dot = strrchr(base, '.');
+    const char *ext = dot ? dot : "";
+    int dir_len = (int)(base - final_path);
+    int base_len = (int)((dot ? dot : base + strlen(base)) - base);
+    int n = snprintf(tmp, tmp_size, "%.*s.%.*s.tmp-%ld-%u%s", dir_len, final_path, base_len, base,
+                     (long)getpid(), counter++, ext);
+    if (n < 0 || (size_t)n >= tmp_size)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: path too long", final_path);
+    return HFR_OK;
+}
+
+HfrStatus hfr_file_commit(const char *tmp, const char *final_path, HfrError *err)
+{
+    if (rename(tmp, final_path) != 0) {
+        int e = errno;
+        remove(tmp);
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write: %s", final_path, strerror(e));
+    }
+    return HFR_OK;
+}
+
+HfrStatus hfr_file_write_atomic(const char *path, const void *data, size_t size, HfrError *err)
+{
+    char tmp[4096];
+    if (hfr_file_temp_name(path, tmp, sizeof tmp, err) != HFR_OK)
+        return err->status;
+    FILE *f = fopen(tmp, "wb");
+    if (!f)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write: %s", path, strerror(errno));
+    hfr_file_track_temp(tmp);
+    size_t put = fwrite(data, 1, size, f);
+    /* fsync before the rename: after a crash the final name holds the old file or the whole
+     * new one, never a renamed but still empty one (ext4's delayed allocation) */
+    int failed = put != size || fflush(f) != 0 || fsync(fileno(f)) != 0;
+    int e = errno;
+    failed |= fclose(f) != 0;
+    hfr_file_track_temp(NULL);
+    if (failed) {
+        remove(tmp);
+        return hfr_error_set(err, HFR_ERR_IO, "%s: write failed: %s", path, strerror(e));
+    }
+    return hfr_file_commit(tmp, path, err);
+}
+
+int hfr_file_make_dirs(const char *dir)
+{
+    char path[4096];
+    if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
+        return 0;
+    for (char *p = path + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(path, 0755) != 0 && errno != EEXIST)
+                return 0;
+            *p = '/';
+        }
+    return (mkdir(path, 0755) == 0 || errno == EEXIST) && hfr_file_is_dir(path);
+}
+
+char *hfr_path_relative_to(const char *base_file, const char *rel)
+{
+    const char *slash = strrchr(base_file, '/');
+    size_t dir_len = (rel[0] == '/' || !slash) ? 0 : (size_t)(slash - base_file) + 1;
+    char *out = malloc(dir_len + strlen(rel) + 1);
+    if (!out)
+        return NULL;
+    memcpy(out, base_file, dir_len);
+    strcpy(out + dir_len, rel);
+    return out;
+}
+
+HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err)
+{
+    const char *slash = strrchr(path, '/');
+    char dir[4096];
+    if (!slash)
+        strcpy(dir, ".");
+    else
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path) + (slash == path), path);
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: output folder %s does not exist", path, dir);
+    if (access(dir, W_OK) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: output folder %s is not writable", path, dir);
+    return HFR_OK;
+}
+
+int hfr_file_is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+int hfr_file_has_extension(const char *path, const char *ext)
+{
+    size_t n = strlen(path), m = strlen(ext);
+    return n > m && strcasecmp(path + n - m, ext) == 0;
+}
+
+int hfr_file_exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+/* Temp files in flight, innermost last (a staged output holds its own writer's temp while
+ * it is written). The signal handler only calls unlink(). */
+#define MAX_TRACKED 8
+static char tracked[MAX_TRACKED][4096];
+static volatile sig_atomic_t tracked_count;
+
+void hfr_file_track_temp(const char *tmp)
+{
+    if (!tmp) {
+        if (tracked_count > 0)
+            tracked_count--;
+        return;
+    }
+    if (tracked_count >= MAX_TRACKED)
+        return;
+    snprintf(tracked[tracked_count], sizeof tracked[0], "%s", tmp);
+    tracked_count++;
+}
+
+void hfr_file_remove_tracked_temps(void)
+{
+    for (int i = 0; i < tracked_count; i++)
+        unlink(tracked[i]);
+}

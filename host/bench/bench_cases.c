@@ -1,0 +1,158 @@
+#include "bench/bench_cases.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* Fixed step counts (not the default 8:32 range) so that the step sweep's x is exact. */
+static const int sweep_steps[] = {8, 16, 32, 64, 128};
+static const float dicing_rates[] = {4.0f, 2.0f, 1.0f, 0.5f};
+
+static HfrBenchCase *add(HfrBenchPlan *p, const char *technique, int steps, const char *refine,
+                         int w, int h, int sweeps)
+{
+    static HfrBenchCase overflow; /* never used: the sweep is fixed and well under the cap */
+    if (p->count >= HFR_BENCH_MAX_CASES)
+        return &overflow;
+    HfrBenchCase *c = &p->cases[p->count++];
+    memset(c, 0, sizeof *c);
+    snprintf(c->technique, sizeof c->technique, "%s", technique);
+    snprintf(c->refine, sizeof c->refine, "%s", refine);
+    c->steps = steps;
+    c->width = w;
+    c->height = h;
+    c->sweeps = sweeps;
+    char what[32] = "";
+    if (steps > 0)
+        snprintf(what, sizeof what, " %d%s%.16s", steps, refine[0] ? " " : "", refine);
+    snprintf(c->label, sizeof c->label, "%.24s%s %dx%d", technique, what, w, h);
+    return c;
+}
+
+/* Rotation groups (HfrBenchCase.group): a step sweep per technique, the dicing sweep. */
+enum { GROUP_STEEP = 1, GROUP_POM, GROUP_RELIEF, GROUP_DICING };
+
+static void add_tessellation(HfrBenchPlan *p, float pixels, int sweeps)
+{
+    HfrBenchCase *c = add(p, "tessellation", 0, "", p->ref_width, p->ref_height, sweeps);
+    c->group = GROUP_DICING;
+    c->tess_pixels = pixels;
+    snprintf(c->label, sizeof c->label, "tessellation %gpx %dx%d", (double)pixels, c->width, c->height);
+    if (pixels == 1.0f)
+        snprintf(c->key, sizeof c->key, "tess1");
+}
+
+/* The per-technique table at the reference size, each also run natively. */
+static void add_techniques(HfrBenchPlan *p, int quick)
+{
+    int w = p->ref_width, h = p->ref_height, t = HFR_BENCH_SWEEP_TECHNIQUE;
+    if (!quick)
+        add(p, "parallax-limited", 0, "", w, h, t)->native = 1;
+    add(p, "parallax", 0, "", w, h, t)->native = 1;
+    HfrBenchCase *steep = add(p, "steep", 32, "", w, h, t | HFR_BENCH_SWEEP_STEPS);
+    steep->native = 1;
+    steep->group = GROUP_STEEP;
+    HfrBenchCase *pom = add(p, "pom", 32, "secant:1", w, h,
+                            t | HFR_BENCH_SWEEP_PIXELS | HFR_BENCH_SWEEP_STEPS);
+    pom->native = 1;
+    pom->group = GROUP_POM;
+    snprintf(pom->key, sizeof pom->key, "pom32");
+    if (!quick) {
+        HfrBenchCase *relief = add(p, "relief", 32, "binary:6", w, h, t | HFR_BENCH_SWEEP_STEPS);
+        relief->native = 1;
+        relief->group = GROUP_RELIEF;
+    }
+    HfrBenchCase *exact = add(p, "exact", 0, "", w, h, t | HFR_BENCH_SWEEP_PIXELS);
+    exact->native = 1;
+    snprintf(exact->key, sizeof exact->key, "exact");
+    snprintf(exact->peer, sizeof exact->peer, "pom32");
+    add_tessellation(p, 1.0f, t | HFR_BENCH_SWEEP_DICING);
+}
+
+/* Sizes around the reference for the pixel fit; the largest only for pom and exact, which
+ * keeps the full run within minutes on a small CPU. */
+static void add_pixel_sweep(HfrBenchPlan *p, int quick)
+{
+    static const int full[][2] = {{512, 512}, {3840, 2160}};
+    static const int small[][2] = {{64, 64}, {96, 96}};
+    const int (*sizes)[2] = quick ? small : full;
+    for (int i = 0; i < 2; i++) {
+        add(p, "pom", 32, "secant:1", sizes[i][0], sizes[i][1], HFR_BENCH_SWEEP_PIXELS);
+        if (!quick)
+            add(p, "exact", 0, "", sizes[i][0], sizes[i][1], HFR_BENCH_SWEEP_PIXELS);
+    }
+}
+
+static void add_step_sweep(HfrBenchPlan *p, int quick)
+{
+    static const char *const techniques[] = {"steep", "pom", "relief"};
+    static const char *const refines[] = {"", "secant:1", "binary:6"};
+    static const int groups[] = {GROUP_STEEP, GROUP_POM, GROUP_RELIEF};
+    for (int t = quick ? 1 : 0; t < (quick ? 2 : 3); t++)
+        for (size_t i = 0; i < sizeof sweep_steps / sizeof sweep_steps[0]; i++)
+            if (sweep_steps[i] != 32) /* 32 is in the technique table */
+                add(p, techniques[t], sweep_steps[i], refines[t], p->ref_width, p->ref_height,
+                    HFR_BENCH_SWEEP_STEPS)->group = groups[t];
+}
+
+static void add_dicing_sweep(HfrBenchPlan *p, int quick)
+{
+    for (int i = 0; i < 4; i++)
+        if (dicing_rates[i] != 1.0f && (!quick || dicing_rates[i] == 4.0f))
+            add_tessellation(p, dicing_rates[i], HFR_BENCH_SWEEP_DICING);
+}
+
+void hfr_bench_cases_make(int quick, HfrBenchPlan *p)
+{
+    memset(p, 0, sizeof *p);
+    p->quick = quick;
+    p->runs = quick ? 2 : 5;
+    p->ref_width = quick ? 128 : 1920;
+    p->ref_height = quick ? 128 : 1080;
+    add_techniques(p, quick);
+    add_pixel_sweep(p, quick);
+    add_step_sweep(p, quick);
+    add_dicing_sweep(p, quick);
+}
+
+int hfr_bench_cases_step_sweep_runs(const HfrBenchPlan *plan)
+{
+    int runs = HFR_BENCH_STEP_SWEEP_RUNS * plan->runs;
+    return runs < HFR_BENCH_MAX_RUNS ? runs : HFR_BENCH_MAX_RUNS;
+}
+
+int hfr_bench_cases_runs(const HfrBenchPlan *plan, const HfrBenchCase *c)
+{
+    int step_sweep = c->group && (c->sweeps & HFR_BENCH_SWEEP_STEPS);
+    return step_sweep ? hfr_bench_cases_step_sweep_runs(plan) : plan->runs;
+}
+
+int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SETS][96],
+                              const char *sets[HFR_BENCH_CASE_SETS])
+{
+    int n = 0;
+    snprintf(buf[n++], 96, "technique.name=\"%.32s\"", c->technique);
+    snprintf(buf[n++], 96, "camera.width=%d", c->width);
+    snprintf(buf[n++], 96, "camera.height=%d", c->height);
+    if (c->steps > 0)
+        snprintf(buf[n++], 96, "technique.steps=%d", c->steps);
+    if (c->refine[0])
+        snprintf(buf[n++], 96, "technique.refine=\"%.16s\"", c->refine);
+    if (c->tess_pixels > 0.0f)
+        snprintf(buf[n++], 96, "technique.tess_pixels=%g", (double)c->tess_pixels);
+    for (int i = 0; i < n; i++)
+        sets[i] = buf[i];
+    return n;
+}
+
+const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key)
+{
+    for (int i = 0; i < plan->count; i++)
+        if (plan->cases[i].key[0] && strcmp(plan->cases[i].key, key) == 0)
+            return &plan->cases[i];
+    return NULL;
+}
+
+int hfr_bench_cases_is_tessellation(const HfrBenchCase *c)
+{
+    return strcmp(c->technique, "tessellation") == 0;
+}

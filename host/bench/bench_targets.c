@@ -1,0 +1,127 @@
+#include "bench/bench_targets.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const HfrBenchResult *by_key(const HfrBenchPlan *plan, const HfrBenchResult *results,
+                                    int count, const char *key)
+{
+    const HfrBenchCase *c = hfr_bench_cases_find(plan, key);
+    for (int i = 0; c && i < count; i++)
+        if (strcmp(results[i].c.label, c->label) == 0)
+            return results[i].cl.available ? &results[i] : NULL;
+    return NULL;
+}
+
+/* at_most: the goal is value <= limit, else value >= limit. */
+static HfrBenchTarget *target(HfrBenchTarget *t, const char *name, double limit, int at_most,
+                              const char *unit, const char *note)
+{
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "%s", name);
+    snprintf(t->goal, sizeof t->goal, "%s %g%s%s", at_most ? "<=" : ">=", limit,
+             unit[0] == 'x' ? "" : " ", unit);
+    snprintf(t->unit, sizeof t->unit, "%s", unit);
+    snprintf(t->note, sizeof t->note, "%s", note);
+    t->value = limit; /* replaced by measure() */
+    return t;
+}
+
+static void measure(HfrBenchTarget *t, int available, double value, double limit, int at_most)
+{
+    t->available = available;
+    t->value = available ? value : 0.0;
+    t->pass = available && (at_most ? value <= limit : value >= limit);
+}
+
+static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                              HfrBenchTarget *out, int *n)
+{
+    const HfrBenchResult *pom = by_key(plan, results, count, "pom32");
+    const HfrBenchResult *exact = by_key(plan, results, count, "exact");
+    const HfrBenchResult *tess = by_key(plan, results, count, "tess1");
+    /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
+     * itself (its primary_ms is 0), the native renderer runs them as two loops */
+    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)",
+                               4.0, 0, "x", "");
+    double speedup = pom && pom->native.available
+                         ? hfr_bench_run_paired_ratio(&pom->native, &pom->cl, hfr_bench_setup_march_ms) : 0.0;
+    measure(t, speedup > 0.0, speedup, 4.0, 0);
+    if (speedup > 0.0)
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios of native primary + march loops "
+                 "ms to OpenCL primary + march kernels ms, frames alternating (medians %.1f and %.1f ms)",
+                 hfr_bench_setup_march_ms(&pom->native.median), hfr_bench_setup_march_ms(&pom->cl.median));
+    t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x", "");
+    double ratio = exact && exact->peer.available
+                       ? hfr_bench_run_paired_ratio(&exact->cl, &exact->peer, hfr_bench_kernels_ms) : 0.0;
+    measure(t, ratio > 0.0, ratio, 2.0, 1);
+    if (exact && exact->peer.available)
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios of summed stage kernel times, "
+                 "pom 32 timed alternately with exact (medians %.1f and %.1f ms)",
+                 exact->cl.median.kernels_ms, exact->peer.median.kernels_ms);
+    /* the issue's "whole frame": tessellate + raster + resolve + shade; the frame's wall time,
+     * texture loading and program build included, is in the note */
+    t = target(&out[(*n)++], "tessellation, 1 px dicing: whole frame (tessellate + raster + resolve + shade)",
+               0.3, 1, "s", "");
+    const HfrBenchSample *ts = tess ? &tess->cl.median : NULL;
+    measure(t, tess != NULL,
+            ts ? (ts->tessellate_ms + ts->raster_ms + ts->resolve_ms + ts->shade_ms) / 1e3 : 0.0, 0.3, 1);
+    if (ts)
+        snprintf(t->note, sizeof t->note, "kernel times; the frame's wall time (texture load to "
+                 "read-back, build and host work included) is %.3f s", ts->wall_ms / 1e3);
+    else
+        snprintf(t->note, sizeof t->note, "tessellation path not available in this build");
+    t = target(&out[(*n)++], "program build with a warm cache", 50.0, 1, "ms",
+               "HfrFrame.build_seconds of pom 32 after the warm-up");
+    measure(t, pom && pom->cl.median.build_from_cache, pom ? pom->cl.median.build_ms : 0.0, 50.0, 1);
+    if (pom && !pom->cl.median.build_from_cache)
+        snprintf(t->note, sizeof t->note, "the measured builds did not all come from the cache");
+}
+
+double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc)
+{
+    double frame = (double)proc->peak_width * (double)proc->peak_height * (double)proc->pixel_bytes;
+    return proc->texture_bytes + proc->derived_bytes + frame + HFR_BENCH_MEMORY_ALLOWANCE_BYTES;
+}
+
+/* The bound follows the render's own textures and frame size, so the goal is worked out here;
+ * the child's line lacking (peak_anon_kb < 0) leaves it not measured. */
+static void memory_target(const HfrBenchProcess *proc, HfrBenchTarget *t)
+{
+    char name[80];
+    snprintf(name, sizeof name, "peak anonymous memory of a %dx%d render", proc->peak_width,
+             proc->peak_height);
+    int available = proc->peak_anon_kb > 0 && proc->texture_bytes >= 0.0 && proc->derived_bytes >= 0.0;
+    double bound = hfr_bench_memory_bound_bytes(proc) / 1e6;
+    target(t, name, bound, 1, "MB", "");
+    snprintf(t->goal, sizeof t->goal, "<= %.1f MB", bound);
+    measure(t, available, (double)proc->peak_anon_kb * 1024.0 / 1e6, bound, 1);
+    snprintf(t->note, sizeof t->note, "bound: textures %.1f + derived maps %.1f + %dx%d px x %zu B "
+             "%.1f + %.0f MB; VmHWM %.1f MB (libraries' pages)", proc->texture_bytes / 1e6,
+             proc->derived_bytes / 1e6, proc->peak_width, proc->peak_height, proc->pixel_bytes,
+             (double)proc->peak_width * (double)proc->peak_height * (double)proc->pixel_bytes / 1e6,
+             HFR_BENCH_MEMORY_ALLOWANCE_BYTES / 1e6, (double)proc->peak_vmhwm_kb * 1024.0 / 1e6);
+}
+
+static void process_targets(const HfrBenchProcess *proc, HfrBenchTarget *out, int *n)
+{
+    HfrBenchTarget *t = target(&out[(*n)++], "`hfr render` of the default scene, end to end, warm cache",
+                               1.0, 1, "s", "median wall time of the child process");
+    measure(t, proc->render_runs > 0, proc->render_median_s, 1.0, 1);
+    memory_target(proc, &out[(*n)++]);
+}
+
+int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                            const HfrBenchProcess *proc, HfrBenchTarget *out)
+{
+    int n = 0;
+    per_pixel_targets(plan, results, count, out, &n);
+    process_targets(proc, out, &n);
+    /* The targets are stated for 1920x1080; a quick run measures them at its tiny sizes. */
+    for (int i = 0; plan->quick && i < n; i++) {
+        char note[sizeof out[i].note];
+        snprintf(note, sizeof note, "%s", out[i].note);
+        snprintf(out[i].note, sizeof out[i].note, "quick run, not the reference size; %.120s", note);
+    }
+    return n;
+}

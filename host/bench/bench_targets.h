@@ -1,0 +1,33 @@
+/* The speed issue's targets, each with its measured value and PASS/MISS (never an assert). */
+#ifndef HFR_BENCH_TARGETS_H
+#define HFR_BENCH_TARGETS_H
+
+#include "bench/bench_cases.h"
+#include "bench/bench_memory.h"
+#include "bench/bench_run.h"
+
+#define HFR_BENCH_MAX_TARGETS 8
+
+typedef struct HfrBenchTarget {
+    char name[80];
+    char goal[24];      /* ">= 4x", "<= 0.3 s" */
+    double value;       /* in the goal's unit */
+    char unit[8];
+    int available;      /* 0: not measured (note says why) */
+    int pass;
+    char note[160];
+} HfrBenchTarget;
+
+/* The peak anonymous memory a render may reach: its textures, their derived maps (the
+ * max-mipmap), its frame's per-pixel buffers and this allowance for the rest (the libraries'
+ * heaps, PoCL's and OpenImageIO's working memory, a texture's host copy beside its upload).
+ * README, "Memory". */
+#define HFR_BENCH_MEMORY_ALLOWANCE_BYTES 80e6
+/* Bytes: texture_bytes + derived_bytes + peak_width * peak_height * pixel_bytes + the allowance. */
+double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc);
+
+/* Returns the number of targets written to out. */
+int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                            const HfrBenchProcess *proc, HfrBenchTarget *out);
+
+#endif

@@ -1,0 +1,300 @@
+/* hfr bench: every technique over a sweep of sizes, steps and dicing rates, with per-stage
+ * kernel times, the native C renderer as a same-algorithm baseline, scaling fits and the
+ * speed targets (bench/README.md). */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "bench/bench_report.h"
+#include "base/clock.h"
+#include "cmd/commands.h"
+#include "base/file_util.h"
+#include "render/render.h"
+
+static const char *usage =
+    "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D] [--quiet]\n"
+    "  times every technique over a sweep of sizes, steps and dicing rates (bench/README.md);\n"
+    "  prints a markdown summary, writes results.json and results.md beside it\n"
+    "  --quick   tiny sizes, one technique a family, 2 runs: a smoke test, not a measurement\n"
+    "  SCENE     default assets/scenes/default.json\n";
+
+typedef struct BenchArgs {
+    int quick, quiet, help, runs;
+    const char *out, *scene, *device;
+    char scene_buf[4096];
+} BenchArgs;
+
+/* The flags without a value; 1 when o is one of them (and sets it). */
+static int take_flag(const char *o, BenchArgs *a)
+{
+    const struct { const char *name; int *flag; } flags[] = {
+        {"--quick", &a->quick}, {"--quiet", &a->quiet}, {"-q", &a->quiet},
+        {"--help", &a->help},   {"-h", &a->help}};
+    for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
+        if (strcmp(o, flags[i].name) == 0)
+            return *flags[i].flag = 1;
+    return 0;
+}
+
+static HfrStatus take_value(const char *o, const char *v, BenchArgs *a, HfrError *err)
+{
+    if (strcmp(o, "-o") == 0)
+        a->out = v;
+    else if (strcmp(o, "--scene") == 0)
+        a->scene = v;
+    else if (strcmp(o, "--device") == 0)
+        a->device = v;
+    else if ((a->runs = atoi(v)) < 1 || a->runs > HFR_BENCH_MAX_RUNS)
+        return hfr_error_set(err, HFR_ERR_INPUT, "bench: --runs %s: must be in [1, %d]", v, HFR_BENCH_MAX_RUNS);
+    return HFR_OK;
+}
+
+static HfrStatus parse(int argc, char **argv, BenchArgs *a, HfrError *err)
+{
+    static const char *const valued[] = {"-o", "--scene", "--runs", "--device"};
+    memset(a, 0, sizeof *a);
+    a->out = "results.json";
+    for (int i = 0; i < argc; i++) {
+        if (take_flag(argv[i], a))
+            continue;
+        int known = 0;
+        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
+            known |= strcmp(argv[i], valued[k]) == 0;
+        if (!known)
+            return hfr_error_set(err, HFR_ERR_INPUT, "bench: unknown option %s (see hfr bench --help)", argv[i]);
+        if (i + 1 >= argc)
+            return hfr_error_set(err, HFR_ERR_INPUT, "bench: %s needs a value", argv[i]);
+        if (take_value(argv[i], argv[i + 1], a, err) != HFR_OK)
+            return err->status;
+        i++;
+    }
+    return HFR_OK;
+}
+
+/* The reference scene from the current folder (the repository root), else from the source
+ * tree this hfr was built from, so the bench also runs from a build folder. */
+static const char *default_scene(BenchArgs *a)
+{
+    static const char *rel = "assets/scenes/default.json";
+    if (hfr_file_exists(rel))
+        return rel;
+    snprintf(a->scene_buf, sizeof a->scene_buf, "%s/%s", hfr_bench_env_source_dir(), rel);
+    return a->scene_buf;
+}
+
+/* The bench's scene with the case's overrides. */
+static HfrStatus load_case_scene(const BenchArgs *a, const HfrBenchCase *c, HfrScene *scene, HfrError *err)
+{
+    char buf[HFR_BENCH_CASE_SETS][96];
+    const char *sets[HFR_BENCH_CASE_SETS];
+    int n = hfr_bench_cases_overrides(c, buf, sets);
+    return hfr_scene_load(a->scene, sets, n, scene, err);
+}
+
+static void print_case(const BenchArgs *a, const HfrBenchResult *r)
+{
+    if (a->quiet)
+        return;
+    if (!r->cl.available)
+        fprintf(stderr, "bench: %-36s %s\n", r->c.label, r->cl.note);
+    else
+        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", r->c.label,
+                r->cl.median.wall_ms, r->cl.median.kernels_ms, r->c.native ? ", + native" : "",
+                r->peer.available ? ", + " : "", r->peer.available ? r->peer_case.label : "");
+}
+
+/* The cases index[0..n) measured together in rotation (one case, or a group: HfrBenchCase.group). */
+static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
+                           const int *index, int n, HfrBenchResult *results, HfrError *err)
+{
+    static HfrScene scenes[HFR_BENCH_MAX_GROUP], peer_scenes[HFR_BENCH_MAX_GROUP]; /* large: off the stack */
+    HfrBenchJob jobs[HFR_BENCH_MAX_GROUP];
+    for (int k = 0; k < n; k++) {
+        const HfrBenchCase *c = &plan->cases[index[k]];
+        const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
+        HfrBenchResult *r = &results[index[k]];
+        memset(r, 0, sizeof *r);
+        r->c = *c;
+        if (peer)
+            r->peer_case = *peer;
+        if (load_case_scene(a, c, &scenes[k], err) != HFR_OK ||
+            (peer && load_case_scene(a, peer, &peer_scenes[k], err) != HFR_OK))
+            return err->status;
+        HfrBenchJob j = {&scenes[k], peer ? &peer_scenes[k] : NULL, &r->cl,
+                         c->native ? &r->native : NULL, &r->peer};
+        jobs[k] = j;
+    }
+    int runs = hfr_bench_cases_runs(plan, &plan->cases[index[0]]); /* alike in a group */
+    if (hfr_bench_run_rotation(ctx, jobs, n, runs, err) != HFR_OK)
+        return err->status;
+    for (int k = 0; k < n; k++)
+        print_case(a, &results[index[k]]);
+    return HFR_OK;
+}
+
+/* Every case once, a group's cases together where its first case comes in the plan. */
+static HfrStatus run_plan(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
+                          HfrBenchResult *results, HfrError *err)
+{
+    int done[HFR_BENCH_MAX_CASES] = {0};
+    for (int i = 0; i < plan->count && err->status == HFR_OK; i++) {
+        if (done[i])
+            continue;
+        int index[HFR_BENCH_MAX_GROUP], n = 0;
+        for (int k = i; k < plan->count && n < HFR_BENCH_MAX_GROUP; k++)
+            if (k == i || (plan->cases[i].group && plan->cases[k].group == plan->cases[i].group))
+                index[n++] = k, done[k] = 1;
+        run_cases(ctx, a, plan, index, n, results, err);
+    }
+    return err->status;
+}
+
+/* argv of a child `hfr render` writing into dir, optionally at w x h; --verbose, so that its
+ * last line gives its own peak memory (bench_memory.c reads it). */
+static int render_args(const BenchArgs *a, const char *dir, int w, int h, char bufs[4][4200],
+                       const char *args[16])
+{
+    int n = 0;
+    args[n++] = "render";
+    args[n++] = a->scene;
+    snprintf(bufs[0], sizeof bufs[0], "%s/render.png", dir);
+    snprintf(bufs[1], sizeof bufs[1], "%s/render.exr", dir);
+    args[n++] = "-o", args[n++] = bufs[0], args[n++] = "--exr", args[n++] = bufs[1],
+    args[n++] = "--verbose";
+    if (w > 0) {
+        snprintf(bufs[2], sizeof bufs[2], "%d", w);
+        snprintf(bufs[3], sizeof bufs[3], "%d", h);
+        args[n++] = "--width", args[n++] = bufs[2], args[n++] = "--height", args[n++] = bufs[3];
+    }
+    if (a->device)
+        args[n++] = "--device", args[n++] = a->device;
+    args[n] = NULL;
+    return n;
+}
+
+/* `hfr render` end to end (a warm-up fills the kernel cache) and a render's peak anonymous
+ * memory, each as a child process so that its own start-up, output writing and memory count. */
+static HfrStatus run_process(const BenchArgs *a, const HfrBenchPlan *plan, const char *dir,
+                             HfrBenchProcess *p, HfrError *err)
+{
+    char bufs[4][4200];
+    const char *args[16];
+    HfrBenchChild child;
+    memset(p, 0, sizeof *p);
+    p->render_width = plan->quick ? plan->ref_width : 0; /* quick: not the scene's own size */
+    p->render_height = plan->quick ? plan->ref_height : 0;
+    p->render_runs = plan->runs > HFR_BENCH_MAX_CHILD_RUNS ? HFR_BENCH_MAX_CHILD_RUNS : plan->runs;
+    render_args(a, dir, p->render_width, p->render_height, bufs, args);
+    for (int i = -1; i < p->render_runs; i++) {
+        if (hfr_bench_memory_run_child(args, &child, err) != HFR_OK)
+            return err->status;
+        if (i >= 0)
+            p->render_wall_s[i] = child.wall_s;
+    }
+    p->render_median_s = hfr_bench_run_median(p->render_wall_s, p->render_runs);
+    p->peak_width = plan->ref_width;
+    p->peak_height = plan->ref_height;
+    render_args(a, dir, p->peak_width, p->peak_height, bufs, args);
+    if (hfr_bench_memory_run_child(args, &child, err) != HFR_OK)
+        return err->status;
+    /* the child's own figures: wait4's ru_maxrss also counts this process's image, forked into
+     * the child before its exec, and libraries' pages as VmHWM does */
+    p->peak_anon_kb = child.anon_peak_kb;
+    p->texture_bytes = child.texture_mb * 1e6;
+    p->derived_bytes = child.derived_mb * 1e6;
+    p->pixel_bytes = child.pixel_bytes;
+    p->peak_vmhwm_kb = child.vmhwm_kb;
+    p->peak_wait4_kb = child.max_rss_kb;
+    remove(bufs[0]);
+    remove(bufs[1]);
+    return HFR_OK;
+}
+
+static HfrStatus process_in_temp_dir(const BenchArgs *a, const HfrBenchPlan *plan,
+                                     HfrBenchProcess *p, HfrError *err)
+{
+    const char *tmp = getenv("TMPDIR");
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s/hfr-bench-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(dir))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot create a scratch folder for the renders", dir);
+    if (!a->quiet)
+        fprintf(stderr, "bench: hfr render end to end and its peak memory\n");
+    run_process(a, plan, dir, p, err);
+    rmdir(dir);
+    return err->status;
+}
+
+static HfrStatus write_report(const BenchArgs *a, HfrBenchReport *rep, HfrError *err)
+{
+    rep->series_count = hfr_bench_scaling_make(rep->results, rep->count, rep->series, HFR_BENCH_MAX_SERIES);
+    rep->target_count = hfr_bench_targets_check(rep->plan, rep->results, rep->count, &rep->process, rep->targets);
+    rep->process.self_peak_kb = hfr_bench_memory_self_peak_kb();
+    char *json = hfr_bench_report_json(rep), *md = hfr_bench_report_markdown(rep);
+    if (!json || !md)
+        hfr_error_set(err, HFR_ERR_INTERNAL, "bench: out of host memory for the report");
+    else if (hfr_bench_report_write(a->out, json, md, err) == HFR_OK) {
+        fputs(md, stdout);
+        if (!a->quiet) {
+            char md_path[4096];
+            hfr_bench_report_markdown_path(a->out, md_path, sizeof md_path);
+            fprintf(stderr, "bench: wrote %s and %s\n", a->out, md_path);
+        }
+    }
+    free(json);
+    free(md);
+    return err->status;
+}
+
+static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err)
+{
+    double start = hfr_clock_seconds();
+    HfrClContext ctx;
+    if (hfr_cl_runtime_open(a->device, &ctx, err) != HFR_OK)
+        return err->status;
+    HfrBenchResult *results = calloc((size_t)plan->count, sizeof *results);
+    static HfrBenchReport rep;
+    memset(&rep, 0, sizeof rep);
+    if (!results)
+        hfr_error_set(err, HFR_ERR_INTERNAL, "bench: out of host memory");
+    else
+        hfr_bench_env_collect(&ctx, &rep.env);
+    if (results)
+        run_plan(&ctx, a, plan, results, err);
+    hfr_cl_runtime_close(&ctx);
+    if (err->status == HFR_OK && process_in_temp_dir(a, plan, &rep.process, err) == HFR_OK) {
+        rep.plan = plan;
+        rep.scene = a->scene;
+        rep.results = results;
+        rep.count = plan->count;
+        rep.total_seconds = hfr_clock_seconds() - start;
+        write_report(a, &rep, err);
+    }
+    free(results);
+    return err->status;
+}
+
+HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
+{
+    static BenchArgs a;
+    if (parse(argc, argv, &a, err) != HFR_OK)
+        return err->status;
+    if (a.help) {
+        fputs(usage, stdout);
+        return HFR_OK;
+    }
+    if (!a.scene)
+        a.scene = default_scene(&a);
+    if (!hfr_file_has_extension(a.out, ".json"))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results file must end in .json", a.out);
+    if (hfr_file_check_writable_dir(a.out, err) != HFR_OK)
+        return err->status;
+    static HfrBenchPlan plan;
+    hfr_bench_cases_make(a.quick, &plan);
+    if (a.runs > 0)
+        plan.runs = a.runs;
+    return run_bench(&a, &plan, err);
+}

@@ -1,0 +1,160 @@
+/* hfr grid: the same scene rendered with several techniques, side by side and labelled. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cl/cl_runtime.h"
+#include "cmd/cli_args.h"
+#include "cmd/commands.h"
+#include "base/file_util.h"
+#include "io/image_io.h"
+#include "render/render.h"
+#include "scene/scene.h"
+
+#define MAX_CELLS 16
+
+static const char *usage =
+    "usage: hfr grid SCENE -o grid.png [--techniques a,b,...] [--columns N]\n"
+    "                [--width W --height H] [--device D] [--set key.path=value]... [--quiet]\n"
+    "  every technique by default; W x H is the size of one cell\n";
+
+typedef struct GridArgs {
+    HfrRenderArgs render;
+    char techniques[512];
+    char *names[MAX_CELLS];
+    int count, columns;
+} GridArgs;
+
+/* Takes --techniques and --columns out of argv; the rest are render's options. */
+/* Every technique of the table but the rasterized one, slow at cell sizes: named when wanted. */
+static void default_techniques(char *out, size_t size)
+{
+    size_t n = 0;
+    out[0] = '\0';
+    for (int id = 0; id < HFR_TECHNIQUE_COUNT && n < size; id++)
+        if (!hfr_technique_has(id, HFR_TRAIT_RASTERIZED))
+            n += (size_t)snprintf(out + n, size - n, "%s%s", n ? "," : "", hfr_scene_technique_name(id));
+}
+
+static HfrStatus parse(int argc, char **argv, GridArgs *g, char **rest, int *rest_count, HfrError *err)
+{
+    default_techniques(g->techniques, sizeof g->techniques);
+    g->columns = 4;
+    *rest_count = 0;
+    for (int i = 0; i < argc; i++) {
+        int is_list = strcmp(argv[i], "--techniques") == 0, is_cols = strcmp(argv[i], "--columns") == 0;
+        if (!is_list && !is_cols) {
+            if (strcmp(argv[i], "--exr") == 0)
+                return hfr_error_set(err, HFR_ERR_INPUT, "grid: --exr is not an option of grid (it writes one PNG)");
+            rest[(*rest_count)++] = argv[i];
+            continue;
+        }
+        if (i + 1 >= argc)
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: %s needs a value", argv[i]);
+        if (is_list)
+            snprintf(g->techniques, sizeof g->techniques, "%s", argv[++i]);
+        else if ((g->columns = atoi(argv[++i])) < 1 || g->columns > MAX_CELLS)
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: --columns %s: must be in [1, %d]", argv[i], MAX_CELLS);
+    }
+    g->count = 0;
+    for (char *tok = strtok(g->techniques, ","); tok; tok = strtok(NULL, ","))
+        if (g->count < MAX_CELLS)
+            g->names[g->count++] = tok;
+        else
+            return hfr_error_set(err, HFR_ERR_INPUT, "grid: at most %d techniques", MAX_CELLS);
+    return hfr_cli_args_render(*rest_count, rest, &g->render, err);
+}
+
+/* Loads the scene with the user's overrides plus the cell's technique. */
+static HfrStatus load_cell_scene(const GridArgs *g, const char *technique, HfrScene *scene, HfrError *err)
+{
+    const char *sets[HFR_SCENE_MAX_SETS + HFR_CLI_SHORTHANDS + 1];
+    char name_set[96];
+    int n = g->render.set_count;
+    memcpy(sets, g->render.sets, (size_t)n * sizeof sets[0]);
+    snprintf(name_set, sizeof name_set, "technique.name=\"%.64s\"", technique);
+    sets[n++] = name_set;
+    return hfr_scene_load(g->render.scene, sets, n, scene, err);
+}
+
+/* "pom 8:32 secant:1": the name and what sets its cost. */
+static void cell_label(const HfrSceneTechnique *t, char *out, size_t size)
+{
+    static const char *const refine[] = {"", " secant:", " binary:"};
+    int rasterized = hfr_technique_has(t->id, HFR_TRAIT_RASTERIZED);
+    if (rasterized && t->tess_pixels > 0.0f)
+        snprintf(out, size, "%s %g px", t->name, (double)t->tess_pixels);
+    else if (rasterized)
+        snprintf(out, size, "%s %dx%d", t->name, t->tess_level, t->tess_level);
+    else if (!hfr_technique_has(t->id, HFR_TRAIT_SEARCHES))
+        snprintf(out, size, "%s", t->name);
+    else if (t->refine_kind == HFR_REFINE_NONE)
+        snprintf(out, size, "%s %d:%d", t->name, t->min_steps, t->max_steps);
+    else
+        snprintf(out, size, "%s %d:%d%s%d", t->name, t->min_steps, t->max_steps,
+                 refine[t->refine_kind], t->refine_steps);
+}
+
+static void blit(HfrImage *grid, const HfrFrame *f, int x0, int y0)
+{
+    for (int y = 0; y < f->height; y++)
+        for (int x = 0; x < f->width; x++)
+            for (int c = 0; c < 3; c++)
+                grid->pixels[3 * ((size_t)(y0 + y) * (size_t)grid->width + (size_t)(x0 + x)) + (size_t)c] =
+                    f->rgba[4 * ((size_t)y * (size_t)f->width + (size_t)x) + (size_t)c];
+}
+
+static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, HfrImage *grid,
+                             HfrError *err)
+{
+    static HfrScene scene;
+    if (load_cell_scene(g, g->names[index], &scene, err) != HFR_OK)
+        return err->status;
+    int w = scene.camera.width, h = scene.camera.height;
+    if (!grid->pixels) {
+        int rows = (g->count + g->columns - 1) / g->columns;
+        int cols = g->count < g->columns ? g->count : g->columns;
+        *grid = (HfrImage){w * cols, h * rows, 3, calloc((size_t)w * cols * (size_t)h * rows * 3, sizeof(float))};
+        if (!grid->pixels)
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
+    }
+    HfrRenderOptions opt = {.no_cache = g->render.no_cache, .quiet = 1};
+    HfrFrame frame;
+    if (hfr_render_frame(ctx, &scene, &opt, &frame, err) != HFR_OK)
+        return err->status;
+    int x0 = (index % g->columns) * w, y0 = (index / g->columns) * h;
+    blit(grid, &frame, x0, y0);
+    hfr_render_frame_free(&frame);
+    const float white[3] = {1.0f, 1.0f, 1.0f};
+    int size = h / 14 < 12 ? 12 : h / 14;
+    char label[96];
+    cell_label(&scene.technique, label, sizeof label);
+    return hfr_image_draw_text(grid, x0 + size / 2, y0 + size / 3, size, label, white, err);
+}
+
+HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
+{
+    static GridArgs g;
+    char **rest = calloc((size_t)argc + 1, sizeof *rest);
+    int rest_count = 0;
+    if (!rest)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
+    if (parse(argc, argv, &g, rest, &rest_count, err) == HFR_OK && g.render.help)
+        fputs(usage, stdout);
+    else if (err->status == HFR_OK && !g.render.png)
+        hfr_error_set(err, HFR_ERR_INPUT, "grid: -o grid.png is required");
+    else if (err->status == HFR_OK && hfr_file_check_writable_dir(g.render.png, err) == HFR_OK) {
+        HfrClContext ctx;
+        HfrImage grid = {0, 0, 0, NULL};
+        if (hfr_cl_runtime_open(g.render.device, &ctx, err) == HFR_OK) {
+            for (int i = 0; i < g.count && err->status == HFR_OK; i++)
+                render_cell(&ctx, &g, i, &grid, err);
+            hfr_cl_runtime_close(&ctx);
+        }
+        if (err->status == HFR_OK && hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
+            printf("%s\n", g.render.png);
+        hfr_image_free(&grid);
+    }
+    free(rest);
+    return err->status;
+}

@@ -1,0 +1,233 @@
+#include <malloc.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cl/cl_runtime.h"
+#include "cmd/cli_args.h"
+#include "cmd/commands.h"
+#include "base/file_util.h"
+#include "render/native_render.h"
+#include "base/proc_memory.h"
+#include "render/render.h"
+#include "render/render_output.h"
+#include "render/texture_cache.h"
+#include "scene/scene.h"
+
+static const char *usage =
+    "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
+    "                  [--steps N|MIN:MAX] [--refine none|secant:N|binary:N]\n"
+    "                  [--width W --height H] [--device D|host] [--set key.path=value]...\n"
+    "                  [--memory-cap MiB] [--tile N] [--no-cache] [--progress] [--quiet|--verbose]\n";
+
+/* Output paths: the command line wins over the scene; with neither, the scene's name with
+ * .png and .exr in the current folder. */
+static void choose_outputs(const HfrRenderArgs *a, const HfrScene *scene, const char **png,
+                           const char **exr, char *png_buf, char *exr_buf, size_t size)
+{
+    *png = a->png ? a->png : (scene->output.png[0] ? scene->output.png : NULL);
+    *exr = a->exr ? a->exr : (scene->output.exr[0] ? scene->output.exr : NULL);
+    if (*png || *exr)
+        return;
+    const char *base = strrchr(scene->path, '/');
+    base = base ? base + 1 : scene->path;
+    const char *dot = strrchr(base, '.');
+    int stem = dot ? (int)(dot - base) : (int)strlen(base);
+    snprintf(png_buf, size, "%.*s.png", stem, base);
+    snprintf(exr_buf, size, "%.*s.exr", stem, base);
+    *png = png_buf;
+    *exr = exr_buf;
+}
+
+/* The quad is one-sided and the relief lies within depth_scale of it: a camera below the top
+ * of the relief sees nothing or a cut through it. Worth a word, not an error. */
+static void warn_camera_below(const HfrScene *s, int quiet)
+{
+    double h = 0;
+    for (int i = 0; i < 3; i++)
+        h += (s->camera.position[i] - s->surface.center[i]) * s->surface.normal[i];
+    double top = (1.0 - s->technique.reference_plane) * s->material.depth_scale;
+    if (quiet || h > top)
+        return;
+    fprintf(stderr, "hfr: warning: %s: the camera is %s (%.3g above the quad): the surface is "
+            "one-sided, so little or nothing will be visible\n", s->path,
+            h < 0 ? "below the surface" : "inside the relief", h);
+}
+
+static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
+{
+    fprintf(stderr, "device: %s (%s, driver %s)\n", device->name, device->platform_name,
+            device->driver_version);
+    char technique[512];
+    hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
+    fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
+    fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
+            f->build_from_cache ? "from cache" : "compiled");
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        char line[1024];
+        hfr_derived_report_describe(id, &f->derived[id], s->technique.name, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+    }
+    fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
+            f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
+    if (hfr_technique_has(s->technique.id, HFR_TRAIT_RASTERIZED))
+        fprintf(stderr,
+                "tessellation: %d patches (%d culled), %llu vertices, %llu micro-triangles, %.1f MiB "
+                "held at once in %d chunk(s), %u pixels covered; tessellate %.3f ms, raster %.3f ms, "
+                "resolve %.3f ms\n",
+                f->tess.patches, f->tess.culled, f->tess.vertices, f->tess.triangles,
+                (double)f->tess.bytes / 1048576.0, f->tess.chunks, f->tess.covered, f->tess.tessellate_ms,
+                f->tess.raster_ms, f->tess.resolve_ms);
+}
+
+/* Where a render's memory went, for --verbose, once everything is written; hfr bench reads the
+ * first two figures. The peak is anonymous memory (proc_memory.h): hfr's heap and buffers, a CPU
+ * device's buffers among them, and the libraries' heaps, not the libraries' file-backed code
+ * and data (PoCL's LLVM and OpenImageIO's dependencies are most of VmHWM). Its budget's terms
+ * follow: what the frame's textures, derived maps and per-pixel buffers take. */
+static void print_memory(const HfrFrame *f)
+{
+    HfrProcMemory m;
+    hfr_proc_memory_sample_anon(); /* so the peak is never below the figure at exit */
+    long anon_peak = hfr_proc_memory_anon_peak_kb();
+    if (!hfr_proc_memory_read(&m) || anon_peak < 0)
+        return;
+    const double mb = 1024.0 / 1e6;
+    size_t per_pixel = hfr_render_frame_pixel_bytes(f);
+    fprintf(stderr,
+            "memory: peak %.1f MB anonymous (heap and device buffers, sampled where the frame's "
+            "memory peaks) for textures %.3f MB, derived maps %.3f MB, %dx%d pixels x %zu B = "
+            "%.1f MB; VmHWM %.1f MB resident, libraries' pages included; at exit %.1f MB: "
+            "%.1f MB file-backed (libraries' code and data), %.1f MB anonymous (hfr's buffers, "
+            "libraries' heaps)\n",
+            (double)anon_peak * mb, (double)f->texture_bytes / 1e6, (double)f->derived_bytes / 1e6,
+            f->width, f->height, per_pixel,
+            (double)f->width * (double)f->height * (double)per_pixel / 1e6,
+            (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
+            (double)m.anon_kb * mb);
+}
+
+/* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
+ * textures' load buffers are freed, later blocks of that size come from the heap, and freed
+ * there behind live blocks they stay resident. A fixed threshold keeps every large buffer in a
+ * mapping of its own, returned to the system when freed (8 MB off a 1080p render's peak). */
+static void keep_large_blocks_mapped(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
+
+/* Output paths are checked before any work: the right extension, not a folder, a folder that
+ * exists and is writable, and not the same file twice. */
+static HfrStatus check_output(const char *path, const char *ext, const char *what, HfrError *err)
+{
+    if (!path)
+        return HFR_OK;
+    if (hfr_file_is_dir(path))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output is a directory", path, what);
+    if (!hfr_file_has_extension(path, ext))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output must end in %s", path, what, ext);
+    return hfr_file_check_writable_dir(path, err);
+}
+
+static HfrStatus check_outputs(const char *png, const char *exr, HfrError *err)
+{
+    if (check_output(png, ".png", "PNG", err) || check_output(exr, ".exr", "EXR", err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Both files are written under temporary names first and renamed only when both are complete,
+ * so a failure leaves neither (and any older file under the final name stays as it was). */
+/* Messages from the writers name the temporary file; the user knows the final one. */
+static void name_final_file(HfrError *err, const char *tmp, const char *final_path)
+{
+    char *at = tmp[0] ? strstr(err->message, tmp) : NULL;
+    if (!at)
+        return;
+    char rest[sizeof err->message];
+    snprintf(rest, sizeof rest, "%s", at + strlen(tmp));
+    snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
+}
+
+/* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written from
+ * the colour alone. */
+static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame,
+                               const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
+{
+    char png_tmp[4096] = "", exr_tmp[4096] = "";
+    int tracked = 0;
+    if (exr && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
+        hfr_file_track_temp(exr_tmp), tracked++;
+        hfr_render_output_exr(exr_tmp, frame, scene, meta, err);
+    }
+    hfr_render_frame_drop_hits(frame);
+    if (png && err->status == HFR_OK && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
+        hfr_file_track_temp(png_tmp), tracked++;
+        hfr_render_output_png(png_tmp, frame, err);
+    }
+    if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
+        png_tmp[0] = '\0';
+    if (err->status == HFR_OK && exr && hfr_file_commit(exr_tmp, exr, err) == HFR_OK)
+        exr_tmp[0] = '\0';
+    if (err->status != HFR_OK) {
+        name_final_file(err, png_tmp, png ? png : "");
+        name_final_file(err, exr_tmp, exr ? exr : "");
+    }
+    remove(png_tmp); /* whatever was not committed */
+    remove(exr_tmp);
+    while (tracked-- > 0)
+        hfr_file_track_temp(NULL);
+    if (err->status == HFR_OK && png)
+        printf("%s\n", png);
+    if (err->status == HFR_OK && exr)
+        printf("%s\n", exr);
+    return err->status;
+}
+
+HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrError *err)
+{
+    HfrRenderArgs args;
+    if (hfr_cli_args_render(argc, argv, &args, err) != HFR_OK)
+        return err->status;
+    if (args.help) {
+        fputs(usage, stdout);
+        return HFR_OK;
+    }
+    keep_large_blocks_mapped();
+    static HfrScene scene; /* large (paths): keep it off the stack */
+    if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
+        return err->status;
+    warn_camera_below(&scene, args.quiet);
+    const char *png, *exr;
+    char png_buf[1024], exr_buf[1024];
+    choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
+    if (check_outputs(png, exr, err) != HFR_OK)
+        return err->status;
+    if (png && exr && strcmp(png, exr) == 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
+    HfrClContext ctx;
+    memset(&ctx, 0, sizeof ctx);
+    HfrFrame frame;
+    if (hfr_native_render_selected(args.device)) {
+        hfr_native_render_describe(&ctx.device);
+        hfr_native_render_frame(&scene, !args.no_cache, &frame, err);
+    } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
+        HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
+                                .force_progress = args.progress, .memory_cap = args.memory_cap,
+                                .tile_size = args.tile};
+        hfr_render_frame(&ctx, &scene, &opt, &frame, err);
+        hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
+    }
+    if (err->status == HFR_OK) {
+        if (args.verbose)
+            print_verbose(&scene, &ctx.device, &frame);
+        HfrOutputMeta meta = {command_line, &ctx.device};
+        write_outputs(png, exr, &frame, &scene, &meta, err);
+        hfr_render_frame_free(&frame);
+    }
+    hfr_cl_runtime_close(&ctx);
+    if (err->status == HFR_OK && args.verbose)
+        print_memory(&frame);
+    return err->status;
+}

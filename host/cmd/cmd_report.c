@@ -1,0 +1,101 @@
+/* hfr report RESULTS_DIR [-o report.html]: the results of `hfr compare` as one offline page.
+ * It embeds what exists (plots from bench/accuracy/plot.py, grids, heat maps) and stays
+ * independent of Python: absent plots are said in the page and in a note on stderr. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cmd/commands.h"
+#include "base/file_util.h"
+#include "study/report_html.h"
+#include "study/report_results.h"
+#include "study/report_text.h"
+
+static const char *usage =
+    "usage: hfr report RESULTS_DIR [-o report.html] [--quiet]\n"
+    "  one self-contained HTML page from RESULTS_DIR/results.csv (hfr compare), with the PNGs of\n"
+    "  RESULTS_DIR/plots/ (bench/accuracy/plot.py), grids/ and images/ embedded;\n"
+    "  -o defaults to RESULTS_DIR/report.html\n";
+
+typedef struct ReportArgs {
+    const char *dir, *out;
+    int quiet, help;
+} ReportArgs;
+
+static HfrStatus parse(int argc, char **argv, ReportArgs *a, HfrError *err)
+{
+    memset(a, 0, sizeof *a);
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
+            a->help = 1;
+        else if (strcmp(argv[i], "--quiet") == 0 || strcmp(argv[i], "-q") == 0)
+            a->quiet = 1;
+        else if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
+            if (i + 1 >= argc)
+                return hfr_error_set(err, HFR_ERR_INPUT, "report: %s needs a value", argv[i]);
+            a->out = argv[++i];
+        } else if (argv[i][0] == '-' && argv[i][1])
+            return hfr_error_set(err, HFR_ERR_INPUT, "report: unknown option %s (see hfr report --help)", argv[i]);
+        else if (a->dir)
+            return hfr_error_set(err, HFR_ERR_INPUT, "report: one RESULTS_DIR only (got %s and %s)", a->dir, argv[i]);
+        else
+            a->dir = argv[i];
+    }
+    if (!a->dir && !a->help)
+        return hfr_error_set(err, HFR_ERR_INPUT, "report: RESULTS_DIR is required (see hfr report --help)");
+    return HFR_OK;
+}
+
+/* The folder and its results.csv must exist, and the output's folder be writable, before any work. */
+static HfrStatus check_paths(const ReportArgs *a, char *csv, size_t csv_size, char *out, size_t out_size,
+                             HfrError *err)
+{
+    if (!hfr_file_is_dir(a->dir))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: results folder does not exist", a->dir);
+    int n = snprintf(csv, csv_size, "%s/results.csv", a->dir);
+    int m = a->out ? snprintf(out, out_size, "%s", a->out) : snprintf(out, out_size, "%s/report.html", a->dir);
+    if (n < 0 || (size_t)n >= csv_size || m < 0 || (size_t)m >= out_size)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: path too long", a->dir);
+    if (!hfr_file_exists(csv))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: no results.csv (run hfr compare ... -o %s first)", csv, a->dir);
+    if (hfr_file_is_dir(out))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: is a folder; -o names the HTML file to write", out);
+    return hfr_file_check_writable_dir(out, err);
+}
+
+static HfrStatus write_report(const ReportArgs *a, const char *csv, const char *out, HfrError *err)
+{
+    HfrReportResults results;
+    HfrReportText page = {0};
+    static HfrReportNotes notes;
+    notes.count = 0;
+    if (hfr_report_results_load(csv, &results, err) != HFR_OK)
+        return err->status;
+    if (results.row_count == 0)
+        hfr_error_set(err, HFR_ERR_INPUT, "%s: no result rows (did hfr compare finish a configuration?)", csv);
+    else if (hfr_report_html_build(a->dir, &results, &page, &notes, err) == HFR_OK &&
+             hfr_file_write_atomic(out, page.data, page.len, err) == HFR_OK) {
+        if (results.torn_dropped && !a->quiet)
+            fprintf(stderr, "hfr report: note: ignored the torn last line of %s\n", csv);
+        for (int i = 0; i < notes.count && !a->quiet; i++)
+            fprintf(stderr, "hfr report: note: %s\n", notes.lines[i]);
+        printf("%s\n", out);
+    }
+    hfr_report_text_free(&page);
+    hfr_report_results_free(&results);
+    return err->status;
+}
+
+HfrStatus hfr_cmd_report(int argc, char **argv, HfrError *err)
+{
+    ReportArgs a;
+    char csv[4096], out[4096];
+    if (parse(argc, argv, &a, err) != HFR_OK)
+        return err->status;
+    if (a.help) {
+        fputs(usage, stdout);
+        return HFR_OK;
+    }
+    if (check_paths(&a, csv, sizeof csv, out, sizeof out, err) != HFR_OK)
+        return err->status;
+    return write_report(&a, csv, out, err);
+}

@@ -1,0 +1,561 @@
+/* Multi-channel EXR (beauty plus AOVs) through OpenEXRCore's C API: one scanline part, FLOAT
+ * channels, ZIP compression, string/float header attributes, written through temp + rename.
+ * Pixels are asked for one chunk of scanlines at a time (16 with ZIP), so writing a frame holds
+ * only that chunk's planar floats, never a planar copy of the whole image.
+ * OpenEXR keeps channels sorted by name, so channels are always matched by name, never index. */
+#define _POSIX_C_SOURCE 200809L
+#include "io/image_io.h"
+
+#include <openexr.h>
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/file_util.h"
+
+/* The library's own message is more specific than the error code's; the default handler would
+ * print it to stderr, so keep the last one per thread to put in our one-line error instead. */
+static _Thread_local char exr_detail[512];
+
+static void record_detail(exr_const_context_t ctxt, exr_result_t code, const char *msg)
+{
+    (void)ctxt;
+    (void)code;
+    snprintf(exr_detail, sizeof exr_detail, "%s", msg ? msg : "");
+    for (char *c = exr_detail; *c; c++)
+        if (*c == '\n' || *c == '\r')
+            *c = ' ';
+}
+
+static exr_context_initializer_t make_initializer(void)
+{
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = record_detail;
+    exr_detail[0] = '\0';
+    return init;
+}
+
+static HfrStatus status_for(exr_result_t rv)
+{
+    switch (rv) {
+    case EXR_ERR_FILE_ACCESS:
+    case EXR_ERR_READ_IO:
+    case EXR_ERR_WRITE_IO:
+        return HFR_ERR_IO;
+    case EXR_ERR_FILE_BAD_HEADER:
+    case EXR_ERR_BAD_CHUNK_LEADER:
+    case EXR_ERR_CORRUPT_CHUNK:
+    case EXR_ERR_INCORRECT_CHUNK:
+    case EXR_ERR_INVALID_ATTR:
+    case EXR_ERR_NAME_TOO_LONG:
+    case EXR_ERR_MISSING_REQ_ATTR:
+    case EXR_ERR_FEATURE_NOT_IMPLEMENTED:
+        return HFR_ERR_INPUT;
+    default:
+        return HFR_ERR_INTERNAL;
+    }
+}
+
+/* Returns HFR_OK for success, otherwise records "path: what: CODE (detail)". */
+static HfrStatus check(exr_result_t rv, const char *path, const char *what, HfrError *err)
+{
+    if (rv == EXR_ERR_SUCCESS) {
+        exr_detail[0] = '\0'; /* a message the library recovered from is not this call's */
+        return HFR_OK;
+    }
+    const char *detail = exr_detail[0] ? exr_detail : exr_get_default_error_message(rv);
+    return hfr_error_set(err, status_for(rv), "%s: %s: %s (%s)", path, what,
+                         exr_get_error_code_as_string(rv), detail);
+}
+
+/* ---- writing ----------------------------------------------------------------------------- */
+
+static int find_name(const char *const *names, int count, const char *name)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(names[i], name) == 0)
+            return i;
+    return -1;
+}
+
+static HfrStatus check_write_args(const char *path, int width, int height,
+                                  const HfrExrRowSource *src, const HfrExrAttr *attrs,
+                                  int attr_count, HfrError *err)
+{
+    if (width <= 0 || height <= 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d", path, width, height);
+    if (src->channel_count <= 0 || !src->names || !src->fill)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: no channels to write", path);
+    for (int i = 0; i < src->channel_count; i++) {
+        if (!src->names[i] || !src->names[i][0])
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel %d has no name or data", path, i);
+        /* The library would reject a duplicate too, but less clearly. */
+        if (find_name(src->names, i, src->names[i]) >= 0)
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel \"%s\" given twice", path,
+                                 src->names[i]);
+    }
+    for (int i = 0; i < attr_count; i++)
+        if (!attrs[i].name || (attrs[i].type == HFR_EXR_ATTR_STRING && !attrs[i].string_value))
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: header attribute %d is incomplete", path,
+                                 i);
+    return HFR_OK;
+}
+
+static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, int height,
+                               const HfrExrRowSource *src, const HfrExrAttr *attrs,
+                               int attr_count, HfrError *err)
+{
+    int part = 0;
+    if (check(exr_add_part(ctxt, NULL, EXR_STORAGE_SCANLINE, &part), path, "adding part", err) ||
+        check(exr_initialize_required_attr_simple(ctxt, part, width, height, EXR_COMPRESSION_ZIP),
+              path, "setting required attributes", err) ||
+        check(exr_set_compression(ctxt, part, EXR_COMPRESSION_ZIP), path, "setting compression",
+              err))
+        return err->status;
+    /* Added in caller order: the library inserts each into its name-sorted list itself. */
+    char what[320];
+    for (int i = 0; i < src->channel_count; i++) {
+        snprintf(what, sizeof what, "adding channel %.256s", src->names[i]);
+        if (check(exr_add_channel(ctxt, part, src->names[i], EXR_PIXEL_FLOAT,
+                                  EXR_PERCEPTUALLY_LINEAR, 1, 1),
+                  path, what, err))
+            return err->status;
+    }
+    for (int i = 0; i < attr_count; i++) {
+        const HfrExrAttr *a = &attrs[i];
+        exr_result_t rv = a->type == HFR_EXR_ATTR_STRING
+                              ? exr_attr_set_string(ctxt, part, a->name, a->string_value)
+                              : exr_attr_set_float(ctxt, part, a->name, a->float_value);
+        snprintf(what, sizeof what, "setting header attribute %.256s", a->name);
+        if (check(rv, path, what, err))
+            return err->status;
+    }
+    return check(exr_write_header(ctxt), path, "writing header", err);
+}
+
+/* One chunk's rows of every channel, planar: the only pixel data the writer holds. */
+typedef struct ChunkRows {
+    const HfrExrRowSource *src;
+    int width;
+    float **planes; /* channel_count arrays of lines * width floats, in the source's order */
+} ChunkRows;
+
+/* Points every channel of the encoder at its rows in the chunk buffer, by name. */
+static HfrStatus bind_encode_channels(exr_encode_pipeline_t *enc, const char *path,
+                                      const ChunkRows *rows, HfrError *err)
+{
+    for (int c = 0; c < enc->channel_count; c++) {
+        exr_coding_channel_info_t *ch = &enc->channels[c];
+        int i = find_name(rows->src->names, rows->src->channel_count, ch->channel_name);
+        if (i < 0)
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: encoder channel %s not ours", path,
+                                 ch->channel_name);
+        ch->user_bytes_per_element = (int16_t)sizeof(float);
+        ch->user_data_type = EXR_PIXEL_FLOAT;
+        ch->user_pixel_stride = (int32_t)sizeof(float);
+        ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)rows->width);
+        ch->encode_from_ptr = (const uint8_t *)rows->planes[i];
+    }
+    return HFR_OK;
+}
+
+static HfrStatus write_chunk(exr_context_t ctxt, const char *path, int y, const ChunkRows *rows,
+                             HfrError *err)
+{
+    exr_chunk_info_t cinfo;
+    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+    HfrStatus st = check(exr_write_scanline_chunk_info(ctxt, 0, y, &cinfo), path,
+                         "preparing scanline chunk", err);
+    if (st)
+        return st;
+    rows->src->fill(rows->src->user, cinfo.start_y, cinfo.height, rows->planes);
+    st = check(exr_encoding_initialize(ctxt, 0, &cinfo, &enc), path, "starting encoder", err);
+    if (st)
+        goto done;
+    st = bind_encode_channels(&enc, path, rows, err);
+    if (st)
+        goto done;
+    st = check(exr_encoding_choose_default_routines(ctxt, 0, &enc), path, "choosing encoder",
+               err);
+    if (st)
+        goto done;
+    st = check(exr_encoding_run(ctxt, 0, &enc), path, "encoding scanlines", err);
+done:
+    exr_encoding_destroy(ctxt, &enc);
+    return st;
+}
+
+/* The chunk buffer: one allocation, cut into a plane per channel. */
+static HfrStatus alloc_chunk_rows(const char *path, int width, int lines, ChunkRows *rows,
+                                  HfrError *err)
+{
+    size_t plane = (size_t)width * (size_t)lines, count = (size_t)rows->src->channel_count;
+    rows->width = width;
+    rows->planes = malloc(count * sizeof *rows->planes);
+    float *block = malloc(count * plane * sizeof *block);
+    if (!rows->planes || !block) {
+        free(rows->planes);
+        free(block);
+        rows->planes = NULL;
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    }
+    for (size_t c = 0; c < count; c++)
+        rows->planes[c] = block + c * plane;
+    return HFR_OK;
+}
+
+static HfrStatus write_pixels(exr_context_t ctxt, const char *path, int width, int height,
+                              const HfrExrRowSource *src, HfrError *err)
+{
+    int32_t lines = 0;
+    if (check(exr_get_scanlines_per_chunk(ctxt, 0, &lines), path, "querying chunk size", err))
+        return err->status;
+    ChunkRows rows = {src, width, NULL};
+    if (alloc_chunk_rows(path, width, lines, &rows, err))
+        return err->status;
+    for (int y = 0; y < height; y += lines)
+        if (write_chunk(ctxt, path, y, &rows, err))
+            break;
+    free(rows.planes[0]);
+    free(rows.planes);
+    return err->status;
+}
+
+HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
+                             const HfrExrAttr *attrs, int attr_count, HfrError *err)
+{
+    char tmp[4096];
+    if (check_write_args(path, width, height, src, attrs, attr_count, err) ||
+        hfr_file_check_writable_dir(path, err) || hfr_file_temp_name(path, tmp, sizeof tmp, err))
+        return err->status;
+
+    exr_context_initializer_t init = make_initializer();
+    exr_context_t ctxt = NULL;
+    HfrStatus st = check(exr_start_write(&ctxt, tmp, EXR_WRITE_FILE_DIRECTLY, &init), path,
+                         "cannot create file", err);
+    if (st)
+        goto fail;
+    hfr_file_track_temp(tmp);
+    st = define_header(ctxt, path, width, height, src, attrs, attr_count, err);
+    if (st)
+        goto fail;
+    st = write_pixels(ctxt, path, width, height, src, err);
+    if (st)
+        goto fail;
+    /* finish writes the chunk offset table: the file is incomplete until it succeeds. */
+    st = check(exr_finish(&ctxt), path, "finishing file", err);
+    ctxt = NULL;
+    if (st)
+        goto fail;
+    st = hfr_file_commit(tmp, path, err);
+    hfr_file_track_temp(NULL);
+    return st;
+fail:
+    if (ctxt)
+        exr_finish(&ctxt);
+    remove(tmp);
+    hfr_file_track_temp(NULL);
+    return st;
+}
+
+/* Planar channels in memory are a row source that copies its rows out. */
+typedef struct PlanarSource {
+    const HfrExrChannel *channels;
+    int count, width;
+} PlanarSource;
+
+static void fill_from_planes(const void *user, int y, int rows, float *const *planes)
+{
+    const PlanarSource *p = user;
+    size_t first = (size_t)y * (size_t)p->width, n = (size_t)rows * (size_t)p->width;
+    for (int c = 0; c < p->count; c++)
+        memcpy(planes[c], p->channels[c].data + first, n * sizeof(float));
+}
+
+HfrStatus hfr_exr_write(const char *path, int width, int height, const HfrExrChannel *channels,
+                        int channel_count, const HfrExrAttr *attrs, int attr_count,
+                        HfrError *err)
+{
+    if (channel_count <= 0 || !channels)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: no channels to write", path);
+    const char **names = malloc((size_t)channel_count * sizeof *names);
+    if (!names)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    for (int i = 0; i < channel_count; i++) {
+        names[i] = channels[i].name; /* a missing or repeated name: hfr_exr_write_rows says so */
+        if (!channels[i].data) {
+            free(names);
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel %d has no name or data", path, i);
+        }
+    }
+    PlanarSource planar = {channels, channel_count, width};
+    HfrExrRowSource src = {names, channel_count, fill_from_planes, &planar};
+    HfrStatus st = hfr_exr_write_rows(path, width, height, &src, attrs, attr_count, err);
+    free(names);
+    return st;
+}
+
+/* ---- reading ---------------------------------------------------------------------------- */
+
+static char *copy_bytes(const char *s, size_t n)
+{
+    char *d = malloc(n + 1);
+    if (d) {
+        memcpy(d, s, n);
+        d[n] = '\0';
+    }
+    return d;
+}
+
+static char *copy_string(const char *s)
+{
+    return copy_bytes(s, strlen(s));
+}
+
+static HfrStatus check_layout(exr_context_t ctxt, const char *path, exr_attr_box2i_t *dw,
+                              HfrError *err)
+{
+    int parts = 0;
+    exr_storage_t storage;
+    if (check(exr_get_count(ctxt, &parts), path, "counting parts", err) ||
+        check(exr_get_storage(ctxt, 0, &storage), path, "reading storage type", err) ||
+        check(exr_get_data_window(ctxt, 0, dw), path, "reading data window", err))
+        return err->status;
+    if (storage != EXR_STORAGE_SCANLINE)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: only flat scanline EXR files are supported (not tiled or deep)",
+                             path);
+    int64_t w = (int64_t)dw->max.x - dw->min.x + 1, h = (int64_t)dw->max.y - dw->min.y + 1;
+    if (w <= 0 || h <= 0 || w * h > ((int64_t)1 << 34))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: bad EXR data window %lldx%lld", path,
+                             (long long)w, (long long)h);
+    return HFR_OK;
+}
+
+static HfrStatus read_channel_list(exr_context_t ctxt, const char *path, HfrExrImage *out,
+                                   HfrError *err)
+{
+    const exr_attr_chlist_t *chlist = NULL;
+    if (check(exr_get_channels(ctxt, 0, &chlist), path, "reading channel list", err))
+        return err->status;
+    int n = chlist->num_channels;
+    size_t pixels = (size_t)out->width * (size_t)out->height;
+    out->channel_names = calloc((size_t)n + 1, sizeof *out->channel_names);
+    out->channel_data = calloc((size_t)n + 1, sizeof *out->channel_data);
+    if (!out->channel_names || !out->channel_data)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    for (int i = 0; i < n; i++) {
+        const exr_attr_chlist_entry_t *e = &chlist->entries[i];
+        if (e->x_sampling != 1 || e->y_sampling != 1)
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: channel %s is subsampled (%dx%d)",
+                                 path, e->name.str, e->x_sampling, e->y_sampling);
+        out->channel_names[i] = copy_string(e->name.str);
+        out->channel_data[i] = malloc(pixels * sizeof(float));
+        out->channel_count = i + 1;
+        if (!out->channel_names[i] || !out->channel_data[i])
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    }
+    return HFR_OK;
+}
+
+static float *output_for(const HfrExrImage *img, const char *name)
+{
+    for (int i = 0; i < img->channel_count; i++)
+        if (strcmp(img->channel_names[i], name) == 0)
+            return img->channel_data[i];
+    return NULL;
+}
+
+/* Points each decoder channel at its rows of our planar float arrays; the default routines
+ * convert half and uint samples to float on the way. */
+static HfrStatus bind_decode_channels(exr_decode_pipeline_t *dec, const char *path, int row,
+                                      const HfrExrImage *out, HfrError *err)
+{
+    for (int c = 0; c < dec->channel_count; c++) {
+        exr_coding_channel_info_t *ch = &dec->channels[c];
+        float *dst = output_for(out, ch->channel_name);
+        if (!dst)
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: decoder channel %s unknown", path,
+                                 ch->channel_name);
+        ch->user_bytes_per_element = (int16_t)sizeof(float);
+        ch->user_data_type = EXR_PIXEL_FLOAT;
+        ch->user_pixel_stride = (int32_t)sizeof(float);
+        ch->user_line_stride = (int32_t)(sizeof(float) * (size_t)out->width);
+        ch->decode_to_ptr = (uint8_t *)(dst + (size_t)row * (size_t)out->width);
+    }
+    return HFR_OK;
+}
+
+static HfrStatus read_chunk(exr_context_t ctxt, const char *path, int y, int min_y,
+                            const HfrExrImage *out, HfrError *err)
+{
+    exr_chunk_info_t cinfo;
+    exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
+    HfrStatus st = check(exr_read_scanline_chunk_info(ctxt, 0, y, &cinfo), path,
+                         "truncated or corrupt scanline chunk", err);
+    if (st)
+        return st;
+    st = check(exr_decoding_initialize(ctxt, 0, &cinfo, &dec), path, "starting decoder", err);
+    if (st)
+        goto done;
+    st = bind_decode_channels(&dec, path, cinfo.start_y - min_y, out, err);
+    if (st)
+        goto done;
+    st = check(exr_decoding_choose_default_routines(ctxt, 0, &dec), path, "choosing decoder",
+               err);
+    if (st)
+        goto done;
+    st = check(exr_decoding_run(ctxt, 0, &dec), path, "truncated or corrupt pixel data", err);
+done:
+    exr_decoding_destroy(ctxt, &dec);
+    return st;
+}
+
+static HfrStatus read_pixels(exr_context_t ctxt, const char *path, const exr_attr_box2i_t *dw,
+                             const HfrExrImage *out, HfrError *err)
+{
+    int32_t lines = 0;
+    if (check(exr_get_scanlines_per_chunk(ctxt, 0, &lines), path, "querying chunk size", err))
+        return err->status;
+    for (int64_t y = dw->min.y; y <= dw->max.y; y += lines)
+        if (read_chunk(ctxt, path, (int)y, dw->min.y, out, err))
+            return err->status;
+    return HFR_OK;
+}
+
+/* Strings verbatim, numbers with %.9g (round-trips a float), anything else by its type name. */
+static char *attr_text(const exr_attribute_t *a)
+{
+    char buf[64];
+    switch (a->type) {
+    case EXR_ATTR_STRING:
+        return a->string->str ? copy_bytes(a->string->str, (size_t)a->string->length)
+                              : copy_string("");
+    case EXR_ATTR_FLOAT:
+        snprintf(buf, sizeof buf, "%.9g", (double)a->f);
+        break;
+    case EXR_ATTR_DOUBLE:
+        snprintf(buf, sizeof buf, "%.17g", a->d);
+        break;
+    case EXR_ATTR_INT:
+        snprintf(buf, sizeof buf, "%d", (int)a->i);
+        break;
+    default:
+        snprintf(buf, sizeof buf, "<%s>", a->type_name ? a->type_name : "unknown");
+        break;
+    }
+    return copy_string(buf);
+}
+
+static HfrStatus read_attributes(exr_context_t ctxt, const char *path, HfrExrImage *out,
+                                 HfrError *err)
+{
+    int32_t n = 0;
+    if (check(exr_get_attribute_count(ctxt, 0, &n), path, "counting attributes", err))
+        return err->status;
+    out->attr_names = calloc((size_t)n + 1, sizeof *out->attr_names);
+    out->attr_values = calloc((size_t)n + 1, sizeof *out->attr_values);
+    if (!out->attr_names || !out->attr_values)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    for (int32_t i = 0; i < n; i++) {
+        const exr_attribute_t *a = NULL;
+        if (check(exr_get_attribute_by_index(ctxt, 0, EXR_ATTR_LIST_FILE_ORDER, i, &a), path,
+                  "reading attribute", err))
+            return err->status;
+        out->attr_names[i] = copy_string(a->name);
+        out->attr_values[i] = attr_text(a);
+        out->attr_count = i + 1;
+        if (!out->attr_names[i] || !out->attr_values[i])
+            return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    }
+    return HFR_OK;
+}
+
+HfrStatus hfr_exr_read(const char *path, HfrExrImage *out, HfrError *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!hfr_file_exists(path))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: no such file", path);
+    exr_context_initializer_t init = make_initializer();
+    exr_context_t ctxt = NULL;
+    exr_attr_box2i_t dw;
+    HfrStatus st = check(exr_start_read(&ctxt, path, &init), path, "not a readable EXR file", err);
+    if (st)
+        goto done;
+    st = check_layout(ctxt, path, &dw, err);
+    if (st)
+        goto done;
+    out->width = dw.max.x - dw.min.x + 1;
+    out->height = dw.max.y - dw.min.y + 1;
+    st = read_channel_list(ctxt, path, out, err);
+    if (st)
+        goto done;
+    st = read_attributes(ctxt, path, out, err);
+    if (st)
+        goto done;
+    st = read_pixels(ctxt, path, &dw, out, err);
+done:
+    if (ctxt)
+        exr_finish(&ctxt);
+    if (st)
+        hfr_exr_free(out);
+    return st;
+}
+
+int hfr_exr_declared_size(const char *path, long long *width, long long *height)
+{
+    static const unsigned char magic[4] = {0x76, 0x2f, 0x31, 0x01};
+    unsigned char head[4];
+    FILE *f = fopen(path, "rb");
+    size_t got = f ? fread(head, 1, sizeof head, f) : 0;
+    if (f)
+        fclose(f);
+    if (got != sizeof head || memcmp(head, magic, sizeof magic) != 0)
+        return 0;
+    exr_context_initializer_t init = make_initializer();
+    exr_context_t ctxt = NULL;
+    exr_attr_box2i_t dw;
+    int ok = exr_start_read(&ctxt, path, &init) == EXR_ERR_SUCCESS &&
+             exr_get_data_window(ctxt, 0, &dw) == EXR_ERR_SUCCESS;
+    if (ctxt)
+        exr_finish(&ctxt);
+    if (!ok)
+        return 0;
+    *width = (long long)dw.max.x - dw.min.x + 1;
+    *height = (long long)dw.max.y - dw.min.y + 1;
+    return 1;
+}
+
+const float *hfr_exr_channel(const HfrExrImage *img, const char *name)
+{
+    return output_for(img, name);
+}
+
+const char *hfr_exr_attr(const HfrExrImage *img, const char *name)
+{
+    for (int i = 0; i < img->attr_count; i++)
+        if (strcmp(img->attr_names[i], name) == 0)
+            return img->attr_values[i];
+    return NULL;
+}
+
+void hfr_exr_free(HfrExrImage *img)
+{
+    if (!img)
+        return;
+    for (int i = 0; i < img->channel_count; i++) {
+        free(img->channel_names[i]);
+        free(img->channel_data[i]);
+    }
+    for (int i = 0; i < img->attr_count; i++) {
+        free(img->attr_names[i]);
+        free(img->attr_values[i]);
+    }
+    free(img->channel_names);
+    free(img->channel_data);
+    free(img->attr_names);
+    free(img->attr_values);
+    memset(img, 0, sizeof *img);
+}

@@ -1,0 +1,375 @@
+/* Textures in, PNG previews out, through OpenImageIO. The only C++ in the project: every entry
+ * point is a C function that catches all exceptions, so nothing C++ crosses into C. */
+/* error.h and file_util.h have no C++ guards of their own: declare them C before image_io.h
+ * pulls error.h in, or hfr_error_set would get C++ linkage. */
+extern "C" {
+#include "base/error.h"
+#include "base/file_util.h"
+}
+#include "io/image_io.h"
+#include "io/image_png.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace {
+
+/* OIIO messages may span lines; ours are one line each. */
+std::string one_line(std::string s)
+{
+    for (char &c : s)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    while (!s.empty() && s.back() == ' ')
+        s.pop_back();
+    return s.empty() ? std::string("no details") : s;
+}
+
+double srgb_eotf(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double srgb_oetf(double c)
+{
+    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+/* Alpha is never transfer-encoded; files without an explicit alpha flag get the usual slot. */
+int alpha_channel(const OIIO::ImageSpec &spec)
+{
+    if (spec.alpha_channel >= 0)
+        return spec.alpha_channel;
+    if (spec.nchannels == 2 || spec.nchannels == 4)
+        return spec.nchannels - 1;
+    return -1;
+}
+
+/* Integer samples are scaled by an exact division (not OIIO's multiply by 1/max) so k/255 and
+ * k/65535 come back exactly; the sRGB decode goes through a table of all 2^bits codes. */
+template <typename T>
+void integer_to_float(const std::vector<T> &src, const OIIO::ImageSpec &spec, bool linearise,
+                      float *dst)
+{
+    const double max = (double)std::numeric_limits<T>::max();
+    std::vector<float> scaled((size_t)std::numeric_limits<T>::max() + 1);
+    std::vector<float> decoded(linearise ? scaled.size() : 0);
+    for (size_t k = 0; k < scaled.size(); k++) {
+        scaled[k] = (float)k / (float)max;
+        if (linearise)
+            decoded[k] = (float)srgb_eotf((double)k / max);
+    }
+    const int alpha = alpha_channel(spec);
+    const size_t nch = (size_t)spec.nchannels;
+    for (size_t i = 0; i < src.size(); i++) {
+        bool colour = linearise && (int)(i % nch) != alpha;
+        dst[i] = colour ? decoded[src[i]] : scaled[src[i]];
+    }
+}
+
+/* Other integer formats (int8, int16, uint32...) come through OIIO's float conversion. */
+void linearise_floats(const OIIO::ImageSpec &spec, float *px, size_t count)
+{
+    const int alpha = alpha_channel(spec);
+    const size_t nch = (size_t)spec.nchannels;
+    for (size_t i = 0; i < count; i++)
+        if ((int)(i % nch) != alpha)
+            px[i] = (float)srgb_eotf(px[i]);
+}
+
+template <typename T>
+bool read_integer(OIIO::ImageInput &in, OIIO::TypeDesc type, bool linearise, float *dst)
+{
+    const OIIO::ImageSpec &spec = in.spec();
+    std::vector<T> raw((size_t)spec.width * spec.height * spec.nchannels);
+    if (!in.read_image(0, 0, 0, spec.nchannels, type, raw.data()))
+        return false;
+    integer_to_float(raw, spec, linearise, dst);
+    return true;
+}
+
+bool read_pixels(OIIO::ImageInput &in, HfrImageKind kind, float *dst)
+{
+    const OIIO::ImageSpec &spec = in.spec();
+    const bool integer = !spec.format.is_floating_point();
+    const bool linearise = kind == HFR_IMAGE_COLOR && integer;
+    if (spec.format == OIIO::TypeDesc::UINT8)
+        return read_integer<uint8_t>(in, OIIO::TypeDesc::UINT8, linearise, dst);
+    if (spec.format == OIIO::TypeDesc::UINT16)
+        return read_integer<uint16_t>(in, OIIO::TypeDesc::UINT16, linearise, dst);
+    if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, dst))
+        return false;
+    if (linearise)
+        linearise_floats(spec, dst, (size_t)spec.width * spec.height * spec.nchannels);
+    return true;
+}
+
+/* The catch-all wrapper shared by the C entry points. */
+template <typename F>
+HfrStatus guarded(const char *path, HfrError *err, F body)
+{
+    try {
+        return body();
+    } catch (const std::bad_alloc &) {
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+    } catch (const std::exception &e) {
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO failure: %s", path,
+                             one_line(e.what()).c_str());
+    } catch (...) {
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: unknown OpenImageIO failure", path);
+    }
+}
+
+HfrStatus check_size(const char *path, long long width, long long height, HfrError *err)
+{
+    if (width > HFR_IMAGE_MAX_SIDE || height > HFR_IMAGE_MAX_SIDE ||
+        width * height > HFR_IMAGE_MAX_TEXELS)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: image is %lldx%lld, over hfr's texture limit (%d texels a side, "
+                             "%lld in all)", path, width, height, HFR_IMAGE_MAX_SIDE,
+                             HFR_IMAGE_MAX_TEXELS);
+    return HFR_OK;
+}
+
+HfrStatus check_spec(const char *path, const OIIO::ImageSpec &spec, HfrError *err)
+{
+    if (spec.width <= 0 || spec.height <= 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d", path, spec.width,
+                             spec.height);
+    if (check_size(path, spec.width, spec.height, err) != HFR_OK)
+        return err->status;
+    if (spec.depth > 1)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: volume images (depth %d) are not supported",
+                             path, spec.depth);
+    if (spec.nchannels <= 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image has no channels", path);
+    if ((long long)spec.width * spec.height * spec.nchannels > 4 * HFR_IMAGE_MAX_TEXELS)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: image is %dx%d with %d channels, over hfr's "
+                             "texture limit (%lld texel values)", path, spec.width, spec.height,
+                             spec.nchannels, 4 * HFR_IMAGE_MAX_TEXELS);
+    return HFR_OK;
+}
+
+/* libpng, inside OIIO, prints its own "libpng error: ..." on stderr before OIIO reports the
+ * failure to us; our promise is one line per error, so stderr is muted while a file is read. */
+class MutedStderr {
+  public:
+    MutedStderr() : saved_(dup(STDERR_FILENO))
+    {
+        int null_fd = open("/dev/null", O_WRONLY);
+        if (saved_ >= 0 && null_fd >= 0)
+            dup2(null_fd, STDERR_FILENO);
+        if (null_fd >= 0)
+            close(null_fd);
+    }
+    ~MutedStderr()
+    {
+        if (saved_ >= 0) {
+            dup2(saved_, STDERR_FILENO);
+            close(saved_);
+        }
+    }
+    MutedStderr(const MutedStderr &) = delete;
+    MutedStderr &operator=(const MutedStderr &) = delete;
+
+  private:
+    int saved_;
+};
+
+HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err)
+{
+    MutedStderr muted;
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: %s", path, std::strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: is a directory, not an image", path);
+
+    long long declared_w = 0, declared_h = 0; /* an EXR's size, before OpenEXR sizes its tables */
+    if (hfr_exr_declared_size(path, &declared_w, &declared_h) &&
+        check_size(path, declared_w, declared_h, err) != HFR_OK)
+        return err->status;
+    /* Straight (unassociated) values as stored: OIIO would otherwise premultiply PNG/TIFF alpha. */
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
+    if (!in)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: not an image file OpenImageIO can read (%s)", path,
+                             one_line(OIIO::geterror()).c_str());
+    const OIIO::ImageSpec spec = in->spec();
+    if (check_spec(path, spec, err) != HFR_OK)
+        return err->status;
+
+    size_t count = (size_t)spec.width * spec.height * spec.nchannels;
+    /* malloc'd because hfr_image_free (C callers) frees it; owned here until handed out. */
+    std::unique_ptr<float, decltype(&std::free)> px(
+        (float *)std::malloc(count * sizeof(float)), &std::free);
+    if (!px)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory for %dx%d image", path,
+                             spec.width, spec.height);
+    if (!read_pixels(*in, kind, px.get()))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: truncated or corrupt image data (%s)",
+                             path, one_line(in->geterror()).c_str());
+    in->close();
+    out->width = spec.width;
+    out->height = spec.height;
+    out->channels = spec.nchannels;
+    out->pixels = px.release();
+    return HFR_OK;
+}
+
+/* Rows of floats, `channels` a pixel: clamp (NaN goes to 0), encode colour channels if asked,
+ * round to nearest code. */
+template <typename T>
+void quantise(const float *src, size_t count, size_t nch, bool srgb, T *out)
+{
+    const double max = (double)std::numeric_limits<T>::max();
+    const size_t alpha = (nch == 2 || nch == 4) ? nch - 1 : nch;
+    for (size_t i = 0; i < count; i++) {
+        double v = src[i];
+        v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+        if (srgb && i % nch != alpha)
+            v = srgb_oetf(v);
+        out[i] = (T)(v * max + 0.5);
+    }
+}
+
+/* Rows are asked for and written a band at a time: the whole image is never held, as floats
+ * or as codes. */
+enum { PNG_BAND_ROWS = 32 };
+
+template <typename T>
+bool write_bands(OIIO::ImageOutput &out, OIIO::TypeDesc type, int width, int height, int channels,
+                 bool srgb, HfrImageFillRows fill, void *user)
+{
+    size_t row = (size_t)width * (size_t)channels;
+    std::vector<float> band(row * PNG_BAND_ROWS);
+    std::vector<T> codes(band.size());
+    for (int y = 0; y < height; y += PNG_BAND_ROWS) {
+        int rows = height - y < PNG_BAND_ROWS ? height - y : PNG_BAND_ROWS;
+        if (!fill(user, y, rows, band.data()))
+            return false;
+        quantise<T>(band.data(), row * (size_t)rows, (size_t)channels, srgb, codes.data());
+        if (!out.write_scanlines(y, y + rows, 0, type, codes.data()))
+            return false;
+    }
+    return true;
+}
+
+HfrStatus write_file(const char *path, const char *tmp, int width, int height, int channels,
+                     int bits, int srgb, HfrImageFillRows fill, void *user, HfrError *err)
+{
+    OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    OIIO::ImageSpec spec(width, height, channels, type);
+    /* Our values are straight alpha: stop OIIO from un-premultiplying them on the way out. */
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (srgb)
+        spec.attribute("oiio:ColorSpace", "sRGB");
+    auto out = OIIO::ImageOutput::create(tmp);
+    if (!out)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO has no PNG writer (%s)",
+                             path, one_line(OIIO::geterror()).c_str());
+    bool ok = out->open(tmp, spec);
+    if (ok)
+        ok = bits == 8 ? write_bands<uint8_t>(*out, type, width, height, channels, srgb != 0, fill, user)
+                       : write_bands<uint16_t>(*out, type, width, height, channels, srgb != 0, fill, user);
+    ok = out->close() && ok;
+    if (!ok)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write PNG (%s)", path,
+                             one_line(out->geterror()).c_str());
+    return HFR_OK;
+}
+
+HfrStatus write_png_rows(const char *path, int width, int height, int channels, int bits, int srgb,
+                         HfrImageFillRows fill, void *user, HfrError *err)
+{
+    if (hfr_image_png_check(path, width, height, channels, bits, err) != HFR_OK)
+        return err->status;
+    if (hfr_file_check_writable_dir(path, err) != HFR_OK)
+        return err->status;
+    char tmp[4096];
+    if (hfr_file_temp_name(path, tmp, sizeof tmp, err) != HFR_OK)
+        return err->status;
+    hfr_file_track_temp(tmp);
+    /* Guarded here too so that an exception still removes the temp file. */
+    HfrStatus st = guarded(path, err, [&] {
+        return write_file(path, tmp, width, height, channels, bits, srgb, fill, user, err);
+    });
+    if (st == HFR_OK)
+        st = hfr_file_commit(tmp, path, err);
+    else
+        std::remove(tmp);
+    hfr_file_track_temp(NULL);
+    return st;
+}
+
+/* Labels use $HFR_FONT, else DejaVu Sans (Debian: fonts-dejavu-core). */
+std::string label_font()
+{
+    const char *env = std::getenv("HFR_FONT");
+    const char *fallback = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    const char *path = (env && *env) ? env : fallback;
+    struct stat st;
+    return stat(path, &st) == 0 ? std::string(path) : std::string();
+}
+
+HfrStatus draw_text(HfrImage *img, int x, int y, int size, const char *text, const float rgb[3],
+                    HfrError *err)
+{
+    std::string font = label_font();
+    if (font.empty())
+        return hfr_error_set(err, HFR_ERR_IO,
+                             "no font for labels: install fonts-dejavu-core or set HFR_FONT to a .ttf file");
+    OIIO::ImageSpec spec(img->width, img->height, img->channels, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf buf(spec, img->pixels); /* wraps the pixels: drawing writes into them */
+    float color[4] = {rgb[0], rgb[1], rgb[2], 1.0f};
+    if (!OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, font,
+                                         OIIO::cspan<float>(color, img->channels > 4 ? 4 : img->channels),
+                                         OIIO::ImageBufAlgo::TextAlignX::Left,
+                                         OIIO::ImageBufAlgo::TextAlignY::Top))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot draw text: %s", font.c_str(),
+                             one_line(buf.geterror()).c_str());
+    return HFR_OK;
+}
+
+} // namespace
+
+extern "C" HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImage *out,
+                                    HfrError *err)
+{
+    *out = HfrImage{0, 0, 0, nullptr};
+    return guarded(path, err, [&] { return load(path, kind, out, err); });
+}
+
+extern "C" HfrStatus hfr_image_write_png_rows(const char *path, int width, int height,
+                                              int channels, int bits, int srgb,
+                                              HfrImageFillRows fill, void *user, HfrError *err)
+{
+    return guarded(path, err, [&] {
+        return write_png_rows(path, width, height, channels, bits, srgb, fill, user, err);
+    });
+}
+
+extern "C" HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, const char *text,
+                                         const float rgb[3], HfrError *err)
+{
+    return guarded("label", err, [&] { return draw_text(img, x, y, size, text, rgb, err); });
+}

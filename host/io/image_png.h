@@ -1,0 +1,20 @@
+/* The PNG writer's argument checks (image_io_oiio.cpp calls them), in the order their messages
+ * are given. Whole images are written as rows by image_png.c. */
+#ifndef HFR_IMAGE_PNG_H
+#define HFR_IMAGE_PNG_H
+
+#include "base/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bit depth, then pixels (width and height > 0), then channels (1 to 4). */
+HfrStatus hfr_image_png_check(const char *path, int width, int height, int channels, int bits,
+                              HfrError *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,55 @@
+/* A rendered frame and the options of a render: the types every renderer (render.c, the
+ * tessellation path, native_render.c) and every consumer of frames (outputs, compare, bench)
+ * share, in a header of their own so that none of them depends on another's. */
+#ifndef HFR_FRAME_H
+#define HFR_FRAME_H
+
+#include <stddef.h>
+
+#include "render/derived_maps.h"
+#include "shared/hfr_types.h"
+
+typedef struct HfrRenderOptions {
+    int no_cache;  /* 1: build kernels from source, leave the cache alone */
+    int quiet;     /* errors only */
+    int force_progress;
+    int tile_size; /* pixels per tile side; 0: hfr_render_tile_extent's choice for the device */
+    unsigned long long memory_cap; /* device bytes a frame may use; 0: the device's global memory */
+} HfrRenderOptions;
+
+/* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
+typedef struct HfrTessStats {
+    int patches, culled, chunks;       /* patches kept, culled by the frustum; passes under the cap */
+    unsigned long long vertices, triangles; /* micro-geometry over the frame */
+    unsigned long long bytes;          /* the most vertex + index bytes held at once */
+    unsigned covered;                  /* pixels the surface covers */
+    double tessellate_ms, raster_ms, resolve_ms;
+} HfrTessStats;
+
+typedef struct HfrFrame {
+    int width, height;
+    float *rgba;  /* linear RGBA, 4 floats a pixel, rows top to bottom */
+    HfrHit *hits; /* the hit buffer */
+    double seconds;      /* wall time from texture load to read-back */
+    double build_seconds;
+    int build_from_cache;
+    int textures_kept; /* the textures were the context's, kept from an earlier frame */
+    int base_frames;   /* the frame held a buffer of base frames (the per-pixel kernels read one) */
+    double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
+    unsigned long long device_bytes; /* the frame's device buffers: textures, derived maps, hits, colour */
+    unsigned long long texture_bytes, derived_bytes; /* the maps, their derived maps (textures.h) */
+    HfrDerivedReport derived[HFR_DERIVED_MAP_COUNT]; /* how each derived map was got */
+    HfrTessStats tess;
+} HfrFrame;
+
+void hfr_render_frame_free(HfrFrame *frame);
+/* Bytes a pixel of the frame's per-pixel buffers, summed: the base frame (HfrBaseFrame, 48 B,
+ * where the frame held one: not on a CPU device's packet kernels), the hit record (HfrHit, 32 B)
+ * and the colour (linear RGBA floats, 16 B). What a frame's size adds to its memory beyond the
+ * textures (the bench's memory bound, README "Memory"). */
+size_t hfr_render_frame_pixel_bytes(const HfrFrame *frame);
+/* Frees the hit buffer now, its memory back to the system (not to the frame pool): for a
+ * one-frame command whose outputs from here on need only the colour. */
+void hfr_render_frame_drop_hits(HfrFrame *frame);
+
+#endif

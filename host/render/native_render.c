@@ -1,0 +1,122 @@
+#define _POSIX_C_SOURCE 200809L
+#include "render/native_render.h"
+
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "base/cpu_affinity.h"
+#include "base/frame_pool.h"
+#include "base/proc_memory.h"
+#include "render/render_params.h"
+#include "shared/hfr_pixel.h"
+#include "render/textures.h"
+
+int hfr_native_render_selected(const char *selector)
+{
+    const char *s = (selector && *selector) ? selector : getenv("HFR_DEVICE");
+    return s && strcasecmp(s, "host") == 0;
+}
+
+void hfr_native_render_describe(HfrClDevice *d)
+{
+    memset(d, 0, sizeof *d);
+    d->index = -1;
+    d->type = CL_DEVICE_TYPE_CPU;
+    d->compute_units = (cl_uint)omp_get_max_threads();
+    snprintf(d->platform_name, sizeof d->platform_name, "hfr native");
+    snprintf(d->name, sizeof d->name, "host (native C, OpenMP, %d threads)", omp_get_max_threads());
+    snprintf(d->driver_version, sizeof d->driver_version, "gcc %d.%d", __GNUC__, __GNUC_MINOR__);
+}
+
+static HfrPixelScene pixel_scene(const HfrRenderParams *p)
+{
+    HfrPixelScene s = {p->camera, p->material, p->light, p->technique, p->pyramid, p->background};
+    return s;
+}
+
+/* The base frames (the quad's), then the technique's hits (rows in parallel; every pixel is
+ * independent). */
+static void march_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
+                      HfrBaseFrame *frames, HfrFrame *f)
+{
+    int w = f->width, h = f->height;
+    double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            frames[y * w + x] = hfr_primary_frame(&s->cam, surf, x, y);
+    double t1 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            f->hits[y * w + x] = hfr_pixel_march(s, m, &frames[y * w + x], x, y);
+    double t2 = omp_get_wtime();
+    f->primary_ms = 1e3 * (t1 - t0);
+    f->march_ms = 1e3 * (t2 - t1);
+}
+
+static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *frames,
+                      HfrFrame *f)
+{
+    int w = f->width, h = f->height;
+    double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            hfr_float4 c = hfr_pixel_shade(s, m, &frames[y * w + x], f->hits[y * w + x], x, y);
+            float *out = f->rgba + 4 * ((size_t)y * (size_t)w + (size_t)x);
+            out[0] = c.x, out[1] = c.y, out[2] = c.z, out[3] = c.w;
+        }
+    f->shade_ms = 1e3 * (omp_get_wtime() - t0);
+}
+
+HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
+                                  HfrError *err)
+{
+    double start = omp_get_wtime();
+    memset(frame, 0, sizeof *frame);
+    if (hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique %s needs an OpenCL device "
+                             "(--device host renders the per-pixel techniques only)", scene->path,
+                             scene->technique.name);
+    frame->width = scene->camera.width;
+    frame->height = scene->camera.height;
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    HfrTextures tex;
+    if (hfr_textures_load_images(scene, &tex, err) != HFR_OK)
+        return err->status;
+    if (hfr_textures_derive(scene, disk_cache, &tex, err) != HFR_OK) {
+        hfr_textures_free(&tex);
+        return err->status;
+    }
+    memcpy(frame->derived, tex.derived, sizeof frame->derived);
+    frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
+    frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
+    HfrBaseFrame *frames = malloc(pixels * sizeof(HfrBaseFrame));
+    frame->base_frames = 1;
+    if (!frame->rgba || !frame->hits || !frames) {
+        free(frames);
+        hfr_textures_free(&tex);
+        hfr_render_frame_free(frame);
+        return hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
+                             frame->width, frame->height);
+    }
+    HfrRenderParams params;
+    hfr_render_params_make(scene, &tex, &params);
+    HfrPixelScene s = pixel_scene(&params);
+    frame->texture_bytes = hfr_textures_map_bytes(&tex);
+    frame->derived_bytes = hfr_textures_derived_bytes(&tex);
+    HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
+    hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
+    march_all(&s, &params.surface, &m, frames, frame);
+    shade_all(&s, &m, frames, frame);
+    hfr_cpu_affinity_openmp_end();
+    hfr_proc_memory_sample_anon(); /* the maps and the frame, all held */
+    free(frames);
+    hfr_textures_free(&tex);
+    frame->seconds = omp_get_wtime() - start;
+    return HFR_OK;
+}

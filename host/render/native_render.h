@@ -1,0 +1,20 @@
+/* The native renderer: the shared pixel code of kernels/shared/hfr_pixel.h compiled as host C
+ * and run on every core with OpenMP. It renders with `--device host` when no OpenCL device
+ * exists, and is the bench's same-algorithm reference. */
+#ifndef HFR_NATIVE_RENDER_H
+#define HFR_NATIVE_RENDER_H
+
+#include "cl/cl_runtime.h"
+#include "render/render.h"
+#include "scene/scene.h"
+
+/* The selector that picks this renderer: --device host / HFR_DEVICE=host. */
+int hfr_native_render_selected(const char *selector);
+/* A device record describing the host (for --verbose and the EXR header). */
+void hfr_native_render_describe(HfrClDevice *device);
+/* Same outputs as hfr_render_frame; primary_ms/march_ms/shade_ms are wall times of each loop.
+ * disk_cache 0 (--no-cache): derived maps are built, the disk cache left alone. */
+HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
+                                  HfrError *err);
+
+#endif

@@ -1,0 +1,453 @@
+#define _POSIX_C_SOURCE 200809L
+#include "render/render.h"
+#include "base/clock.h"
+#include "base/proc_memory.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cl/cl_build.h"
+#include "cl/cl_errors.h"
+#include "cl/cl_launch.h"
+#include "base/frame_pool.h"
+#include "cl/kernel_variant.h"
+#include "base/progress.h"
+#include "render/render_params.h"
+#include "shared/hfr_march_simd_lanes.h"
+#include "render/stages.h"
+#include "render/tess/tess_render.h"
+#include "render/texture_cache.h"
+#include "render/textures.h"
+
+typedef struct FrameDevice {
+    cl_program program;
+    cl_kernel primary, march, shade;
+    int simd; /* the packet kernels: the base frames are fused into them, no primary pass */
+    HfrFrameBuffers buffers;
+    int textures_kept; /* buffers.height .. normal came from the context (texture_cache.h) */
+} FrameDevice;
+
+/* Where derived map id goes among the kernels' buffers: a new kind adds its case. */
+static cl_mem *derived_buffer(HfrFrameBuffers *b, HfrDerivedMapId id)
+{
+    (void)id; /* the max-mipmap is the only one so far */
+    return &b->pyramid;
+}
+
+/* Each host array is freed as soon as the device has its copy: the device's copies are all the
+ * render needs, and at most one texture is held twice at a time (on a CPU device, both copies in
+ * host memory). */
+static HfrStatus upload_image(cl_context context, HfrImage *img, const char *what, cl_mem *buf,
+                              HfrError *err)
+{
+    size_t size = (size_t)img->width * (size_t)img->height * (size_t)img->channels * sizeof(float);
+    HfrStatus st = hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, size,
+                                        img->pixels, what, buf, err);
+    hfr_proc_memory_sample_anon(); /* on a CPU device both copies are host memory */
+    hfr_image_free(img);
+    return st;
+}
+
+static HfrStatus upload_images(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                               HfrError *err)
+{
+    if (upload_image(context, &tex->height, "height map", &b->height, err) ||
+        upload_image(context, &tex->albedo, "albedo", &b->albedo, err) ||
+        upload_image(context, &tex->normal, "normal map", &b->normal, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Each derived map the device does not hold yet: the technique's, or a 1-float placeholder. */
+static HfrStatus upload_derived(cl_context context, HfrTextures *tex, HfrFrameBuffers *b,
+                                HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT && err->status == HFR_OK; id++) {
+        cl_mem *buf = derived_buffer(b, id);
+        if (*buf)
+            continue; /* kept on the device */
+        size_t count;
+        float *values = (float *)hfr_textures_derived_values(tex, id, &count);
+        hfr_cl_launch_buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                             count * sizeof(float), values, hfr_derived_map_kind(id)->name, buf,
+                             err);
+        hfr_proc_memory_sample_anon(); /* on a CPU device both copies are host memory */
+        hfr_textures_drop_derived(tex, id);
+    }
+    return err->status;
+}
+
+/* Over the frame's own arrays (CL_MEM_USE_HOST_PTR): a CPU device renders into them in place.
+ * The base frames live on the device only, and only where a stage reads them (the per-pixel
+ * kernels: the packet kernels compute the quad's frames themselves). */
+static HfrStatus frame_buffers(cl_context context, size_t pixels, int base_frames, HfrFrame *frame,
+                               HfrFrameBuffers *b, HfrError *err)
+{
+    if ((base_frames &&
+         hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE, pixels * sizeof(HfrBaseFrame), NULL,
+                              "base-frame buffer", &b->frames, err)) ||
+        hfr_cl_launch_buffer(context, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                             pixels * sizeof(HfrHit), frame->hits, "hit buffer", &b->hits, err) ||
+        hfr_cl_launch_buffer(context, CL_MEM_WRITE_ONLY | CL_MEM_USE_HOST_PTR,
+                             pixels * 4 * sizeof(float), frame->rgba, "colour buffer", &b->rgba, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* The program and its kernels. They need no texture, so a frame builds them first (when the
+ * textures were decoded by a separate process, the build hid behind its start; in process,
+ * neither order waits for the other: docs/decisions.md). */
+static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
+                              HfrFrame *frame, HfrError *err)
+{
+    /* Only the device's variant of the march and shade kernels (kernel_variant.h): the program's
+     * size is what a warm build costs (PoCL parses all of its bitcode from the cache). */
+    HfrKernelVariant variant;
+    if (hfr_kernel_variant_choose(ctx->device.type, &variant, err))
+        return err->status;
+    int simd = d->simd = variant == HFR_KERNEL_VARIANT_SIMD;
+    const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
+                           simd ? "shade_simd.cl" : "shade.cl"};
+    HfrBuildInfo info;
+    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
+        return err->status;
+    frame->build_seconds = info.seconds;
+    frame->build_from_cache = info.from_cache;
+    if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
+        hfr_kernel_variant_create(d->program, variant, "hfr_march", &d->march, err) ||
+        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* The textures (their host copies are freed on the way), then the frame's buffers. */
+static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels, FrameDevice *d,
+                              HfrFrame *frame, HfrError *err)
+{
+    frame->base_frames = !d->simd;
+    if ((!d->textures_kept && upload_images(ctx->context, tex, &d->buffers, err)) ||
+        upload_derived(ctx->context, tex, &d->buffers, err) ||
+        frame_buffers(ctx->context, pixels, frame->base_frames, frame, &d->buffers, err))
+        return err->status;
+    return HFR_OK;
+}
+
+static void device_release(FrameDevice *d)
+{
+    cl_mem *mems[] = {&d->buffers.frames, &d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
+                      &d->buffers.albedo, &d->buffers.normal, &d->buffers.pyramid};
+    for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
+        if (*mems[i])
+            clReleaseMemObject(*mems[i]);
+    if (d->shade)
+        clReleaseKernel(d->shade);
+    if (d->march)
+        clReleaseKernel(d->march);
+    if (d->primary)
+        clReleaseKernel(d->primary);
+    if (d->program)
+        clReleaseProgram(d->program);
+}
+
+/* Bytes of the frame's buffers as the driver sized them, for the bench's memory accounting. */
+static unsigned long long device_bytes(const FrameDevice *d)
+{
+    const cl_mem mems[] = {d->buffers.frames, d->buffers.hits, d->buffers.rgba, d->buffers.height,
+                           d->buffers.albedo, d->buffers.normal, d->buffers.pyramid};
+    unsigned long long total = 0;
+    for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++) {
+        size_t size = 0;
+        if (mems[i] && clGetMemObjectInfo(mems[i], CL_MEM_SIZE, sizeof size, &size, NULL) == CL_SUCCESS)
+            total += size;
+    }
+    return total;
+}
+
+static int is_tessellation(const HfrRenderParams *p)
+{
+    return hfr_technique_has(p->technique.id, HFR_TRAIT_RASTERIZED);
+}
+
+/* Runs the stages on one tile and waits, so progress reflects finished work: the base frames
+ * (the packet kernels compute them themselves), the technique's hits (tessellation has filled
+ * the whole hit buffer already) and the shading. */
+static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                             const size_t origin[2], const size_t size[2], HfrFrame *frame,
+                             HfrError *err)
+{
+    cl_event ev[3] = {NULL, NULL, NULL};
+    if ((d->simd ||
+         hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK) &&
+        (is_tessellation(p) ||
+         hfr_stage_march_enqueue(ctx->queue, d->march, p, &d->buffers, origin, size, &ev[1], err) == HFR_OK) &&
+        hfr_stage_shade_enqueue(ctx->queue, d->shade, p, &d->buffers, origin, size, &ev[2], err) == HFR_OK) {
+        cl_int rc = clFinish(ctx->queue);
+        if (rc != CL_SUCCESS)
+            hfr_cl_errors_fail(err, "clFinish(render tile)", rc);
+    }
+    double *times[3] = {&frame->primary_ms, &frame->march_ms, &frame->shade_ms};
+    for (int i = 0; i < 3; i++)
+        if (ev[i]) {
+            *times[i] += hfr_cl_launch_event_ms(ev[i]);
+            clReleaseEvent(ev[i]);
+        }
+    return err->status;
+}
+
+void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_t extent[2])
+{
+    if (tile_size > 0 || !(type & CL_DEVICE_TYPE_CPU)) {
+        extent[0] = extent[1] = (size_t)(tile_size > 0 ? tile_size : HFR_RENDER_DEFAULT_TILE);
+        return;
+    }
+    size_t w = width > 0 ? (size_t)width : 1u;
+    size_t rows = (HFR_RENDER_CPU_STRIP_PIXELS + w - 1) / w;
+    extent[0] = w;
+    extent[1] = (rows + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS * HFR_SIMD_ROWS; /* whole blocks */
+}
+
+static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                              const HfrRenderOptions *opt, HfrFrame *frame, HfrError *err)
+{
+    size_t tile[2];
+    hfr_render_tile_extent(ctx->device.type, frame->width, opt->tile_size, tile);
+    size_t w = (size_t)frame->width, h = (size_t)frame->height;
+    int tiles_x = (int)((w + tile[0] - 1) / tile[0]), tiles_y = (int)((h + tile[1] - 1) / tile[1]);
+    HfrProgress progress;
+    hfr_progress_begin(&progress, "render", tiles_x * tiles_y, opt->quiet, opt->force_progress);
+    for (int ty = 0; ty < tiles_y && err->status == HFR_OK; ty++)
+        for (int tx = 0; tx < tiles_x && err->status == HFR_OK; tx++) {
+            size_t origin[2] = {(size_t)tx * tile[0], (size_t)ty * tile[1]};
+            size_t size[2] = {w - origin[0] < tile[0] ? w - origin[0] : tile[0],
+                              h - origin[1] < tile[1] ? h - origin[1] : tile[1]};
+            if (render_tile(ctx, d, p, origin, size, frame, err) == HFR_OK)
+                hfr_progress_update(&progress, ty * tiles_x + tx + 1);
+        }
+    hfr_progress_end(&progress);
+    return err->status;
+}
+
+/* The kernels wrote into the frame's own memory (CL_MEM_USE_HOST_PTR). A blocking map makes it
+ * current on the host: no copy on a CPU device, which used it in place, and one transfer on a
+ * device with memory of its own. For a buffer made over host memory the map returns that memory
+ * (OpenCL 1.2, 5.4.2), so once unmapped the frame's arrays hold the result. */
+static HfrStatus sync_to_host(HfrClContext *ctx, cl_mem buffer, size_t bytes, const char *what,
+                              HfrError *err)
+{
+    char call[96];
+    cl_int rc;
+    void *mapped = clEnqueueMapBuffer(ctx->queue, buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0, NULL,
+                                      NULL, &rc);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueMapBuffer(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
+    rc = clEnqueueUnmapMemObject(ctx->queue, buffer, mapped, 0, NULL, NULL);
+    if (rc == CL_SUCCESS)
+        rc = clFinish(ctx->queue);
+    if (rc != CL_SUCCESS) {
+        snprintf(call, sizeof call, "clEnqueueUnmapMemObject(%s)", what);
+        return hfr_cl_errors_fail(err, call, rc);
+    }
+    return HFR_OK;
+}
+
+static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrError *err)
+{
+    if (sync_to_host(ctx, d->buffers.hits, pixels * sizeof(HfrHit), "hit buffer", err) ||
+        sync_to_host(ctx, d->buffers.rgba, pixels * 4 * sizeof(float), "colour buffer", err))
+        return err->status;
+    return HFR_OK;
+}
+
+/* Aligned for the device (CL_DEVICE_MEM_BASE_ADDR_ALIGN, at least a page) so that a CPU device
+ * takes the frame's arrays as its buffers as they are, instead of allocating and copying. From
+ * the frame pool: a later frame of the same size reuses them (frame_pool.h). */
+static void *frame_array(const HfrClContext *ctx, size_t bytes)
+{
+    cl_uint bits = 0;
+    size_t align = 4096;
+    if (clGetDeviceInfo(ctx->device.device, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof bits, &bits,
+                        NULL) == CL_SUCCESS && bits / 8 > align)
+        align = bits / 8;
+    return hfr_frame_pool_take(bytes, align);
+}
+
+/* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
+ * the device's largest allocation: a clear error before any allocation, never a driver crash. */
+static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *scene,
+                                     const HfrTextures *tex, const HfrRenderOptions *opt,
+                                     size_t pixels, int base_frames, HfrError *err)
+{
+    unsigned long long texels = (unsigned long long)tex->height.width * tex->height.height;
+    unsigned long long hits = pixels * sizeof(HfrHit), rgba = pixels * 4ull * sizeof(float);
+    unsigned long long frames = base_frames ? pixels * sizeof(HfrBaseFrame) : 0u;
+    unsigned long long textures =
+        sizeof(float) * (texels + (unsigned long long)tex->pyramid.params.total +
+                         4ull * tex->albedo.width * tex->albedo.height +
+                         4ull * tex->normal.width * tex->normal.height);
+    unsigned long long need = frames + hits + rgba + textures;
+    /* A CPU device's memory is the host's, shared with the rest of the process (libraries, the
+     * textures' host copies while they upload, the outputs): a frame may take half of it. */
+    unsigned long long cap = opt->memory_cap ? opt->memory_cap
+                           : (unsigned long long)ctx->device.global_mem /
+                                 ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
+    unsigned long long biggest = frames > hits ? frames : hits;
+    biggest = biggest > rgba ? biggest : rgba;
+    const double mib = 1048576.0;
+    if (need > cap)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: a %dx%d frame needs %.1f MiB of device memory, over the %s of %.1f MiB "
+                             "(render smaller, or raise --memory-cap)", scene->path, scene->camera.width,
+                             scene->camera.height, (double)need / mib,
+                             opt->memory_cap ? "--memory-cap" : "device's budget", (double)cap / mib);
+    if (ctx->device.max_alloc && biggest > (unsigned long long)ctx->device.max_alloc)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: a %dx%d frame needs a %.1f MiB buffer, over the device's largest "
+                             "allocation of %.1f MiB (render smaller)", scene->path, scene->camera.width,
+                             scene->camera.height, (double)biggest / mib, (double)ctx->device.max_alloc / mib);
+    return HFR_OK;
+}
+
+static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
+                                  const HfrRenderOptions *opt, const HfrRenderParams *params,
+                                  HfrTextures *tex, FrameDevice *d, HfrFrame *frame, HfrError *err)
+{
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    if (device_setup(ctx, tex, pixels, d, frame, err) != HFR_OK)
+        return err->status;
+    if ((!is_tessellation(params) ||
+         hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
+        render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
+        read_back(ctx, d, pixels, err);
+    hfr_proc_memory_sample_anon(); /* textures, derived maps and the frame's buffers, all held */
+    return err->status;
+}
+
+/* The source of a derived map back from the device, for kept textures whose host copies are
+ * gone (a frame that needs a map the earlier frames did not). */
+static HfrStatus read_source(HfrClContext *ctx, const FrameDevice *d, const HfrTextures *meta,
+                             HfrImage *img, HfrError *err)
+{
+    img->width = meta->height.width;
+    img->height = meta->height.height;
+    img->channels = 1;
+    size_t bytes = (size_t)img->width * (size_t)img->height * sizeof(float);
+    img->pixels = malloc(bytes);
+    if (!img->pixels)
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory reading the height map back");
+    cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.height, CL_TRUE, 0, bytes, img->pixels,
+                                    0, NULL, NULL);
+    return rc == CL_SUCCESS ? HFR_OK : hfr_cl_errors_fail(err, "clEnqueueReadBuffer(height map)", rc);
+}
+
+/* Map id for the frame: the context's device copy (key: NULL when not caching), else made on
+ * the host (derived_maps.h) from the source as loaded or read back. */
+static HfrStatus derive_one(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                            const char *key, HfrDerivedMapId id, HfrTextures *tex, FrameDevice *d,
+                            HfrError *err)
+{
+    HfrDerivedMap map;
+    memset(&map, 0, sizeof map);
+    int needed = hfr_derived_map_needed(id, scene);
+    hfr_derived_map_params(id, scene, map.params);
+    if (needed && key &&
+        hfr_texture_cache_get_derived(ctx, key, id, map.params, derived_buffer(&d->buffers, id))) {
+        map.report.origin = HFR_DERIVED_KEPT;
+        return hfr_textures_attach(tex, id, &map, err);
+    }
+    HfrImage back;
+    memset(&back, 0, sizeof back);
+    const HfrImage *src = hfr_textures_source(tex, hfr_derived_map_kind(id)->source);
+    if (needed && d->textures_kept && read_source(ctx, d, tex, &back, err) == HFR_OK)
+        src = &back;
+    if (err->status == HFR_OK &&
+        hfr_derived_map_make(id, scene, src, !opt->no_cache, &map, err) == HFR_OK)
+        hfr_textures_attach(tex, id, &map, err);
+    hfr_derived_map_free(&map);
+    hfr_image_free(&back);
+    return err->status;
+}
+
+static HfrStatus derive_maps(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                             const char *key, HfrTextures *tex, FrameDevice *d, HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT && err->status == HFR_OK; id++)
+        derive_one(ctx, scene, opt, key, id, tex, d, err);
+    return err->status;
+}
+
+/* The frame's textures and the derived maps it made, for the context's next frame. */
+static void keep_for_next_frame(HfrClContext *ctx, const HfrScene *scene, const char *key,
+                                const HfrTextures *meta, FrameDevice *d)
+{
+    if (!d->textures_kept)
+        hfr_texture_cache_put(ctx, key, meta, &d->buffers);
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        HfrDerivedOrigin o = meta->derived[id].origin;
+        if (o != HFR_DERIVED_BUILT && o != HFR_DERIVED_LOADED)
+            continue;
+        int32_t params[HFR_DERIVED_PARAMS];
+        hfr_derived_map_params(id, scene, params);
+        hfr_texture_cache_put_derived(ctx, key, id, params, *derived_buffer(&d->buffers, id));
+    }
+}
+
+HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,
+                           HfrFrame *frame, HfrError *err)
+{
+    double start = hfr_clock_seconds();
+    memset(frame, 0, sizeof *frame);
+    frame->width = scene->camera.width;
+    frame->height = scene->camera.height;
+    size_t pixels = (size_t)frame->width * (size_t)frame->height;
+    HfrTextures tex;
+    FrameDevice d;
+    memset(&d, 0, sizeof d);
+    char key[3 * HFR_SCENE_PATH_MAX + 256]; /* the textures' identity (texture_cache.h) */
+    int keyed = !opt->no_cache && hfr_texture_cache_key(scene, key, sizeof key);
+    if (device_build(ctx, opt, &d, frame, err) != HFR_OK) {
+        device_release(&d);
+        return err->status;
+    }
+    d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
+    if (!d.textures_kept && hfr_textures_load_images(scene, &tex, err) != HFR_OK) {
+        device_release(&d);
+        return err->status;
+    }
+    if (derive_maps(ctx, scene, opt, keyed ? key : NULL, &tex, &d, err) != HFR_OK) {
+        device_release(&d);
+        hfr_textures_free(&tex);
+        return err->status;
+    }
+    HfrTextures meta = tex; /* sizes, flags, reports, for the cache: the upload frees tex */
+    frame->texture_bytes = hfr_textures_map_bytes(&meta);
+    frame->derived_bytes = hfr_textures_derived_bytes(&meta);
+    if (check_device_memory(ctx, scene, &tex, opt, pixels, !d.simd, err) != HFR_OK) {
+        device_release(&d);
+        hfr_textures_free(&tex);
+        return err->status;
+    }
+    HfrRenderParams params;
+    hfr_render_params_make(scene, &tex, &params);
+    frame->rgba = frame_array(ctx, pixels * 4 * sizeof(float));
+    frame->hits = frame_array(ctx, pixels * sizeof(HfrHit));
+    if (!frame->rgba || !frame->hits)
+        hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
+                      frame->width, frame->height);
+    else
+        render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
+    frame->device_bytes = device_bytes(&d);
+    frame->textures_kept = d.textures_kept;
+    memcpy(frame->derived, meta.derived, sizeof frame->derived);
+    if (err->status == HFR_OK && keyed)
+        keep_for_next_frame(ctx, scene, key, &meta, &d);
+    device_release(&d);
+    hfr_textures_free(&tex);
+    if (err->status != HFR_OK)
+        hfr_render_frame_free(frame);
+    frame->seconds = hfr_clock_seconds() - start;
+    return err->status;
+}

@@ -1,0 +1,80 @@
+#define _POSIX_C_SOURCE 200809L
+#include "render/render_output.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "io/image_io.h"
+#include "base/proc_memory.h"
+#include "version.h"
+
+HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err)
+{
+    /* The RGB of the RGBA frame, read in place. Misses already carry the background colour: the
+     * preview is opaque. */
+    HfrImage rgba = {frame->width, frame->height, 4, frame->rgba};
+    return hfr_image_write_png_channels(path, &rgba, 3, 8, 1, err);
+}
+
+enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_ITERATIONS, CH_COUNT };
+static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv.U", "uv.V",
+                                                    "height.Y", "fetches.Y", "iterations.Y"};
+
+/* One chunk of rows of the EXR's planar channels, from the interleaved colour and the hit
+ * buffer: the writer asks chunk by chunk, so no planar copy of the frame is ever made. Each
+ * chunk samples the anonymous memory: the frame, the chunk's planes and the encoder's buffers
+ * are all held here (a 1080p frame is 68 chunks, ~1 ms of readings). */
+static void fill_rows(const void *user, int y, int rows, float *const *planes)
+{
+    const HfrFrame *frame = user;
+    hfr_proc_memory_sample_anon();
+    size_t first = (size_t)y * (size_t)frame->width, n = (size_t)rows * (size_t)frame->width;
+    for (size_t i = 0; i < n; i++) {
+        const HfrHit *h = &frame->hits[first + i];
+        const float *rgba = &frame->rgba[4 * (first + i)];
+        int hit = (h->flags & HFR_HIT_FLAG_HIT) != 0;
+        for (int c = 0; c < 4; c++)
+            planes[c][i] = rgba[c];
+        planes[CH_Z][i] = hit ? h->depth : INFINITY;
+        planes[CH_U][i] = hit ? h->u : 0.0f;
+        planes[CH_V][i] = hit ? h->v : 0.0f;
+        planes[CH_HEIGHT][i] = hit ? h->height : 0.0f;
+        planes[CH_FETCHES][i] = (float)h->fetches;
+        planes[CH_ITERATIONS][i] = (float)h->iterations;
+    }
+}
+
+HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const HfrScene *scene,
+                                const HfrOutputMeta *meta, HfrError *err)
+{
+    HfrExrRowSource rows = {channel_names, CH_COUNT, fill_rows, frame};
+    char date[32], params[512];
+    time_t t = time(NULL);
+    struct tm tm;
+    localtime_r(&t, &tm);
+    strftime(date, sizeof date, "%Y:%m:%d %H:%M:%S", &tm); /* EXR capDate format */
+    hfr_scene_describe_technique(&scene->technique, params, sizeof params);
+    char tess[3][32]; /* decimal strings: counts beyond a float's 24 bits stay exact */
+    snprintf(tess[0], sizeof tess[0], "%d", frame->tess.patches);
+    snprintf(tess[1], sizeof tess[1], "%llu", frame->tess.triangles);
+    snprintf(tess[2], sizeof tess[2], "%llu", frame->tess.bytes);
+    HfrExrAttr attrs[] = {
+        {"software", HFR_EXR_ATTR_STRING, "hfr " HFR_VERSION, 0.0f},
+        {"capDate", HFR_EXR_ATTR_STRING, date, 0.0f},
+        {"hfr.commandLine", HFR_EXR_ATTR_STRING, meta->command_line, 0.0f},
+        {"hfr.scene", HFR_EXR_ATTR_STRING, scene->path, 0.0f},
+        {"hfr.technique", HFR_EXR_ATTR_STRING, scene->technique.name, 0.0f},
+        {"hfr.techniqueParams", HFR_EXR_ATTR_STRING, params, 0.0f},
+        {"hfr.device", HFR_EXR_ATTR_STRING, meta->device->name, 0.0f},
+        {"hfr.driverVersion", HFR_EXR_ATTR_STRING, meta->device->driver_version, 0.0f},
+        {"hfr.renderTime", HFR_EXR_ATTR_FLOAT, NULL, (float)frame->seconds},
+        {"hfr.tess.patches", HFR_EXR_ATTR_STRING, tess[0], 0.0f},
+        {"hfr.tess.triangles", HFR_EXR_ATTR_STRING, tess[1], 0.0f},
+        {"hfr.tess.bytes", HFR_EXR_ATTR_STRING, tess[2], 0.0f},
+    };
+    int count = (int)(sizeof attrs / sizeof attrs[0]);
+    if (!hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
+        count -= 3; /* the tessellation counts come last */
+    return hfr_exr_write_rows(path, frame->width, frame->height, &rows, attrs, count, err);
+}

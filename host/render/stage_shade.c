@@ -1,0 +1,32 @@
+#include "cl/cl_launch.h"
+#include "cl/kernel_variant.h"
+#include "render/stages.h"
+
+HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                  const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                  const size_t origin[2], const size_t size[2], cl_event *event,
+                                  HfrError *err)
+{
+    int simd = hfr_kernel_variant_of(kernel) == HFR_KERNEL_VARIANT_SIMD;
+    const char *name = simd ? "hfr_shade_simd" : "hfr_shade";
+    cl_uint i = 0;
+    /* the packet kernel takes the quad and computes its base frames; the plain one reads them */
+    if (hfr_cl_launch_arg(kernel, name, i++, sizeof p->camera, &p->camera, err) ||
+        (simd && hfr_cl_launch_arg(kernel, name, i++, sizeof p->surface, &p->surface, err)) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->material, &p->material, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->light, &p->light, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->technique, &p->technique, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->pyramid, &p->pyramid, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof p->background, &p->background, err) ||
+        (!simd && hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->frames, err)) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->hits, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->albedo, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->normal, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err) ||
+        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->rgba, err))
+        return err->status;
+    if (simd)
+        return hfr_kernel_variant_launch_simd(queue, kernel, name, i, origin, size, event, err);
+    return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
+}

@@ -1,0 +1,33 @@
+/* One launcher per kernel stage: sets the stage's arguments and enqueues it over a tile. */
+#ifndef HFR_STAGES_H
+#define HFR_STAGES_H
+
+#include <CL/cl.h>
+
+#include "base/error.h"
+#include "render/render_params.h"
+
+typedef struct HfrFrameBuffers {
+    cl_mem frames; /* HfrBaseFrame per pixel (NULL where the packet kernels make their own) */
+    cl_mem hits, rgba;
+    cl_mem height, albedo, normal;
+    cl_mem pyramid; /* the height map's max-mipmap (exact) */
+} HfrFrameBuffers;
+
+/* Base frames into b->frames; the packet kernels need none (they compute the quad's). */
+HfrStatus hfr_stage_primary_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                    const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                    const size_t origin[2], const size_t size[2], cl_event *event,
+                                    HfrError *err);
+/* The technique's hits from the base frames: every per-pixel technique (flat and normal mapping
+ * keep the base point). */
+HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                  const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                  const size_t origin[2], const size_t size[2], cl_event *event,
+                                  HfrError *err);
+HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                  const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                  const size_t origin[2], const size_t size[2], cl_event *event,
+                                  HfrError *err);
+
+#endif

@@ -1,0 +1,183 @@
+#include "render/textures.h"
+
+#include "base/proc_memory.h"
+#include "shared/hfr_types.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Copies channels into a new `channels`-wide buffer; missing colour channels repeat the
+ * first (grey), a missing alpha is 1. */
+static int reshape(HfrImage *img, int channels)
+{
+    if (img->channels == channels)
+        return 1;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    float *out = malloc(n * (size_t)channels * sizeof *out);
+    if (!out)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < channels; c++) {
+            const float *src = img->pixels + i * (size_t)img->channels;
+            int from = c < img->channels ? c : (c == 3 ? -1 : (img->channels >= 3 ? c : 0));
+            out[i * (size_t)channels + (size_t)c] = from < 0 ? 1.0f : src[from];
+        }
+    hfr_proc_memory_sample_anon(); /* both copies held */
+    free(img->pixels);
+    img->pixels = out;
+    img->channels = channels;
+    return 1;
+}
+
+static int placeholder(HfrImage *img, int channels)
+{
+    img->width = img->height = 1;
+    img->channels = channels;
+    img->pixels = calloc((size_t)channels, sizeof(float));
+    return img->pixels != NULL;
+}
+
+/* Height maps outside [0, 1] (float files) are clamped: the depth scale gives the units. */
+static void clamp_unit(HfrImage *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    for (size_t i = 0; i < n; i++) {
+        float h = img->pixels[i];
+        img->pixels[i] = h > 0.0f ? (h < 1.0f ? h : 1.0f) : 0.0f; /* NaN becomes 0 */
+    }
+}
+
+/* Decodes one map as stored (its channels reshaped later), or a placeholder where the scene
+ * names none. */
+static HfrStatus load_one(const HfrScene *scene, const char *field, const char *path,
+                          HfrImageKind kind, int channels, HfrImage *img, int *present,
+                          HfrError *err)
+{
+    *present = path[0] != '\0';
+    if (!*present)
+        return placeholder(img, channels) ? HFR_OK
+                                          : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    HfrError inner;
+    hfr_error_clear(&inner);
+    if (hfr_image_load(path, kind, img, &inner) != HFR_OK)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: %s", scene->path, field, inner.message);
+    return HFR_OK;
+}
+
+/* All three maps are decoded first, then reshaped: a map that fails to decode is reported
+ * before any work on the others. */
+HfrStatus hfr_textures_load_images(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+{
+    memset(tex, 0, sizeof *tex);
+    const HfrSceneMaterial *m = &scene->material;
+    if (load_one(scene, "material.height_map", m->height_map, HFR_IMAGE_DATA, 1, &tex->height,
+                 &tex->has_height, err) == HFR_OK &&
+        load_one(scene, "material.albedo", m->albedo_map, HFR_IMAGE_COLOR, 4, &tex->albedo,
+                 &tex->has_albedo, err) == HFR_OK)
+        load_one(scene, "material.normal_map", m->normal_map, HFR_IMAGE_DATA, 4, &tex->normal,
+                 &tex->has_normal, err);
+    hfr_proc_memory_sample_anon(); /* the three maps as decoded */
+    if (err->status == HFR_OK &&
+        (!reshape(&tex->height, 1) || !reshape(&tex->albedo, 4) || !reshape(&tex->normal, 4)))
+        hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    if (err->status != HFR_OK) {
+        hfr_textures_free(tex);
+        return err->status;
+    }
+    clamp_unit(&tex->height);
+    return HFR_OK;
+}
+
+const HfrImage *hfr_textures_source(const HfrTextures *tex, HfrDerivedSource source)
+{
+    (void)source; /* the height map is the one source so far */
+    return &tex->height;
+}
+
+static HfrStatus attach_max_mip(HfrTextures *tex, HfrDerivedMap *map, HfrError *err)
+{
+    HfrHeightPyramid *p = &tex->pyramid;
+    hfr_height_pyramid_free(p);
+    if (map->report.origin == HFR_DERIVED_NOT_NEEDED) {
+        p->values = calloc(1, sizeof(float));
+        p->params.total = 1;
+        return p->values ? HFR_OK : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    }
+    hfr_pyramid_layout(tex->height.width, tex->height.height, &p->params);
+    p->values = map->values; /* NULL when kept on the device */
+    map->values = NULL;
+    map->count = 0;
+    return HFR_OK;
+}
+
+HfrStatus hfr_textures_attach(HfrTextures *tex, HfrDerivedMapId id, HfrDerivedMap *map,
+                              HfrError *err)
+{
+    /* the max-mipmap is the only kind so far: a cone map adds its slot to these three */
+    tex->derived[id] = map->report;
+    return attach_max_mip(tex, map, err);
+}
+
+const float *hfr_textures_derived_values(const HfrTextures *tex, HfrDerivedMapId id,
+                                         size_t *count)
+{
+    (void)id;
+    *count = (size_t)tex->pyramid.params.total;
+    return tex->pyramid.values;
+}
+
+void hfr_textures_drop_derived(HfrTextures *tex, HfrDerivedMapId id)
+{
+    (void)id;
+    free(tex->pyramid.values);
+    tex->pyramid.values = NULL;
+}
+
+HfrStatus hfr_textures_derive(const HfrScene *scene, int disk_cache, HfrTextures *tex,
+                              HfrError *err)
+{
+    for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
+        HfrDerivedMap map;
+        const HfrImage *src = hfr_textures_source(tex, hfr_derived_map_kind(id)->source);
+        if (hfr_derived_map_make(id, scene, src, disk_cache, &map, err) != HFR_OK)
+            return err->status;
+        if (hfr_textures_attach(tex, id, &map, err) != HFR_OK) {
+            hfr_derived_map_free(&map);
+            return err->status;
+        }
+    }
+    hfr_proc_memory_sample_anon(); /* the maps and their max-mipmap */
+    return HFR_OK;
+}
+
+HfrStatus hfr_textures_load(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+{
+    if (hfr_textures_load_images(scene, tex, err) == HFR_OK &&
+        hfr_textures_derive(scene, 1, tex, err) != HFR_OK)
+        hfr_textures_free(tex);
+    return err->status;
+}
+
+void hfr_textures_free(HfrTextures *tex)
+{
+    hfr_image_free(&tex->height);
+    hfr_image_free(&tex->albedo);
+    hfr_image_free(&tex->normal);
+    hfr_height_pyramid_free(&tex->pyramid);
+}
+
+static unsigned long long image_bytes(const HfrImage *img)
+{
+    return (unsigned long long)img->width * (unsigned long long)img->height *
+           (unsigned long long)img->channels * sizeof(float);
+}
+
+unsigned long long hfr_textures_map_bytes(const HfrTextures *tex)
+{
+    return image_bytes(&tex->height) + image_bytes(&tex->albedo) + image_bytes(&tex->normal);
+}
+
+unsigned long long hfr_textures_derived_bytes(const HfrTextures *tex)
+{
+    return (unsigned long long)tex->pyramid.params.total * sizeof(float);
+}

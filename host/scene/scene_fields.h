@@ -1,0 +1,60 @@
+/* The scene format as data (scene_fields.c): every key with its kind, range and default, read
+ * by the table-driven loader in scene.c. docs/scene-format.md describes the same tables. */
+#ifndef HFR_SCENE_FIELDS_H
+#define HFR_SCENE_FIELDS_H
+
+#include <stddef.h>
+
+#include "scene/scene.h"
+
+typedef enum HfrSceneKind {
+    K_OBJECT,      /* nested table in .fields */
+    K_VEC,         /* .count floats */
+    K_NUMBER,      /* one float */
+    K_INT,         /* one int */
+    K_ENUM,        /* string from .names, stored as its index */
+    K_INPUT_PATH,  /* a file that must exist now (textures) */
+    K_OUTPUT_PATH, /* a file written later: only resolved */
+    K_ALBEDO,      /* texture path or [r, g, b] */
+    K_TECHNIQUE,   /* technique name, or an object described by .fields */
+    K_BOOL,        /* true / false, stored as int */
+    K_STEPS,       /* linear search steps: N or [min, max], stored as two ints */
+    K_REFINE       /* "none", "secant[:N]" or "binary[:N]", stored as kind + estimates */
+} HfrSceneKind;
+
+enum { F_REQUIRED = 1 };
+
+typedef struct HfrSceneRange {
+    double lo, hi;
+    unsigned char lo_set, hi_set, lo_open, hi_open;
+} HfrSceneRange;
+
+typedef struct HfrSceneField {
+    const char *key; /* NULL ends a table */
+    HfrSceneKind kind;
+    unsigned flags;
+    size_t offset;              /* into HfrScene */
+    int count;                  /* K_VEC length */
+    HfrSceneRange range;                /* per number or vector component */
+    double def[3];              /* default value (enum/technique: index) */
+    const char *const *names;   /* K_ENUM choices, NULL-terminated */
+    const struct HfrSceneField *fields; /* K_OBJECT / K_TECHNIQUE object members */
+} HfrSceneField;
+
+/* clang-format off */
+#define R_ANY {0}
+#define R_GT0 {.lo = 0, .lo_set = 1, .lo_open = 1}
+#define R_GE0 {.lo = 0, .lo_set = 1}
+#define R_OPEN(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1, .lo_open = 1, .hi_open = 1}
+#define R_CLOSED(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1}
+/* clang-format on */
+
+extern const HfrSceneField hfr_scene_fields[];          /* the top level */
+extern const char *const hfr_scene_technique_names[]; /* by HfrTechniqueId, NULL-terminated */
+
+/* Every field's default (preset-dependent ones at -1). */
+void hfr_scene_fields_defaults(HfrScene *scene);
+/* Fills the technique parameters left at -1 from its preset. */
+void hfr_scene_fields_presets(HfrSceneTechnique *t);
+
+#endif

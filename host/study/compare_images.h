@@ -1,0 +1,30 @@
+/* hfr compare --images: per configuration, the rendered image, the uv-error heat map (EXR
+ * floats and a PNG with a colour scale and legend) and the layer-error mask. */
+#ifndef HFR_COMPARE_IMAGES_H
+#define HFR_COMPARE_IMAGES_H
+
+#include <stddef.h>
+
+#include "base/error.h"
+#include "render/render.h"
+#include "shared/hfr_metrics.h"
+
+/* The colour of pixels where exactly one of the two hits (a silhouette disagreement). */
+#define HFR_COMPARE_SILHOUETTE_RGB {1.0f, 0.0f, 1.0f}
+
+#define HFR_COMPARE_SLUG_MAX 200
+
+/* The config key with every non-alphanumeric character replaced by '_'; a key longer than
+ * HFR_COMPARE_SLUG_MAX keeps its first HFR_COMPARE_SLUG_MAX - 17 characters plus "_" and 16
+ * hex digits of its hash, so file names stay within the 255-byte limit. */
+void hfr_compare_images_slug(const char *key, char *out, size_t size);
+/* The heat map's perceptual ramp (viridis, display-encoded): t in [0, 1], clamped. */
+void hfr_compare_images_ramp(float t, float rgb[3]);
+/* The heat map scale's top, texels: max(1, p99 of the uv error). */
+double hfr_compare_images_scale(double p99_uv);
+
+/* Writes dir/<slug>_render.png, _error.exr, _error.png and _layer.png. */
+HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFrame *frame,
+                                   const HfrPixelError *px, double p99_uv, HfrError *err);
+
+#endif
