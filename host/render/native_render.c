@@ -37,28 +37,12 @@ static HfrPixelScene pixel_scene(const HfrRenderParams *p)
     return s;
 }
 
-/* The base frames (the quad's), then the technique's hits (rows in parallel; every pixel is
- * independent). */
+/* The technique's hits (rows in parallel; every pixel is independent), each from its pixel's
+ * base frame made in place from the quad, as the packet kernels make theirs: a buffer of frames
+ * would be 48 bytes a pixel written and read again for records a loop computes as fast
+ * (bench: the native ray set-up went 14.5 -> 33-36 ms with one, which would flatter every
+ * OpenCL speed-up measured against this renderer). So primary_ms is 0, as the packet march's. */
 static void march_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
-                      HfrBaseFrame *frames, HfrFrame *f)
-{
-    int w = f->width, h = f->height;
-    double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            frames[y * w + x] = hfr_primary_frame(&s->cam, surf, x, y);
-    double t1 = omp_get_wtime();
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            f->hits[y * w + x] = hfr_pixel_march(s, m, &frames[y * w + x], x, y);
-    double t2 = omp_get_wtime();
-    f->primary_ms = 1e3 * (t1 - t0);
-    f->march_ms = 1e3 * (t2 - t1);
-}
-
-static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBaseFrame *frames,
                       HfrFrame *f)
 {
     int w = f->width, h = f->height;
@@ -66,7 +50,25 @@ static void shade_all(const HfrPixelScene *s, const HfrPixelMaps *m, const HfrBa
 #pragma omp parallel for schedule(dynamic, 4)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
-            hfr_float4 c = hfr_pixel_shade(s, m, &frames[y * w + x], f->hits[y * w + x], x, y);
+            HfrBaseFrame frame = hfr_primary_frame(&s->cam, surf, x, y);
+            f->hits[y * w + x] = hfr_pixel_march(s, m, &frame, x, y);
+        }
+    f->primary_ms = 0.0;
+    f->march_ms = 1e3 * (omp_get_wtime() - t0);
+}
+
+/* Shading reads a base frame's axes and Jacobian, never its point (the hit has its own uv and
+ * depth), and on the quad those are the same at every pixel: one record serves them all. */
+static void shade_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
+                      HfrFrame *f)
+{
+    int w = f->width, h = f->height;
+    HfrBaseFrame axes = hfr_primary_quad_frame(surf);
+    double t0 = omp_get_wtime();
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            hfr_float4 c = hfr_pixel_shade(s, m, &axes, f->hits[y * w + x], x, y);
             float *out = f->rgba + 4 * ((size_t)y * (size_t)w + (size_t)x);
             out[0] = c.x, out[1] = c.y, out[2] = c.z, out[3] = c.w;
         }
@@ -95,10 +97,7 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFram
     memcpy(frame->derived, tex.derived, sizeof frame->derived);
     frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
     frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
-    HfrBaseFrame *frames = malloc(pixels * sizeof(HfrBaseFrame));
-    frame->base_frames = 1;
-    if (!frame->rgba || !frame->hits || !frames) {
-        free(frames);
+    if (!frame->rgba || !frame->hits) {
         hfr_textures_free(&tex);
         hfr_render_frame_free(frame);
         return hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
@@ -111,11 +110,10 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFram
     frame->derived_bytes = hfr_textures_derived_bytes(&tex);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
     hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
-    march_all(&s, &params.surface, &m, frames, frame);
-    shade_all(&s, &m, frames, frame);
+    march_all(&s, &params.surface, &m, frame);
+    shade_all(&s, &params.surface, &m, frame);
     hfr_cpu_affinity_openmp_end();
     hfr_proc_memory_sample_anon(); /* the maps and the frame, all held */
-    free(frames);
     hfr_textures_free(&tex);
     frame->seconds = omp_get_wtime() - start;
     return HFR_OK;

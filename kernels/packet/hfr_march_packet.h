@@ -18,10 +18,12 @@ typedef struct SimdScene {
     const HfrTechniqueParams *tech;
 } SimdScene;
 
-/* The packet's base frames (hfr_simd_primary_frame: lanes past the launch's edge get no point)
- * and its rays; inactive lanes get a harmless ray (uv 0), so their taps stay inside the map. */
+/* The packet's rays from its base frames (hfr_simd_primary_frame: lanes past the launch's edge
+ * get no point); inactive lanes get a harmless ray (uv 0), so their taps stay inside the map.
+ * Of the frames only the points are kept (flat and normal mapping's hits): kept whole, the
+ * frame's 13 vectors went through the stack with every packet (parallax's march +6 %). */
 typedef struct SimdPacket {
-    HfrSimdFrame frame;
+    hfr_vf base_u, base_v, base_depth;
     HfrSimdRays rays;
     hfr_vi active;
     int index[HFR_SIMD_LANES]; /* the lane's pixel, -1 past the launch's edge */
@@ -59,16 +61,18 @@ static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __
     hfr_vi inside = (x < b->x_end) & (y < b->y_end);
     hfr_vstore(select((hfr_vi)(-1), y * s->cam->width + x, inside), 0, p->index);
     HfrSimdVec3 dir = hfr_simd_primary_direction(s->cam, x, y);
-    p->frame = hfr_simd_primary_frame(s->cam, s->surf, dir);
-    p->active = p->frame.hit & inside;
+    HfrSimdFrame frame = hfr_simd_primary_frame(s->cam, s->surf, dir);
+    p->active = frame.hit & inside;
     if (!hfr_simd_any(p->active)) {
         packet_store_misses(p, hits);
         return 0;
     }
-    if (!rays)
+    if (!rays) {
+        p->base_u = frame.u, p->base_v = frame.v, p->base_depth = frame.depth;
         return 1;
+    }
     hfr_vf zero = (hfr_vf)0.0f;
-    p->rays = hfr_simd_relief_ray(&p->frame, s->mat, s->cam, dir, s->tech->reference_plane);
+    p->rays = hfr_simd_relief_ray(&frame, s->mat, s->cam, dir, s->tech->reference_plane);
     p->rays.r.u0 = select(zero, p->rays.r.u0, p->active);
     p->rays.r.v0 = select(zero, p->rays.r.v0, p->active);
     p->rays.r.du = select(zero, p->rays.r.du, p->active);
@@ -170,11 +174,11 @@ static void packet_base(const SimdScene *s, const SimdBlock *b, __global HfrHit 
     if (!packet_load(s, b, &p, hits, 0))
         return;
     HfrSimdHit h;
-    h.u = p.frame.u;
-    h.v = p.frame.v;
+    h.u = p.base_u;
+    h.v = p.base_v;
     h.height = (hfr_vf)s->tech->reference_plane;
-    h.depth = p.frame.depth;
-    h.hit = p.frame.hit;
+    h.depth = p.base_depth;
+    h.hit = p.active; /* packet_store writes misses where a lane is not active */
     HfrSimdSearch counts; /* no fetch, no step */
     counts.fetches = counts.steps = (hfr_vi)0;
     packet_store(&p, &h, &counts, hits);
