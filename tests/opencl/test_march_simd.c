@@ -140,29 +140,45 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
     clReleaseMemObject(b.pyramid);
 }
 
+/* The three kernels of one march program, built with `options` (NULL: none). */
+typedef struct MarchKernels {
+    cl_program program;
+    cl_kernel primary, plain, simd;
+} MarchKernels;
+
+static void kernels_build(ClFixture *fx, const char *options, MarchKernels *k)
+{
+    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
+    HfrBuildInfo info;
+    memset(k, 0, sizeof *k);
+    CHECK(hfr_cl_build_program(&fx->ctx, files, 3, options, 1, &k->program, &info, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(k->program, "hfr_primary", &k->primary, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(k->program, "hfr_march", &k->plain, &fx->err) == HFR_OK);
+    CHECK(hfr_cl_build_kernel(k->program, "hfr_march_simd", &k->simd, &fx->err) == HFR_OK);
+}
+
+static void kernels_release(MarchKernels *k)
+{
+    clReleaseKernel(k->primary);
+    clReleaseKernel(k->plain);
+    clReleaseKernel(k->simd);
+    clReleaseProgram(k->program);
+}
+
 /* march_simd.cl built with technique id forced through packet_fallback, against hfr_march. */
 static void check_fallback(ClFixture *fx, int id)
 {
-    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
     char options[64];
     snprintf(options, sizeof options, "-DHFR_PACKET_FALLBACK_ID=%d", id);
-    cl_program program = NULL;
-    cl_kernel primary = NULL, plain = NULL, simd = NULL;
-    HfrBuildInfo info;
-    CHECK(hfr_cl_build_program(&fx->ctx, files, 3, options, 1, &program, &info, &fx->err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx->err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_march", &plain, &fx->err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx->err) == HFR_OK);
+    MarchKernels k;
+    kernels_build(fx, options, &k);
     Maps m;
     make_maps(&m, cases[0].tex_w, cases[0].tex_h, cases[0].address, cases[0].convention);
     fprintf(stderr, "fallback: ");
-    compare(fx, primary, plain, simd, &cases[0], &m, id);
+    compare(fx, k.primary, k.plain, k.simd, &cases[0], &m, id);
     hfr_height_pyramid_free(&m.pyramid);
     free(m.height);
-    clReleaseKernel(primary);
-    clReleaseKernel(plain);
-    clReleaseKernel(simd);
-    clReleaseProgram(program);
+    kernels_release(&k);
 }
 
 static void check_choice(void)
@@ -189,32 +205,23 @@ int main(void)
     ClFixture fx;
     if (!cl_fixture_open(&fx))
         return 1;
-    const char *files[] = {"primary.cl", "march.cl", "march_simd.cl"};
-    cl_program program = NULL;
-    cl_kernel primary = NULL, plain = NULL, simd = NULL;
-    HfrBuildInfo info;
-    CHECK(hfr_cl_build_program(&fx.ctx, files, 3, NULL, 1, &program, &info, &fx.err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_primary", &primary, &fx.err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_march", &plain, &fx.err) == HFR_OK);
-    CHECK(hfr_cl_build_kernel(program, "hfr_march_simd", &simd, &fx.err) == HFR_OK);
-    CHECK(hfr_kernel_variant_of(plain) == HFR_KERNEL_VARIANT_PLAIN);
-    CHECK(hfr_kernel_variant_of(simd) == HFR_KERNEL_VARIANT_SIMD);
+    MarchKernels k;
+    kernels_build(&fx, NULL, &k);
+    CHECK(hfr_kernel_variant_of(k.plain) == HFR_KERNEL_VARIANT_PLAIN);
+    CHECK(hfr_kernel_variant_of(k.simd) == HFR_KERNEL_VARIANT_SIMD);
     /* flat and normal: the base points, which the packet kernel computes from the quad itself */
     const int ids[] = {HFR_TECHNIQUE_FLAT, HFR_TECHNIQUE_NORMAL, HFR_TECHNIQUE_PARALLAX,
                        HFR_TECHNIQUE_PARALLAX_LIMITED, HFR_TECHNIQUE_STEEP, HFR_TECHNIQUE_POM,
                        HFR_TECHNIQUE_RELIEF, HFR_TECHNIQUE_EXACT};
-    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         Maps m;
-        make_maps(&m, cases[k].tex_w, cases[k].tex_h, cases[k].address, cases[k].convention);
+        make_maps(&m, cases[c].tex_w, cases[c].tex_h, cases[c].address, cases[c].convention);
         for (int i = 0; i < (int)(sizeof ids / sizeof ids[0]); i++)
-            compare(&fx, primary, plain, simd, &cases[k], &m, ids[i]);
+            compare(&fx, k.primary, k.plain, k.simd, &cases[c], &m, ids[i]);
         hfr_height_pyramid_free(&m.pyramid);
         free(m.height);
     }
-    clReleaseKernel(primary);
-    clReleaseKernel(plain);
-    clReleaseKernel(simd);
-    clReleaseProgram(program);
+    kernels_release(&k);
     /* the per-lane fallback of a technique with no packet code: pom (a search) and exact (the
      * max-mipmap's buffers and params) forced through it give the per-pixel kernel's hits */
     const int forced[] = {HFR_TECHNIQUE_POM, HFR_TECHNIQUE_EXACT};
