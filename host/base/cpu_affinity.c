@@ -28,9 +28,21 @@ static int owns_every_cpu(void)
     return 1;
 }
 
+/* 1 unless $POCL_MAX_PTHREAD_COUNT asks for more threads than there are CPUs (or is not a
+ * count): PoCL pins worker i to CPU i and aborts when a worker has no CPU of its number. */
+static int pocl_threads_fit(void)
+{
+    const char *v = getenv("POCL_MAX_PTHREAD_COUNT");
+    if (!v || !*v)
+        return 1;
+    char *end;
+    long n = strtol(v, &end, 10);
+    return *end == '\0' && n >= 1 && n <= sysconf(_SC_NPROCESSORS_ONLN);
+}
+
 int hfr_cpu_affinity_pin_pocl(void)
 {
-    if (is_set("POCL_AFFINITY") || !owns_every_cpu())
+    if (is_set("POCL_AFFINITY") || !owns_every_cpu() || !pocl_threads_fit())
         return 0;
     return setenv("POCL_AFFINITY", "1", 0) == 0;
 }

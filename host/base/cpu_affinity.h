@@ -4,7 +4,8 @@
  * thread's worth of CPU (bench/simd_notes.md, "Pinned workers"). Applied only where the user has
  * not chosen (POCL_AFFINITY; OMP_PROC_BIND, OMP_PLACES, GOMP_CPU_AFFINITY unset) and where it is
  * safe: the process may run on every online CPU, numbered 0..N-1 (PoCL pins worker i to CPU i
- * and aborts where the call fails, e.g. in a container confined to other CPUs). */
+ * and aborts where the call fails, e.g. in a container confined to other CPUs, or where
+ * $POCL_MAX_PTHREAD_COUNT asks for more threads than there are CPUs). */
 #ifndef HFR_CPU_AFFINITY_H
 #define HFR_CPU_AFFINITY_H
 

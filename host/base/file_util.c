@@ -1,7 +1,8 @@
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "base/file_util.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,8 +39,50 @@ HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrErro
     return HFR_OK;
 }
 
+/* What kind of thing a path names, for messages. */
+static const char *kind_of(mode_t mode)
+{
+    return S_ISDIR(mode)    ? "a folder"
+           : S_ISCHR(mode)  ? "a character device"
+           : S_ISBLK(mode)  ? "a block device"
+           : S_ISFIFO(mode) ? "a FIFO"
+           : S_ISSOCK(mode) ? "a socket"
+                            : "not a regular file";
+}
+
+/* The file an output to final_path replaces: final_path itself when nothing or a regular file
+ * is there; the file a symbolic link points to when it is one to a regular file (the link
+ * stays and names the new file, docs/decisions.md); anything else (a device such as /dev/full,
+ * a FIFO, a folder, a link to one of them) is refused, since renaming over it would replace
+ * it with a regular file (issue 17). */
+static HfrStatus output_target(const char *final_path, char *target, size_t size, HfrError *err)
+{
+    struct stat st;
+    if (lstat(final_path, &st) != 0 || S_ISREG(st.st_mode)) {
+        snprintf(target, size, "%s", final_path);
+        return strlen(final_path) < size ? HFR_OK : hfr_error_set(err, HFR_ERR_IO, "%s: path too long", final_path);
+    }
+    int link = S_ISLNK(st.st_mode);
+    if (link && stat(final_path, &st) == 0 && S_ISREG(st.st_mode)) {
+        char resolved[PATH_MAX];
+        if (!realpath(final_path, resolved) || strlen(resolved) >= size)
+            return hfr_error_set(err, HFR_ERR_IO, "%s: cannot resolve the link: %s", final_path, strerror(errno));
+        snprintf(target, size, "%s", resolved);
+        return HFR_OK;
+    }
+    if (link && stat(final_path, &st) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: a symbolic link to nothing: hfr writes through a link only to a regular file",
+                             final_path);
+    return hfr_error_set(err, HFR_ERR_IO, "%s: %s%s: hfr replaces only regular files", final_path,
+                         link ? "a symbolic link to " : "is ", kind_of(st.st_mode));
+}
+
 HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size, HfrError *err)
 {
+    char target[PATH_MAX];
+    if (output_target(final_path, target, sizeof target, err) != HFR_OK)
+        return err->status;
+    final_path = target;
     static unsigned counter;
     const char *slash = strrchr(final_path, '/');
     const char *base = slash ? slash + 1 : final_path;
@@ -56,7 +99,12 @@ HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size,
 
 HfrStatus hfr_file_commit(const char *tmp, const char *final_path, HfrError *err)
 {
-    if (rename(tmp, final_path) != 0) {
+    char target[PATH_MAX];
+    if (output_target(final_path, target, sizeof target, err) != HFR_OK) {
+        remove(tmp); /* something not a file appeared at the name since the temp was made */
+        return err->status;
+    }
+    if (rename(tmp, target) != 0) {
         int e = errno;
         remove(tmp);
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write: %s", final_path, strerror(e));

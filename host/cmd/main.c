@@ -1,5 +1,6 @@
 /* hfr: dispatches commands; the only place that prints errors and chooses the exit status. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,10 +46,23 @@ static void on_signal(int sig)
     raise(sig);
 }
 
+/* stdout carries the paths written: a full or closed stdout is a failed run, not a silent one. */
+static void check_stdout(HfrError *err)
+{
+    if ((fflush(stdout) != 0 || ferror(stdout)) && err->status == HFR_OK)
+        hfr_error_set(err, HFR_ERR_IO, "standard output: could not be written (%s)", strerror(errno));
+}
+
 int main(int argc, char **argv)
 {
+    /* a hang-up or a reader gone (SIGPIPE) ends the run as an interrupt does, temps removed;
+     * past a file-size limit (ulimit -f) a write fails with EFBIG and says so, instead of the
+     * process dying with no message */
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
+    signal(SIGHUP, on_signal);
+    signal(SIGPIPE, on_signal);
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs(usage, stderr);
         return HFR_ERR_INPUT;
@@ -78,6 +92,7 @@ int main(int argc, char **argv)
     else
         hfr_error_set(&err, HFR_ERR_INPUT, "unknown command %s (see hfr --help)", cmd);
     free(command_line);
+    check_stdout(&err);
     if (err.status != HFR_OK)
         fprintf(stderr, "hfr: %s\n", err.message);
     return (int)err.status;

@@ -402,12 +402,39 @@ static HfrStatus read_scene_text(const char *path, char **text, size_t *size, Hf
     return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: %s", path, why);
 }
 
+/* Where a string of the JSON text holds the escape \u0000, or NULL. cJSON decodes it into a C
+ * string, which ends there: "fov_y\u0000zzz" would be read as the key fov_y. */
+static const char *find_escaped_nul(const char *text, size_t size)
+{
+    int in_string = 0;
+    for (size_t i = 0; i < size; i++) {
+        if (text[i] == '"')
+            in_string = !in_string;
+        else if (in_string && text[i] == '\\' && i + 1 < size) {
+            if (text[i + 1] == 'u' && i + 5 < size && strncmp(text + i + 2, "0000", 4) == 0)
+                return text + i;
+            i++; /* the escaped character, a quote among them */
+        }
+    }
+    return NULL;
+}
+
 static HfrStatus parse_scene(const char *path, cJSON **root, HfrError *err)
 {
     char *text;
     size_t size;
     if (read_scene_text(path, &text, &size, err) != HFR_OK)
         return err->status;
+    const char *nul = find_escaped_nul(text, size);
+    if (nul) {
+        int line, column;
+        locate(text, (size_t)(nul - text), &line, &column);
+        free(text);
+        *root = NULL;
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "%s: line %d column %d: a string holds \\u0000 (a NUL character), "
+                             "which no key, name or path may contain", path, line, column);
+    }
     const char *end = NULL;
     /* size + 1 takes in the NUL, which cJSON's trailing-garbage check wants to see. */
     *root = cJSON_ParseWithLengthOpts(text, size + 1, &end, 1);

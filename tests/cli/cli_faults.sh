@@ -64,4 +64,39 @@ if mkdir -p full && mount -t tmpfs -o size=256k tmpfs full 2>/dev/null; then
 else
     note "skipped: cannot mount a tmpfs here"
 fi
+check "SIGHUP during a long render: like SIGINT, no final file and no temp file"
+mkdir -p hup
+"$HFR" render "$SCENE" --technique relief --steps 256 --width 3000 --height 2200 \
+    -o hup/a.png --exr hup/a.exr -q 2>/dev/null &
+pid=$!
+sleep 1.5
+kill -HUP "$pid" 2>/dev/null || true
+wait "$pid" && fail "the hung-up render exited 0" || true
+[ ! -e hup/a.png ] && [ ! -e hup/a.exr ] || fail "a final output exists after SIGHUP"
+no_temps hup
+
+check "a file-size limit (ulimit -f) below the EXR: one line naming the file, exit 3, not SIGXFSZ"
+mkdir -p fsz
+# env --default-signal: hfr starts with SIGXFSZ at its default (death), even where the test's
+# own parent ignores it, so the test sees what hfr does about it
+run bash -c "ulimit -f 200; exec env --default-signal=XFSZ \"\$0\" render \"\$1\" --width 256 --height 192 -o fsz/a.png --exr fsz/a.exr" "$HFR" "$SCENE"
+[ "$RC" -eq 3 ] || fail "exit $RC under ulimit -f 200 (153 is death by SIGXFSZ)"
+[ "$(wc -l <"$ERR_FILE")" -eq 1 ] && grep -q "fsz/a" "$ERR_FILE" || fail "message: $(cat "$ERR_FILE")"
+[ ! -e fsz/a.exr ] && [ ! -e fsz/a.png ] || fail "an output exists under its final name"
+no_temps fsz
+
+check "stdout on a full device (/dev/full): exit 3, one line naming standard output"
+if [ -w /dev/full ]; then
+    RC=0
+    "$HFR" --version >/dev/full 2>"$ERR_FILE" || RC=$?
+    [ "$RC" -eq 3 ] && [ "$(wc -l <"$ERR_FILE")" -eq 1 ] && grep -q "standard output" "$ERR_FILE" ||
+        fail "exit $RC: $(cat "$ERR_FILE")"
+else
+    note "skipped: no /dev/full"
+fi
+
+check "POCL_MAX_PTHREAD_COUNT above the CPUs: no abort (threads not pinned then)"
+run env POCL_MAX_PTHREAD_COUNT=$(( $(nproc) + 1 )) "$HFR" devices
+[ "$RC" -eq 0 ] || fail "exit $RC ($(head -c 300 "$ERR_FILE"))"
+
 echo "cli_faults: all checks passed"

@@ -147,6 +147,39 @@ HFR_KERNEL_VARIANT=plain run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/p
 expect_rc 0
 grep -qE '64x48 pixels x 96 B = 0\.3 MB' "$ERR_FILE" || fail "--verbose (plain kernels): no '64x48 pixels x 96 B' in the memory line"
 
+check "an output that is a device node, a FIFO or a link to one, or a dangling link: exit 3, one line, nothing replaced or written"
+SP=$SCRATCH/special
+mkdir -p "$SP"
+mkfifo "$SP/fifo.exr"
+ln -s fifo.exr "$SP/to_fifo.exr"
+ln -s nowhere.png "$SP/dangling.png"
+outputs=("-o $SP/fifo.png --exr $SP/fifo.exr" "-o $SP/to_fifo.png --exr $SP/to_fifo.exr"
+         "-o $SP/dangling.png --exr $SP/dangling.exr")
+if mknod "$SP/null.png" c 1 3 2>/dev/null; then # /dev/null's numbers, in the scratch folder
+    outputs+=("-o $SP/null.png --exr $SP/null.exr")
+else
+    note "mknod not permitted here: the device-node case is left out"
+fi
+for o in "${outputs[@]}"; do
+    # shellcheck disable=SC2086
+    run timeout 60 "$HFR" render "$SCENE" "${SMALL[@]}" $o
+    expect_rc 3
+    expect_one_line_stderr
+    grep -qE "(is|a symbolic link to) (a FIFO|a character device)|a symbolic link to nothing" "$ERR_FILE" ||
+        fail "message for $o: $(cat "$ERR_FILE")"
+done
+[ -p "$SP/fifo.exr" ] && [ -L "$SP/to_fifo.exr" ] && [ -L "$SP/dangling.png" ] || fail "a special file was replaced"
+[ ! -e "$SP/null.png" ] || [ -c "$SP/null.png" ] || fail "the device node was replaced"
+[ -z "$(find "$SP" -type f)" ] || fail "files written beside the special ones: $(find "$SP" -type f)"
+
+check "an output that is a link to a regular file: the file it points to is replaced, the link stays"
+echo old >"$SP/real.png"
+ln -s real.png "$SP/link.png"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SP/link.png"
+expect_rc 0
+[ -L "$SP/link.png" ] && [ "$(readlink "$SP/link.png")" = real.png ] || fail "the link was replaced"
+[ "$(head -c 4 "$SP/real.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "the link's target is not the new PNG"
+
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
     -o "$SCRATCH/out/set.png" --exr "$SCRATCH/out/set.exr"

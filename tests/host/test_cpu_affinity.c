@@ -36,6 +36,20 @@ static void check_pocl(const cpu_set_t *full, int online)
         CHECK(getenv("POCL_AFFINITY") == NULL);
         CHECK(sched_setaffinity(0, sizeof *full, full) == 0);
     }
+    /* more PoCL threads than CPUs (or no count): pinned, PoCL would abort (issue 17) */
+    char more[32];
+    snprintf(more, sizeof more, "%d", online + 1);
+    const char *no_fit[] = {more, "0", "-1", "2x"};
+    for (int i = 0; i < 4; i++) {
+        setenv("POCL_MAX_PTHREAD_COUNT", no_fit[i], 1);
+        CHECK(hfr_cpu_affinity_pin_pocl() == 0);
+        CHECK(getenv("POCL_AFFINITY") == NULL);
+    }
+    snprintf(more, sizeof more, "%d", online); /* as many as the CPUs: fits */
+    setenv("POCL_MAX_PTHREAD_COUNT", more, 1);
+    CHECK(hfr_cpu_affinity_pin_pocl() == 1);
+    unsetenv("POCL_AFFINITY");
+    unsetenv("POCL_MAX_PTHREAD_COUNT");
     CHECK(hfr_cpu_affinity_pin_pocl() == 1);
     CHECK(getenv("POCL_AFFINITY") && strcmp(getenv("POCL_AFFINITY"), "1") == 0);
 }
