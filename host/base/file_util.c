@@ -2,8 +2,10 @@
 #include "base/file_util.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,19 +13,58 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrError *err)
+/* What kind of thing a path names, for messages. */
+static const char *kind_of(mode_t mode)
+{
+    return S_ISDIR(mode)    ? "a folder"
+           : S_ISCHR(mode)  ? "a character device"
+           : S_ISBLK(mode)  ? "a block device"
+           : S_ISFIFO(mode) ? "a FIFO"
+           : S_ISSOCK(mode) ? "a socket"
+                            : "not a regular file";
+}
+
+FILE *hfr_file_open_regular(const char *path, mode_t *kind)
+{
+    /* O_NONBLOCK: opening a FIFO for reading would wait for a writer, maybe for ever */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (kind)
+        *kind = 0;
+    if (fd < 0)
+        return NULL;
+    struct stat st;
+    int known = fstat(fd, &st) == 0;
+    if (!known || !S_ISREG(st.st_mode)) {
+        if (kind && known)
+            *kind = st.st_mode;
+        close(fd);
+        errno = EINVAL;
+        return NULL;
+    }
+    int flags = fcntl(fd, F_GETFL);
+    FILE *f = flags >= 0 && fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == 0 ? fdopen(fd, "rb") : NULL;
+    if (!f)
+        close(fd);
+    return f;
+}
+
+HfrStatus hfr_file_read_limited(const char *path, size_t max, char **data, size_t *size, HfrError *err)
 {
     *data = NULL;
     if (size)
         *size = 0;
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
-    if (S_ISDIR(st.st_mode))
-        return hfr_error_set(err, HFR_ERR_IO, "%s: is a directory, not a file", path);
-    FILE *f = fopen(path, "rb");
+    mode_t kind;
+    FILE *f = hfr_file_open_regular(path, &kind);
+    if (!f && kind)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: %s, not a regular file", path, kind_of(kind));
     if (!f)
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0 || (unsigned long long)st.st_size > max) {
+        fclose(f);
+        return hfr_error_set(err, HFR_ERR_IO, "%s: %lld bytes, over the %zu bytes this file may hold",
+                             path, (long long)st.st_size, max);
+    }
     char *buf = malloc((size_t)st.st_size + 1);
     size_t got = buf ? fread(buf, 1, (size_t)st.st_size, f) : 0;
     int failed = !buf || ferror(f);
@@ -39,15 +80,9 @@ HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrErro
     return HFR_OK;
 }
 
-/* What kind of thing a path names, for messages. */
-static const char *kind_of(mode_t mode)
+HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrError *err)
 {
-    return S_ISDIR(mode)    ? "a folder"
-           : S_ISCHR(mode)  ? "a character device"
-           : S_ISBLK(mode)  ? "a block device"
-           : S_ISFIFO(mode) ? "a FIFO"
-           : S_ISSOCK(mode) ? "a socket"
-                            : "not a regular file";
+    return hfr_file_read_limited(path, SIZE_MAX - 1, data, size, err);
 }
 
 /* The file an output to final_path replaces: final_path itself when nothing or a regular file

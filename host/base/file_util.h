@@ -3,11 +3,19 @@
 #define HFR_FILE_UTIL_H
 
 #include <stddef.h>
+#include <stdio.h>
+#include <sys/types.h>
 
 #include "base/error.h"
 
 /* Reads a whole file into a NUL-terminated malloc'd buffer. */
 HfrStatus hfr_file_read_all(const char *path, char **data, size_t *size, HfrError *err);
+/* The same for a file of at most max bytes: a larger one fails before it is read. */
+HfrStatus hfr_file_read_limited(const char *path, size_t max, char **data, size_t *size, HfrError *err);
+/* Opens path for reading only if it is a regular file, without waiting on a FIFO; NULL
+ * otherwise, with *kind (when not NULL) the st_mode of what is there (0 if nothing could be
+ * opened: errno says why). */
+FILE *hfr_file_open_regular(const char *path, mode_t *kind);
 /* Fills tmp with a unique temporary name in the same folder as final_path, keeping
  * its extension last (OIIO picks the format from it): "dir/.name.tmp-PID-N.ext". */
 HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size, HfrError *err);

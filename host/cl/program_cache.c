@@ -64,7 +64,7 @@ int hfr_program_cache_load(const HfrProgramCacheKey *key, unsigned char **binary
 {
     *binary = NULL;
     *size = 0;
-    FILE *f = fopen(key->file, "rb");
+    FILE *f = hfr_file_open_regular(key->file, NULL); /* a FIFO there must not hang the render */
     if (!f)
         return 0;
     char magic[8], key_text[sizeof key->text], stored_hash[33] = {0}, hash[33];

@@ -392,7 +392,7 @@ static HfrStatus read_scene_text(const char *path, char **text, size_t *size, Hf
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: is a directory", path);
     HfrError local;
     hfr_error_clear(&local);
-    if (hfr_file_read_all(path, text, size, &local) == HFR_OK)
+    if (hfr_file_read_limited(path, HFR_SCENE_MAX_BYTES, text, size, &local) == HFR_OK)
         return HFR_OK;
     /* file_util's message starts with the path too; keep only the reason. */
     size_t n = strlen(path);

@@ -12,6 +12,10 @@
 
 #define HFR_SCENE_PATH_MAX 4096
 
+/* The largest scene file hfr parses (docs/scene-format.md): cJSON holds a parsed value in ~50
+ * bytes an element, so a 100 MB file of one long array took 4.2 GB. */
+#define HFR_SCENE_MAX_BYTES (4u << 20)
+
 typedef struct HfrSceneCamera {
     float position[3];
     float look_at[3];

@@ -92,6 +92,23 @@ bad_cli "scene that does not exist" "$SCRATCH/no-such-scene.json" "No such file"
     render "$SCRATCH/no-such-scene.json" -o "$SCRATCH/out.png" --exr "$SCRATCH/out.exr"
 bad_cli "devices with an argument" "devices" -- devices extra
 
+check "a scene that is a FIFO nobody writes, or a pipe (<(cat scene)): exit 2 at once, 'not a regular file'"
+mkfifo "$SCRATCH/scene.fifo"
+run timeout 20 "$HFR" render "$SCRATCH/scene.fifo" -o "$SCRATCH/out.png"
+expect_rc 2
+expect_one_line_stderr
+expect_stderr_contains "a FIFO, not a regular file"
+run timeout 20 bash -c 'exec "$0" render <(cat "$1") -o "$2"' "$HFR" "$(shipped_scene)" "$SCRATCH/out.png"
+expect_rc 2
+expect_stderr_contains "not a regular file"
+
+check "a scene file over 4 MiB: exit 2, one line naming the limit, before parsing"
+head -c $((4 * 1048576 + 1)) /dev/zero | tr '\0' ' ' >"$SCRATCH/big.json"
+run "$HFR" render "$SCRATCH/big.json" -o "$SCRATCH/out.png"
+expect_rc 2
+expect_one_line_stderr
+expect_stderr_contains "4194305 bytes, over the 4194304 bytes"
+
 expect_no_source_outputs
 expect_no_temps "$SCRATCH"
 pass

@@ -99,4 +99,15 @@ check "POCL_MAX_PTHREAD_COUNT above the CPUs: no abort (threads not pinned then)
 run env POCL_MAX_PTHREAD_COUNT=$(( $(nproc) + 1 )) "$HFR" devices
 [ "$RC" -eq 0 ] || fail "exit $RC ($(head -c 300 "$ERR_FILE"))"
 
+check "program-cache entries that are FIFOs: the render does not wait on them, exit 0"
+mkdir -p fifo_cache
+HFR_CACHE_DIR=$PWD/fifo_cache "$HFR" render "$SCENE" --width 32 --height 24 -o fifo_cache/a.png -q ||
+    fail "the first render (filling the cache) failed"
+entries=$(find fifo_cache -type f -name '*.bin')
+[ -n "$entries" ] || fail "no program-cache entry (*.bin) in fifo_cache"
+for e in $entries; do rm -f "$e" && mkfifo "$e"; done
+RC=0
+HFR_CACHE_DIR=$PWD/fifo_cache timeout 120 "$HFR" render "$SCENE" --width 32 --height 24 -o fifo_cache/b.png -q || RC=$?
+[ "$RC" -eq 0 ] || fail "exit $RC with FIFOs in the program cache (124: it hung)"
+
 echo "cli_faults: all checks passed"
