@@ -255,3 +255,10 @@ void hfr_file_remove_tracked_temps(void)
     for (int i = 0; i < tracked_count; i++)
         unlink(tracked[i]);
 }
+
+int hfr_file_same(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return a && b && *a && *b && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+           sa.st_ino == sb.st_ino;
+}

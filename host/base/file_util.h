@@ -28,6 +28,9 @@ char *hfr_path_relative_to(const char *base_file, const char *rel);
 /* Fails with a clear message when the folder that would hold path is missing or not writable. */
 HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err);
 int hfr_file_exists(const char *path);
+/* 1 when both paths exist and name the same file (same device and inode: links, `..` and
+ * hard links included), so an output can be refused when it would replace an input. */
+int hfr_file_same(const char *a, const char *b);
 /* mkdir -p: 1 when dir (and every folder above it) exists as a folder afterwards. */
 int hfr_file_make_dirs(const char *dir);
 int hfr_file_is_dir(const char *path);

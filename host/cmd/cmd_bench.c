@@ -292,6 +292,11 @@ HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results file must end in .json", a.out);
     if (hfr_file_check_writable_dir(a.out, err) != HFR_OK)
         return err->status;
+    char md[4096];
+    hfr_bench_report_markdown_path(a.out, md, sizeof md);
+    if (hfr_file_same(a.out, a.scene) || hfr_file_same(md, a.scene))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results would replace the bench's scene "
+                             "%s: an output never replaces an input", a.out, a.scene);
     static HfrBenchPlan plan;
     hfr_bench_cases_make(a.quick, &plan);
     if (a.runs > 0)

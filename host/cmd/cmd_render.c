@@ -137,6 +137,21 @@ static HfrStatus check_outputs(const char *png, const char *exr, HfrError *err)
     return HFR_OK;
 }
 
+/* An output that is one of the render's inputs (the scene, a texture) is refused: writing the
+ * image would destroy what it was made from (issue 17). */
+static HfrStatus check_not_input(const char *out, const char *scene_path, const HfrScene *s, HfrError *err)
+{
+    const char *inputs[] = {scene_path, s->material.albedo_map, s->material.height_map,
+                            s->material.normal_map};
+    const char *names[] = {"the scene", "material.albedo", "material.height_map",
+                           "material.normal_map"};
+    for (size_t i = 0; out && i < sizeof inputs / sizeof inputs[0]; i++)
+        if (hfr_file_same(out, inputs[i]))
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: the output is %s (%s): an output never "
+                                 "replaces an input", out, names[i], inputs[i]);
+    return HFR_OK;
+}
+
 /* Both files are written under temporary names first and renamed only when both are complete,
  * so a failure leaves neither (and any older file under the final name stays as it was). */
 /* Messages from the writers name the temporary file; the user knows the final one. */
@@ -204,8 +219,10 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
     if (check_outputs(png, exr, err) != HFR_OK)
         return err->status;
-    if (png && exr && strcmp(png, exr) == 0)
+    if (png && exr && (strcmp(png, exr) == 0 || hfr_file_same(png, exr)))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
+    if (check_not_input(png, args.scene, &scene, err) || check_not_input(exr, args.scene, &scene, err))
+        return err->status;
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;

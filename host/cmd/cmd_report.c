@@ -59,6 +59,9 @@ static HfrStatus check_paths(const ReportArgs *a, char *csv, size_t csv_size, ch
         return hfr_error_set(err, HFR_ERR_IO, "%s: no results.csv (run hfr compare ... -o %s first)", csv, a->dir);
     if (hfr_file_is_dir(out))
         return hfr_error_set(err, HFR_ERR_IO, "%s: is a folder; -o names the HTML file to write", out);
+    if (hfr_file_same(out, csv))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the output is the results it reports (%s): an "
+                             "output never replaces an input", out, csv);
     return hfr_file_check_writable_dir(out, err);
 }
 

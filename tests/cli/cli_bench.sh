@@ -167,6 +167,12 @@ run "$HFR" bench --quick -o "$SCRATCH/missing/r.json"
 expect_rc_nonzero
 expect_no_file "$SCRATCH/bad.json"
 expect_no_file "$SCRATCH/bad.md"
+check "results that would replace the bench's scene: exit 2, one line, the scene untouched"
+cp "$SCENE" "$SCRATCH/own.json"
+run "$HFR" bench --quick --scene "$SCRATCH/own.json" -o "$SCRATCH/own.json"
+expect_rc 2
+expect_one_line_stderr "never replaces an input"
+cmp -s "$SCENE" "$SCRATCH/own.json" || fail "the scene was changed"
 run "$HFR" bench --help
 expect_rc 0
 grep -qF "usage: hfr bench" "$OUT_FILE" || fail "no usage on stdout"

@@ -180,6 +180,19 @@ expect_rc 0
 [ -L "$SP/link.png" ] && [ "$(readlink "$SP/link.png")" = real.png ] || fail "the link was replaced"
 [ "$(head -c 4 "$SP/real.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "the link's target is not the new PNG"
 
+check "an output that is an input (a texture, the scene, through another path): exit 2, one line, the input untouched"
+IN=$SCRATCH/inputs
+mkdir -p "$IN"
+cp "$SRC/tests/data/reference/default_albedo_256.png" "$IN/a.png"
+cp "$IN/a.png" "$IN/a.orig"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --set material.albedo="$IN/a.png" -o "$IN/a.png"
+expect_rc 2
+expect_one_line_stderr "material.albedo"
+run "$HFR" render "$SCENE" "${SMALL[@]}" --set material.albedo="$IN/a.png" -o "$IN/../inputs/a.png" --exr "$IN/x.exr"
+expect_rc 2
+cmp -s "$IN/a.png" "$IN/a.orig" || fail "the texture was overwritten"
+[ ! -e "$IN/x.exr" ] || fail "the EXR was written"
+
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
     -o "$SCRATCH/out/set.png" --exr "$SCRATCH/out/set.exr"

@@ -121,6 +121,13 @@ run "$HFR" report "$FIXTURE" -o empty
 expect_rc 3
 expect_one_line_stderr "is a folder"
 
+check "an output that is the results it reports (-o DIR/results.csv): exit 2, one line, the csv untouched"
+cp -r "$FIXTURE" "$SCRATCH/own"
+run "$HFR" report "$SCRATCH/own" -o "$SCRATCH/own/results.csv"
+expect_rc 2
+expect_one_line_stderr "never replaces an input"
+cmp -s "$FIXTURE/results.csv" "$SCRATCH/own/results.csv" || fail "results.csv was changed"
+
 check "bad arguments: exit 2, one line"
 run "$HFR" report
 expect_rc 2
