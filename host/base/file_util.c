@@ -1,6 +1,7 @@
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "base/file_util.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -112,6 +113,46 @@ static HfrStatus output_target(const char *final_path, char *target, size_t size
                          link ? "a symbolic link to " : "is ", kind_of(st.st_mode));
 }
 
+/* Whether name is a temp file of ours (".<base>.tmp-<pid>-<n>[.ext]") whose process is gone:
+ * left by a run that was killed (SIGKILL, a crash) before it could remove it. */
+static int stale_temp(const char *name)
+{
+    const char *tag = name[0] == '.' ? strstr(name, ".tmp-") : NULL;
+    if (!tag)
+        return 0;
+    char *end;
+    long pid = strtol(tag + 5, &end, 10);
+    if (pid <= 0 || *end != '-' || pid == (long)getpid())
+        return 0;
+    strtoul(end + 1, &end, 10);
+    if (*end != '\0' && *end != '.')
+        return 0;
+    return kill((pid_t)pid, 0) != 0 && errno == ESRCH;
+}
+
+/* Removes the stale temp files of ours in dir ("" for the current folder), once a folder per
+ * process (the last one cleaned is remembered: outputs mostly go to one folder). */
+static void remove_stale_temps(const char *dir, size_t dir_len)
+{
+    static char done[PATH_MAX] = {'\1'};
+    char path[PATH_MAX];
+    if (dir_len >= sizeof path || (strlen(done) == dir_len && strncmp(done, dir, dir_len) == 0))
+        return;
+    snprintf(done, sizeof done, "%.*s", (int)dir_len, dir);
+    DIR *d = opendir(dir_len ? done : ".");
+    if (!d)
+        return;
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+        struct stat st;
+        if (!stale_temp(e->d_name) ||
+            snprintf(path, sizeof path, "%s%s", done, e->d_name) >= (int)sizeof path ||
+            lstat(path, &st) != 0 || !S_ISREG(st.st_mode))
+            continue;
+        remove(path);
+    }
+    closedir(d);
+}
+
 HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size, HfrError *err)
 {
     char target[PATH_MAX];
@@ -125,8 +166,17 @@ HfrStatus hfr_file_temp_name(const char *final_path, char *tmp, size_t tmp_size,
     const char *ext = dot ? dot : "";
     int dir_len = (int)(base - final_path);
     int base_len = (int)((dot ? dot : base + strlen(base)) - base);
-    int n = snprintf(tmp, tmp_size, "%.*s.%.*s.tmp-%ld-%u%s", dir_len, final_path, base_len, base,
-                     (long)getpid(), counter++, ext);
+    remove_stale_temps(final_path, (size_t)dir_len);
+    char tag[48];
+    int tag_len = snprintf(tag, sizeof tag, ".tmp-%ld-%u", (long)getpid(), counter++);
+    /* the temp name must fit NAME_MAX too, where a legal final name nearly fills it: the base is
+     * cut short then (the temp's name is never shown: it is renamed or removed) */
+    int room = NAME_MAX - 1 - tag_len - (int)strlen(ext);
+    if (room < 1)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: file name too long", final_path);
+    if (base_len > room)
+        base_len = room;
+    int n = snprintf(tmp, tmp_size, "%.*s.%.*s%s%s", dir_len, final_path, base_len, base, tag, ext);
     if (n < 0 || (size_t)n >= tmp_size)
         return hfr_error_set(err, HFR_ERR_IO, "%s: path too long", final_path);
     return HFR_OK;

@@ -193,6 +193,28 @@ expect_rc 2
 cmp -s "$IN/a.png" "$IN/a.orig" || fail "the texture was overwritten"
 [ ! -e "$IN/x.exr" ] || fail "the EXR was written"
 
+check "a legal output name of 250 bytes: written (the temp name is cut to fit NAME_MAX)"
+LONG=$SCRATCH/long
+mkdir -p "$LONG"
+name=$(printf 'n%.0s' $(seq 1 246)).png
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$LONG/$name"
+expect_rc 0
+expect_file "$LONG/$name"
+expect_no_temps "$LONG"
+
+check "stale temp files of a killed run (its PID gone) are removed by the next run there; a live run's stay"
+STALE=$SCRATCH/stale
+mkdir -p "$STALE"
+dead=4000000
+while kill -0 "$dead" 2>/dev/null; do dead=$((dead + 1)); done
+echo partial >"$STALE/.a.tmp-$dead-0.exr"
+echo live >"$STALE/.b.tmp-$$-0.png"
+echo mine >"$STALE/.c.tmp-notapid.png"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$STALE/a.png"
+expect_rc 0
+expect_no_file "$STALE/.a.tmp-$dead-0.exr"
+[ -e "$STALE/.b.tmp-$$-0.png" ] && [ -e "$STALE/.c.tmp-notapid.png" ] || fail "a temp file of a live process, or not of ours, was removed"
+
 check "--set camera.width=37 --set camera.height=23 -> 37x23 images"
 run "$HFR" render "$SCENE" --set camera.width=37 --set camera.height=23 \
     -o "$SCRATCH/out/set.png" --exr "$SCRATCH/out/set.exr"
