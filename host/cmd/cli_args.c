@@ -113,6 +113,12 @@ HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *a, HfrError 
         if (takes_value(arg)) {
             if (i + 1 >= argc)
                 return hfr_error_set(err, HFR_ERR_INPUT, "render: %s needs a value", arg);
+            /* `--width -o x`: the next word is an option, not the value it lacks (a negative
+             * number, "-5", goes on to the field's own check) */
+            const char *v = argv[i + 1];
+            if (v[0] == '-' && (v[1] == '-' || (v[1] >= 'a' && v[1] <= 'z') || (v[1] >= 'A' && v[1] <= 'Z')))
+                return hfr_error_set(err, HFR_ERR_INPUT, "render: %s needs a value, got the option %s",
+                                     arg, v);
             option_with_value(a, arg, argv[++i], err);
         } else if (arg[0] == '-' && arg[1] != '\0') {
             flag(a, arg, err);

@@ -74,6 +74,8 @@ bad_cli()
 }
 bad_cli "--set camera.width=0" "camera.width" "(from the command line)" -- \
     render "$SCENE" --set camera.width=0 -o "$SCRATCH/out.png" --exr "$SCRATCH/out.exr"
+bad_cli "--width followed by an option" "--width needs a value, got the option -o" -- \
+    render "$(default_scene)" --width -o "$SCRATCH/out.png"
 bad_cli "--set nonsense" "--set nonsense" -- \
     render "$SCENE" --set nonsense -o "$SCRATCH/out.png" --exr "$SCRATCH/out.exr"
 bad_cli "--set =3 (empty key)" "--set =3" -- \
