@@ -87,10 +87,14 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
 static void print_memory(const HfrFrame *f)
 {
     HfrProcMemory m;
-    hfr_proc_memory_sample_anon(); /* so the peak is never below the figure at exit */
+    hfr_proc_memory_sample_anon();
     long anon_peak = hfr_proc_memory_anon_peak_kb();
     if (!hfr_proc_memory_read(&m) || anon_peak < 0)
         return;
+    /* the figures at exit are this later reading's: the peak is never below them (under ASan
+     * the quarantine grew by 0.1 MB between two readings) */
+    if (m.anon_kb > anon_peak)
+        anon_peak = m.anon_kb;
     const double mb = 1024.0 / 1e6;
     size_t per_pixel = hfr_render_frame_pixel_bytes(f);
     fprintf(stderr,
