@@ -3,6 +3,7 @@
 #include "base/proc_memory.h"
 #include "shared/hfr_types.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -37,14 +38,28 @@ static int placeholder(HfrImage *img, int channels)
     return img->pixels != NULL;
 }
 
-/* Height maps outside [0, 1] (float files) are clamped: the depth scale gives the units. */
+/* Every texture is sanitised on load, one rule a kind (docs/scene-format.md): values outside
+ * [0, 1] (float files) are clamped, NaN becomes 0; a normal-map texel with any channel not
+ * finite becomes the flat normal (0.5, 0.5, 1), since a NaN there would reach every shaded
+ * pixel's colour. Heights: the depth scale gives the units. */
+static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; /* NaN: 0 */ }
+
 static void clamp_unit(HfrImage *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height * (size_t)img->channels;
+    for (size_t i = 0; i < n; i++)
+        img->pixels[i] = clamp01(img->pixels[i]);
+}
+
+static void sanitise_normals(HfrImage *img)
 {
     size_t n = (size_t)img->width * (size_t)img->height;
     for (size_t i = 0; i < n; i++) {
-        float h = img->pixels[i];
-        img->pixels[i] = h > 0.0f ? (h < 1.0f ? h : 1.0f) : 0.0f; /* NaN becomes 0 */
+        float *t = img->pixels + 4 * i;
+        if (!isfinite(t[0]) || !isfinite(t[1]) || !isfinite(t[2]))
+            t[0] = t[1] = 0.5f, t[2] = 1.0f;
     }
+    clamp_unit(img);
 }
 
 /* Decodes one map as stored (its channels reshaped later), or a placeholder where the scene
@@ -85,6 +100,8 @@ HfrStatus hfr_textures_load_images(const HfrScene *scene, HfrTextures *tex, HfrE
         return err->status;
     }
     clamp_unit(&tex->height);
+    clamp_unit(&tex->albedo);
+    sanitise_normals(&tex->normal);
     return HFR_OK;
 }
 

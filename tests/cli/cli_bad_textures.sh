@@ -61,4 +61,20 @@ scene below "$BRICKS"
 run "$HFR" render below.json --set 'camera.position=[0.2, -1.0, 1.6]' -o below.png
 [ "$RC" -eq 0 ] || fail "exit $RC"
 grep -q "warning: .*below the surface" "$ERR_FILE" || fail "no warning"
+check "albedo and normal maps holding NaN or Inf: sanitised on load, no NaN in any output pixel"
+oiiotool --pattern constant:color=0.5,0.4,0.3,1 16x16 4 -d float --mulc nan,1,1,1 -o nan_albedo.exr
+oiiotool --pattern constant:color=0.5,0.5,1,1 16x16 4 -d float --mulc 1,inf,1,1 -o inf_normal.exr
+oiiotool nan_albedo.exr --printstats | grep -q "NanCount: 16" ||
+    oiiotool nan_albedo.exr --printstats | grep -qE "NanCount: [1-9]" || fail "the NaN fixture has no NaN"
+for t in normal pom; do
+    scene sick "$BRICKS" "$t"
+    run "$HFR" render sick.json --set material.albedo=nan_albedo.exr --set material.normal_map=inf_normal.exr \
+        -o "sick_$t.png" --exr "sick_$t.exr" -q
+    [ "$RC" -eq 0 ] || fail "$t: exit $RC"
+    nans=$(oiiotool "sick_$t.exr" --ch R,G,B,A --printstats | sed -n 's/.*NanCount: //p')
+    [ -n "$nans" ] && [ -z "$(tr -d ' 0' <<<"$nans")" ] || fail "$t: NaN counts in R,G,B,A: ${nans:-none read}"
+    infs=$(oiiotool "sick_$t.exr" --ch R,G,B,A --printstats | sed -n 's/.*InfCount: //p')
+    [ -z "$(tr -d ' 0' <<<"$infs")" ] || fail "$t: Inf counts in R,G,B,A: $infs"
+done
+
 echo "cli_bad_textures: all checks passed"
