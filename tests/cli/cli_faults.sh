@@ -17,16 +17,23 @@ run "$HFR" render "$SCENE" --width 16384 --height 16384 -o huge.png
 
 no_temps() { ! ls -a "$1" | grep -q '\.tmp-' || fail "temp files left in $1: $(ls -a "$1")"; }
 
+# interrupted_render SIGNAL DIR: a long render into DIR gets SIGNAL after 1.5 s; it must not
+# exit 0 and must leave no file under a final name and no temp file.
+interrupted_render()
+{
+    mkdir -p "$2"
+    "$HFR" render "$SCENE" --technique relief --steps 256 --width 3000 --height 2200 \
+        -o "$2/a.png" --exr "$2/a.exr" -q 2>/dev/null &
+    local pid=$!
+    sleep 1.5
+    kill -"$1" "$pid" 2>/dev/null || true
+    wait "$pid" && fail "the render exited 0 after SIG$1" || true
+    [ ! -e "$2/a.png" ] && [ ! -e "$2/a.exr" ] || fail "a final output exists after SIG$1"
+    no_temps "$2"
+}
+
 check "SIGINT during a long render: no file under the final name, no temp file; a rerun works"
-mkdir -p int
-"$HFR" render "$SCENE" --technique relief --steps 256 --width 3000 --height 2200 \
-    -o int/a.png --exr int/a.exr -q 2>/dev/null &
-pid=$!
-sleep 1.5
-kill -INT "$pid" 2>/dev/null || true
-wait "$pid" && fail "the interrupted render exited 0" || true
-[ ! -e int/a.png ] && [ ! -e int/a.exr ] || fail "a final output exists after the interrupt"
-no_temps int
+interrupted_render INT int
 run "$HFR" render "$SCENE" --width 64 --height 48 -o int/a.png --exr int/a.exr -q
 [ "$RC" -eq 0 ] && [ -s int/a.png ] && [ -s int/a.exr ] || fail "rerun failed"
 
@@ -65,15 +72,7 @@ else
     note "skipped: cannot mount a tmpfs here"
 fi
 check "SIGHUP during a long render: like SIGINT, no final file and no temp file"
-mkdir -p hup
-"$HFR" render "$SCENE" --technique relief --steps 256 --width 3000 --height 2200 \
-    -o hup/a.png --exr hup/a.exr -q 2>/dev/null &
-pid=$!
-sleep 1.5
-kill -HUP "$pid" 2>/dev/null || true
-wait "$pid" && fail "the hung-up render exited 0" || true
-[ ! -e hup/a.png ] && [ ! -e hup/a.exr ] || fail "a final output exists after SIGHUP"
-no_temps hup
+interrupted_render HUP hup
 
 check "a file-size limit (ulimit -f) below the EXR: one line naming the file, exit 3, not SIGXFSZ"
 mkdir -p fsz
