@@ -131,21 +131,31 @@ static int stale_temp(const char *name)
 }
 
 /* Removes the stale temp files of ours in dir ("" for the current folder), once a folder per
- * process (the last one cleaned is remembered: outputs mostly go to one folder). */
+ * process: the folders already cleaned are remembered (up to HFR_TEMP_FOLDERS; past that none
+ * is cleaned again), so a command that writes by turns into a results folder and an images
+ * folder (compare) does not read either folder again for every file it writes. */
+#define HFR_TEMP_FOLDERS 16
 static void remove_stale_temps(const char *dir, size_t dir_len)
 {
-    static char done[PATH_MAX] = {'\1'};
-    char path[PATH_MAX];
-    if (dir_len >= sizeof path || (strlen(done) == dir_len && strncmp(done, dir, dir_len) == 0))
+    static char done[HFR_TEMP_FOLDERS][PATH_MAX];
+    static int done_count;
+    char folder[PATH_MAX], path[PATH_MAX];
+    if (dir_len >= sizeof folder)
         return;
-    snprintf(done, sizeof done, "%.*s", (int)dir_len, dir);
-    DIR *d = opendir(dir_len ? done : ".");
+    snprintf(folder, sizeof folder, "%.*s", (int)dir_len, dir);
+    for (int i = 0; i < done_count; i++)
+        if (strcmp(done[i], folder) == 0)
+            return;
+    if (done_count == HFR_TEMP_FOLDERS)
+        return;
+    snprintf(done[done_count++], sizeof done[0], "%s", folder);
+    DIR *d = opendir(dir_len ? folder : ".");
     if (!d)
         return;
     for (struct dirent *e; (e = readdir(d)) != NULL;) {
         struct stat st;
         if (!stale_temp(e->d_name) ||
-            snprintf(path, sizeof path, "%s%s", done, e->d_name) >= (int)sizeof path ||
+            snprintf(path, sizeof path, "%s%s", folder, e->d_name) >= (int)sizeof path ||
             lstat(path, &st) != 0 || !S_ISREG(st.st_mode))
             continue;
         remove(path);
