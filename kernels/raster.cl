@@ -60,7 +60,8 @@ __kernel void hfr_raster_triangles(HfrCameraParams cam, HfrRasterParams rp, uint
     hfr_float4 poly[HFR_RASTER_MAX_CLIP_VERTS];
     int n = hfr_raster_clip(hfr_raster_clip_coords(&cam, vertices[indices[3u * i]].position),
                             hfr_raster_clip_coords(&cam, vertices[indices[3u * i + 1u]].position),
-                            hfr_raster_clip_coords(&cam, vertices[indices[3u * i + 2u]].position), poly);
+                            hfr_raster_clip_coords(&cam, vertices[indices[3u * i + 2u]].position),
+                            cam.near_z, poly);
     for (int k = 1; k + 1 < n; k++) { /* the clipped polygon is convex: a fan */
         HfrRasterTri t;
         if (hfr_raster_setup(&cam, poly[0], poly[k], poly[k + 1], first_id + i, &t))

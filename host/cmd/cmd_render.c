@@ -53,6 +53,18 @@ static void warn_camera_below(const HfrScene *s, int quiet)
             h < 0 ? "below the surface" : "inside the relief", h);
 }
 
+/* A render's own lines (render/frame.h): warnings unless --quiet, its plan with --verbose. */
+typedef struct NoteLevel {
+    int quiet, verbose;
+} NoteLevel;
+
+static void print_note(void *user, int warning, const char *line)
+{
+    const NoteLevel *l = user;
+    if (warning ? !l->quiet : l->verbose)
+        fprintf(stderr, warning ? "hfr: warning: %s\n" : "%s\n", line);
+}
+
 static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
 {
     fprintf(stderr, "device: %s (%s, driver %s)\n", device->name, device->platform_name,
@@ -234,9 +246,10 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         hfr_native_render_describe(&ctx.device);
         hfr_native_render_frame(&scene, !args.no_cache, &frame, err);
     } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
+        NoteLevel level = {args.quiet, args.verbose};
         HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                                 .force_progress = args.progress, .memory_cap = args.memory_cap,
-                                .tile_size = args.tile};
+                                .tile_size = args.tile, .note = print_note, .note_user = &level};
         hfr_render_frame(&ctx, &scene, &opt, &frame, err);
         hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
     }

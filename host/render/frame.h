@@ -15,6 +15,10 @@ typedef struct HfrRenderOptions {
     int force_progress;
     int tile_size; /* pixels per tile side; 0: hfr_render_tile_extent's choice for the device */
     unsigned long long memory_cap; /* device bytes a frame may use; 0: the device's global memory */
+    /* Lines for the user from inside a render: warnings (warning = 1) and, before long work, its
+     * plan (the tessellation's micro-geometry); the caller decides which to show. NULL: none. */
+    void (*note)(void *user, int warning, const char *line);
+    void *note_user;
 } HfrRenderOptions;
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */

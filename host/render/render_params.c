@@ -85,6 +85,27 @@ static void technique_params(const HfrSceneTechnique *t, HfrTechniqueParams *p)
     p->shadow_softness = t->shadow_softness;
 }
 
+/* The rasterizer's near plane: HFR_RASTER_NEAR_FRACTION of the distance from the eye to the
+ * farthest corner of the box holding the relief (the quad between its bottom and top lifts),
+ * in double, so that it scales with the scene. */
+static float raster_near(const HfrRenderParams *p)
+{
+    const HfrSurfaceParams *s = &p->surface;
+    double ref = p->technique.reference_plane, depth = p->material.depth_scale;
+    double lift[2] = {(0.0 - ref) * depth, (1.0 - ref) * depth};
+    double far2 = 0.0;
+    for (int k = 0; k < 8; k++) {
+        double du = ((k & 1) ? 0.5 : -0.5) * s->size_tiling.x;
+        double dv = ((k & 2) ? 0.5 : -0.5) * s->size_tiling.y, dn = lift[k >> 2];
+        double d[3] = {
+            (double)s->center.x + du * s->tangent.x + dv * s->bitangent.x + dn * s->normal.x - p->camera.position.x,
+            (double)s->center.y + du * s->tangent.y + dv * s->bitangent.y + dn * s->normal.y - p->camera.position.y,
+            (double)s->center.z + du * s->tangent.z + dv * s->bitangent.z + dn * s->normal.z - p->camera.position.z};
+        far2 = fmax(far2, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+    return (float)(HFR_RASTER_NEAR_FRACTION * sqrt(far2));
+}
+
 void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRenderParams *p)
 {
     memset(p, 0, sizeof *p);
@@ -95,4 +116,5 @@ void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRe
     technique_params(&scene->technique, &p->technique);
     p->pyramid = tex->pyramid.params;
     p->background = v3(scene->background);
+    p->camera.near_z = raster_near(p);
 }

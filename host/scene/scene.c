@@ -46,7 +46,9 @@ static int in_range(const Range *r, double v)
 
 static const char *describe_range(const Range *r, char *buf, size_t n)
 {
-    if (r->lo_set && r->hi_set)
+    if (!r->lo_set && !r->hi_set)
+        snprintf(buf, n, "within +-%g (a float)", (double)FLT_MAX);
+    else if (r->lo_set && r->hi_set)
         snprintf(buf, n, "in %c%g, %g%c", r->lo_open ? '(' : '[', r->lo, r->hi,
                  r->hi_open ? ')' : ']');
     else if (r->lo_set)
@@ -63,9 +65,10 @@ static HfrStatus read_number(const Ctx *c, const cJSON *item, const Range *r, co
     if (!cJSON_IsNumber(item))
         return hfr_scene_type_error(c, path, "a number", item);
     double v = item->valuedouble;
-    if (!isfinite(v) || fabs(v) > FLT_MAX)
-        return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
     char desc[64];
+    if (!isfinite(v) || fabs(v) > FLT_MAX)
+        return hfr_scene_field_error(c, path, "must be a finite number %s, got %g",
+                                     describe_range(r, desc, sizeof desc), v);
     if (!in_range(r, v))
         return hfr_scene_field_error(c, path, "must be %s, got %.10g", describe_range(r, desc, sizeof desc),
                            v);
@@ -79,9 +82,10 @@ static HfrStatus read_int(const Ctx *c, const cJSON *item, const Range *r, const
     if (!cJSON_IsNumber(item))
         return hfr_scene_type_error(c, path, "an integer", item);
     double v = item->valuedouble;
-    if (!isfinite(v))
-        return hfr_scene_field_error(c, path, "must be a finite number, got %g", v);
     char desc[64];
+    if (!isfinite(v))
+        return hfr_scene_field_error(c, path, "must be a finite integer %s, got %g",
+                                     describe_range(r, desc, sizeof desc), v);
     if (v != floor(v) || !in_range(r, v))
         return hfr_scene_field_error(c, path, "must be an integer %s, got %.10g",
                            describe_range(r, desc, sizeof desc), v);

@@ -59,6 +59,9 @@ static HfrStatus check_camera(const HfrSceneContext *c)
         return hfr_scene_field_error(
             c, "camera.up",
             "must not be parallel to the view direction (camera.look_at - camera.position)");
+    /* Normalised here, in double: the kernels' float cross product of [1e20, 1e20, 1e20] with
+     * the view overflows to inf (one constant colour used to be rendered). */
+    store_unit(up, c->scene->camera.up);
     return HFR_OK;
 }
 

@@ -27,8 +27,8 @@ _Static_assert(sizeof(HfrRefineKind) == sizeof(int), "enum size");
 
 /* Row constructors keep each field on one line of the tables below. */
 /* clang-format off */
-#define REQ_VEC(k, m, n) \
-    {.key = k, .kind = K_VEC, .flags = F_REQUIRED, .offset = OFF(m), .count = n}
+#define REQ_VEC(k, m, n, r) \
+    {.key = k, .kind = K_VEC, .flags = F_REQUIRED, .offset = OFF(m), .count = n, .range = r}
 #define VEC(k, m, n, r, ...) \
     {.key = k, .kind = K_VEC, .offset = OFF(m), .count = n, .range = r, .def = {__VA_ARGS__}}
 #define NUM(k, m, r, d) {.key = k, .kind = K_NUMBER, .offset = OFF(m), .range = r, .def = {d}}
@@ -40,44 +40,44 @@ _Static_assert(sizeof(HfrRefineKind) == sizeof(int), "enum size");
 #define OBJ(k, flg, list) {.key = k, .kind = K_OBJECT, .flags = flg, .fields = list}
 
 static const HfrSceneField camera_fields[] = {
-    REQ_VEC("position", camera.position, 3),
-    REQ_VEC("look_at", camera.look_at, 3),
+    REQ_VEC("position", camera.position, 3, R_COORD),
+    REQ_VEC("look_at", camera.look_at, 3, R_COORD),
     VEC("up", camera.up, 3, R_ANY, 0, 1, 0),
-    NUM("fov_y", camera.fov_y_deg, R_OPEN(0, 180), 45),
+    NUM("fov_y", camera.fov_y_deg, R_CLOSED(0.01, 179.99), 45),
     INT("width", camera.width, R_CLOSED(1, 16384), 640),
     INT("height", camera.height, R_CLOSED(1, 16384), 480),
     {0},
 };
 
 static const HfrSceneField surface_fields[] = {
-    VEC("size", surface.size, 2, R_GT0, 2, 2),
-    VEC("center", surface.center, 3, R_ANY, 0, 0, 0),
+    VEC("size", surface.size, 2, R_LENGTH, 2, 2),
+    VEC("center", surface.center, 3, R_COORD, 0, 0, 0),
     VEC("normal", surface.normal, 3, R_ANY, 0, 1, 0),
     VEC("tangent", surface.tangent, 3, R_ANY, 1, 0, 0),
-    VEC("uv_tiling", surface.uv_tiling, 2, R_GT0, 1, 1),
+    VEC("uv_tiling", surface.uv_tiling, 2, R_LENGTH, 1, 1),
     ENUM("address", surface.address, address_names),
     {0},
 };
 
 static const HfrSceneField material_fields[] = {
     {.key = "albedo", .kind = K_ALBEDO, .offset = OFF(material.albedo_color), .count = 3,
-     .range = R_GE0, .def = {0.8, 0.8, 0.8}},
+     .range = R_LEVEL, .def = {0.8, 0.8, 0.8}},
     PATH("height_map", K_INPUT_PATH, material.height_map),
     PATH("normal_map", K_INPUT_PATH, material.normal_map),
-    NUM("depth_scale", material.depth_scale, R_GE0, 0.1),
+    NUM("depth_scale", material.depth_scale, R_LEVEL, 0.1),
     ENUM("convention", material.convention, convention_names),
-    NUM("specular", material.specular, R_GE0, 0.2),
-    NUM("shininess", material.shininess, R_GT0, 32),
+    NUM("specular", material.specular, R_LEVEL, 0.2),
+    NUM("shininess", material.shininess, R_POSITIVE_LEVEL, 32),
     {0},
 };
 
 static const HfrSceneField light_fields[] = {
     ENUM("type", light.type, light_type_names),
     VEC("direction", light.direction, 3, R_ANY, -0.5, -1, -0.3),
-    VEC("position", light.position, 3, R_ANY, 0, 0, 0),
-    VEC("color", light.color, 3, R_GE0, 1, 1, 1),
-    NUM("intensity", light.intensity, R_GE0, 1),
-    NUM("ambient", light.ambient, R_GE0, 0.1),
+    VEC("position", light.position, 3, R_COORD, 0, 0, 0),
+    VEC("color", light.color, 3, R_LEVEL, 1, 1, 1),
+    NUM("intensity", light.intensity, R_LEVEL, 1),
+    NUM("ambient", light.ambient, R_LEVEL, 0.1),
     {0},
 };
 
@@ -93,9 +93,9 @@ static const HfrSceneField technique_fields[] = {
     INT("shadow_steps", technique.shadow_steps, R_CLOSED(1, HFR_MAX_SHADOW_STEPS), 16),
     NUM("reference_plane", technique.reference_plane, R_CLOSED(0, 1), 1),
     NUM("parallax_min_cos", technique.parallax_min_cos, R_OPEN(0, 1.0000001), 0.1),
-    NUM("shadow_softness", technique.shadow_softness, R_GT0, 4),
+    NUM("shadow_softness", technique.shadow_softness, R_POSITIVE_LEVEL, 4),
     INT("tess_level", technique.tess_level, R_CLOSED(1, 4096), 64),
-    NUM("tess_pixels", technique.tess_pixels, R_GE0, 0),
+    NUM("tess_pixels", technique.tess_pixels, R_LEVEL, 0),
     INT("tess_memory", technique.tess_memory_mib, R_CLOSED(16, 1048576), 1024),
     {0},
 };
@@ -113,7 +113,7 @@ const HfrSceneField hfr_scene_fields[] = {
     OBJ("light", 0, light_fields),
     {.key = "technique", .kind = K_TECHNIQUE, .fields = technique_fields, .def = {HFR_TECHNIQUE_FLAT}},
     OBJ("output", 0, output_fields),
-    VEC("background", background, 3, R_GE0, 0, 0, 0),
+    VEC("background", background, 3, R_LEVEL, 0, 0, 0),
     {0},
 };
 /* clang-format on */

@@ -47,6 +47,17 @@ typedef struct HfrSceneField {
 #define R_GE0 {.lo = 0, .lo_set = 1}
 #define R_OPEN(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1, .lo_open = 1, .hi_open = 1}
 #define R_CLOSED(a, b) {.lo = (a), .hi = (b), .lo_set = 1, .hi_set = 1}
+/* Ranges that a float32 kernel carries (docs/decisions.md, "Scene numbers"): with every length
+ * and level within 1e6 (and positive lengths at least 1e-6) the kernels' products of two or
+ * three of them stay far from FLT_MAX and from denormals, so no intermediate overflows to inf
+ * or underflows to 0 and then NaN. Directions are normalised in double on load, so any finite
+ * float will do for them. */
+#define HFR_SCENE_MAX_LENGTH 1e6
+#define HFR_SCENE_MIN_LENGTH 1e-6
+#define R_COORD R_CLOSED(-HFR_SCENE_MAX_LENGTH, HFR_SCENE_MAX_LENGTH)
+#define R_LENGTH R_CLOSED(HFR_SCENE_MIN_LENGTH, HFR_SCENE_MAX_LENGTH)
+#define R_LEVEL R_CLOSED(0, HFR_SCENE_MAX_LENGTH)
+#define R_POSITIVE_LEVEL {.lo = 0, .hi = HFR_SCENE_MAX_LENGTH, .lo_set = 1, .hi_set = 1, .lo_open = 1}
 /* clang-format on */
 
 extern const HfrSceneField hfr_scene_fields[];          /* the top level */

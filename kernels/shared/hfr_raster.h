@@ -6,7 +6,7 @@
  * b = d.up / |up|^2, z = d.forward; the camera model of hfr_primary.h then puts p at
  * screen (a / z, b / z) in [-1, 1]^2 and at raster x = (a / z + 1) W / 2, y = (1 - b / z) H / 2,
  * whose pixel centres (x + 1/2, y + 1/2) are hfr_primary_direction's. Triangles are clipped to
- * z >= HFR_RASTER_NEAR and to a guard band |a|, |b| <= HFR_RASTER_GUARD_BAND z (Sutherland &
+ * z >= near (the camera's near_z) and to a guard band |a|, |b| <= HFR_RASTER_GUARD_BAND z (Sutherland &
  * Hodgman 1974), so every snapped coordinate stays well inside 32 bits and every edge
  * function inside 64 (`long`, 64-bit in OpenCL C and on LP64 hosts). */
 #ifndef HFR_RASTER_H
@@ -31,11 +31,11 @@ HFR_INLINE hfr_float4 hfr_raster_clip_coords(const HfrCameraParams *cam, hfr_flo
 }
 
 /* Signed distance (scaled) of clip point c to clip plane k: >= 0 inside. */
-HFR_INLINE float hfr_raster_plane(hfr_float4 c, int k)
+HFR_INLINE float hfr_raster_plane(hfr_float4 c, int k, float near_z)
 {
     float g = HFR_RASTER_GUARD_BAND * c.z;
     switch (k) {
-    case 0: return c.z - HFR_RASTER_NEAR;
+    case 0: return c.z - near_z;
     case 1: return g - c.x;
     case 2: return g + c.x;
     case 3: return g - c.y;
@@ -43,51 +43,56 @@ HFR_INLINE float hfr_raster_plane(hfr_float4 c, int k)
     }
 }
 
-HFR_INLINE int hfr_raster_inside_all(hfr_float4 c)
+HFR_INLINE int hfr_raster_inside_all(hfr_float4 c, float near_z)
 {
     for (int k = 0; k < 5; k++)
-        if (hfr_raster_plane(c, k) < 0.0f)
+        if (hfr_raster_plane(c, k, near_z) < 0.0f)
             return 0;
     return 1;
 }
 
 /* The crossing of edge (in, out) with plane k, always computed from the inside end, so two
  * triangles sharing the edge get the same point. */
-HFR_INLINE hfr_float4 hfr_raster_crossing(hfr_float4 in, hfr_float4 out, int k)
+HFR_INLINE hfr_float4 hfr_raster_crossing(hfr_float4 in, hfr_float4 out, int k, float near_z)
 {
-    float di = hfr_raster_plane(in, k), dout = hfr_raster_plane(out, k);
+    float di = hfr_raster_plane(in, k, near_z), dout = hfr_raster_plane(out, k, near_z);
     float t = di / (di - dout);
     return hfr_vec3(in.x + (out.x - in.x) * t, in.y + (out.y - in.y) * t, in.z + (out.z - in.z) * t);
 }
 
 /* Sutherland-Hodgman against plane k: poly (n vertices) into out; returns the new count. */
-HFR_INLINE int hfr_raster_clip_plane(const hfr_float4 *poly, int n, int k, hfr_float4 *out)
+HFR_INLINE int hfr_raster_clip_plane(const hfr_float4 *poly, int n, int k, float near_z,
+                                     hfr_float4 *out)
 {
     int m = 0;
     for (int i = 0; i < n && i < HFR_RASTER_MAX_CLIP_VERTS; i++) {
         hfr_float4 cur = poly[i], next = poly[(i + 1) % n];
-        int cur_in = hfr_raster_plane(cur, k) >= 0.0f, next_in = hfr_raster_plane(next, k) >= 0.0f;
+        int cur_in = hfr_raster_plane(cur, k, near_z) >= 0.0f;
+        int next_in = hfr_raster_plane(next, k, near_z) >= 0.0f;
         if (cur_in && m < HFR_RASTER_MAX_CLIP_VERTS)
             out[m++] = cur;
         if (cur_in != next_in && m < HFR_RASTER_MAX_CLIP_VERTS)
-            out[m++] = cur_in ? hfr_raster_crossing(cur, next, k) : hfr_raster_crossing(next, cur, k);
+            out[m++] = cur_in ? hfr_raster_crossing(cur, next, k, near_z)
+                              : hfr_raster_crossing(next, cur, k, near_z);
     }
     return m;
 }
 
 /* Clips triangle (c0, c1, c2) to the view volume; poly receives the convex result (up to
  * HFR_RASTER_MAX_CLIP_VERTS vertices, 0 when nothing is left). */
-HFR_INLINE int hfr_raster_clip(hfr_float4 c0, hfr_float4 c1, hfr_float4 c2, hfr_float4 *poly)
+HFR_INLINE int hfr_raster_clip(hfr_float4 c0, hfr_float4 c1, hfr_float4 c2, float near_z,
+                               hfr_float4 *poly)
 {
     hfr_float4 tmp[HFR_RASTER_MAX_CLIP_VERTS];
     poly[0] = c0;
     poly[1] = c1;
     poly[2] = c2;
-    if (hfr_raster_inside_all(c0) && hfr_raster_inside_all(c1) && hfr_raster_inside_all(c2))
+    if (hfr_raster_inside_all(c0, near_z) && hfr_raster_inside_all(c1, near_z) &&
+        hfr_raster_inside_all(c2, near_z))
         return 3;
     int n = 3;
     for (int k = 0; k < 5 && n > 0; k++) {
-        n = hfr_raster_clip_plane(poly, n, k, tmp);
+        n = hfr_raster_clip_plane(poly, n, k, near_z, tmp);
         for (int i = 0; i < n; i++)
             poly[i] = tmp[i];
     }

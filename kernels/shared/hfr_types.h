@@ -16,7 +16,9 @@ typedef struct HfrCameraParams {
     hfr_float4 forward; /* unit */
     hfr_float4 right;   /* tan(fov/2) * aspect along the camera's right */
     hfr_float4 up;      /* tan(fov/2) along the camera's up */
-    hfr_int width, height, pad0, pad1;
+    hfr_int width, height;
+    float near_z; /* the rasterizer's near plane (camera depth): a fraction of the scene's extent */
+    hfr_int pad0;
 } HfrCameraParams;
 
 /* The base quad; (tangent, bitangent, normal) is a right-handed orthonormal frame. Read only by

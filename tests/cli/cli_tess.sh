@@ -35,10 +35,40 @@ run "$HFR" render "$SCENES/sine.json" --technique tessellation --tess-level 768 
 idiff -q -fail 0 chunked.png whole.png >/dev/null || fail "chunked PNG differs from the one-pass PNG"
 idiff -q -fail 0 chunked.exr whole.exr >/dev/null || fail "chunked EXR differs from the one-pass EXR"
 
+# A camera 0.06 above the quad looking straight down: one patch (1/32 of the quad) spans more
+# than the frame, so at 0.25 px per micro-edge it alone needs more than 16 MiB.
+CLOSE=(--set 'camera.position=[0.01,0.06,0.01]' --set 'camera.look_at=[0.01,0,0]' --set 'camera.up=[0,0,-1]')
 check "one patch over the cap: a one-line error naming technique.tess_memory, nothing written"
-run "$HFR" render "$SCENES/sine.json" --technique tessellation --tess-pixels 0.001 --tess-memory 16 \
-    --width 64 --height 48 -o over.png
+run "$HFR" render "$SCENES/sine.json" --technique tessellation --tess-pixels 0.25 --tess-memory 16 \
+    --width 200 --height 150 "${CLOSE[@]}" -o over.png
 expect_rc 2
 expect_one_line_stderr "technique.tess_memory" "MiB"
 expect_no_file over.png
+
+# Issue 17 item 11: --tess-pixels 1e-30 made 2.15 G micro-triangles at 160x120 (178 s, silent).
+check "a micro-edge finer than HFR_TESS_MIN_PIXELS (0.25): one warning, dicing as at 0.25"
+run "$HFR" render "$SCENES/default.json" --technique tessellation --tess-pixels 1e-30 --width 160 --height 120 \
+    -o fine.png --exr fine.exr --verbose
+expect_rc 0
+[ "$(grep -c "warning: .*technique.tess_pixels 1e-30 is finer .*: using 0.25" "$ERR_FILE")" -eq 1 ] ||
+    fail "no single warning about tess_pixels 1e-30"
+plan_fine=$(grep '^tessellation plan' "$ERR_FILE") || fail "--verbose printed no tessellation plan"
+run "$HFR" render "$SCENES/default.json" --technique tessellation --tess-pixels 0.25 --width 160 --height 120 \
+    -o floor.png --exr floor.exr --verbose
+expect_rc 0
+grep -q "warning" "$ERR_FILE" && fail "tess_pixels 0.25 drew a warning"
+[ "$plan_fine" = "$(grep '^tessellation plan' "$ERR_FILE")" ] || fail "1e-30 planned differently from 0.25"
+idiff -q -fail 0 fine.exr floor.exr >/dev/null || fail "1e-30 rendered differently from 0.25"
+run "$HFR" render "$SCENES/default.json" --technique tessellation --tess-pixels 1e-30 --width 16 --height 12 -q -o q.png
+expect_rc 0
+expect_stderr_empty
+
+check "--verbose prints the plan before the work: ahead of the first progress line"
+run "$HFR" render "$SCENES/default.json" --technique tessellation --tess-pixels 2 --width 64 --height 48 \
+    -o plan.png --verbose --progress
+expect_rc 0
+plan_line=$(grep -n '^tessellation plan (adaptive, 2 px per micro-edge): [0-9]* patches' "$ERR_FILE" | cut -d: -f1)
+progress_line=$(grep -n 'render: *[0-9]*%' "$ERR_FILE" | head -1 | cut -d: -f1)
+[ -n "$plan_line" ] && [ -n "$progress_line" ] && [ "$plan_line" -lt "$progress_line" ] ||
+    fail "the plan is not printed before the work (plan line ${plan_line:-none}, progress ${progress_line:-none})"
 pass

@@ -204,7 +204,7 @@ static void test_override_validation(void)
     check_bad_override("camera.width=0",
                        "camera.width: must be an integer in [1, 16384], got 0 (from the command line)");
     check_bad_override("camera.fov_y=1e999",
-                       "camera.fov_y: must be a finite number, got inf (from the command line)");
+                       "camera.fov_y: must be a finite number in [0.01, 179.99], got inf (from the command line)");
     check_bad_override("camera.fov_y=nan",
                        "camera.fov_y: expected a number, got a string (from the command line)");
     check_bad_override("camra.width=5",

@@ -14,6 +14,7 @@ enum { W = 40, H = 30 };
 
 static ClFixture fx;
 static HfrTessKernels kernels;
+static float near_z = 1e-4f; /* the camera's near plane; check_near_scales changes it */
 
 /* Camera at the origin looking down +z with unit half-extents: clip (a, b, z) = (x, y, z). */
 static HfrCameraParams camera(void)
@@ -24,6 +25,7 @@ static HfrCameraParams camera(void)
     c.right.x = 1.0f;
     c.up.y = 1.0f;
     c.width = W, c.height = H;
+    c.near_z = near_z;
     return c;
 }
 
@@ -223,6 +225,44 @@ static void check_clipping(void)
     CHECK(covered[0] + covered[1] > 50);
 }
 
+/* The near plane scales with the scene (HFR_RASTER_NEAR_FRACTION): a triangle and the camera's
+ * near plane scaled by 2^-20 (exact in float, so every projection is the same) cover the same
+ * pixels; under the old fixed plane (1e-4) the scaled triangle, all of it nearer than 1e-4,
+ * covered none. */
+static void check_near_scales(void)
+{
+    const double s = 1.0 / 1048576.0;
+    HfrTessVertex v[3] = {at(3.2, 4.7, 1.0), at(28.6, 9.1, 1.25), at(11.4, 30.3, 0.75)};
+    HfrTessVertex small[3];
+    for (int k = 0; k < 3; k++) {
+        small[k] = v[k];
+        small[k].position.x = (float)(v[k].position.x * s);
+        small[k].position.y = (float)(v[k].position.y * s);
+        small[k].position.z = (float)(v[k].position.z * s);
+    }
+    static uint64_t big[W * H], tiny[W * H];
+    int covered = 0, same = 1, fixed_plane = 0;
+    for (int pass = 0; pass < 2 && !covered; pass++) { /* the front-facing winding */
+        cl_uint order[3] = {0, pass ? 2u : 1u, pass ? 1u : 2u};
+        near_z = 1e-4f;
+        raster(v, 3, order, 1, 0, 0, big);
+        raster(small, 3, order, 1, 0, 0, tiny);
+        for (int p = 0; p < W * H; p++)
+            fixed_plane += tiny[p] != EMPTY;
+        near_z = (float)(1e-4 * s);
+        raster(small, 3, order, 1, 0, 0, tiny);
+        near_z = 1e-4f;
+        covered = 0, same = 1;
+        for (int p = 0; p < W * H; p++) {
+            covered += big[p] != EMPTY;
+            same &= (big[p] != EMPTY) == (tiny[p] != EMPTY);
+        }
+    }
+    CHECK(covered > 50);
+    CHECK(same);
+    CHECK(fixed_plane == 0);
+}
+
 int main(void)
 {
     if (!cl_fixture_open(&fx))
@@ -234,6 +274,7 @@ int main(void)
     }
     check_mesh();
     check_clipping();
+    check_near_scales();
     hfr_tess_kernels_release(&kernels);
     cl_fixture_close(&fx);
     return test_report("test_raster");

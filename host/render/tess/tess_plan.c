@@ -18,7 +18,7 @@ static void relief_lifts(const HfrRenderParams *p, float lift[2])
 static int project(const HfrRenderParams *p, hfr_float4 world, float xy[2])
 {
     hfr_float4 c = hfr_raster_clip_coords(&p->camera, world);
-    if (!(c.z > HFR_RASTER_NEAR))
+    if (!(c.z > p->camera.near_z))
         return 0;
     xy[0] = (c.x / c.z + 1.0f) * 0.5f * (float)p->camera.width;
     xy[1] = (1.0f - c.y / c.z) * 0.5f * (float)p->camera.height;
@@ -56,7 +56,7 @@ static int culled(const HfrRenderParams *p, const HfrTessPatch *t)
         float s = (float)((k & 1) ? t->s1 : t->s0) / (float)t->den;
         float r = (float)((k & 2) ? t->r1 : t->r0) / (float)t->den;
         hfr_float4 c = hfr_raster_clip_coords(&p->camera, hfr_tess_point(&p->surface, s, r, lift[k >> 2]));
-        float plane[5] = {c.z - HFR_RASTER_NEAR, c.z - c.x, c.z + c.x, c.z - c.y, c.z + c.y};
+        float plane[5] = {c.z - p->camera.near_z, c.z - c.x, c.z + c.x, c.z - c.y, c.z + c.y};
         for (int q = 0; q < 5; q++)
             outside[q] += plane[q] < 0.0f;
     }

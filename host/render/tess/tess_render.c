@@ -1,11 +1,14 @@
 #include "render/tess/tess_render.h"
 
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "cl/cl_launch.h"
 #include "base/proc_memory.h"
 #include "render/tess/tess_plan.h"
 #include "render/tess/tess_stages.h"
+#include "shared/hfr_limits.h"
 
 typedef struct TessDevice {
     HfrTessKernels k;
@@ -13,12 +16,47 @@ typedef struct TessDevice {
     cl_mem patches, vertices, indices;
 } TessDevice;
 
-static void options(const HfrScene *scene, const HfrClContext *ctx, HfrTessOptions *o)
+static void note(const HfrRenderOptions *opt, int warning, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void note(const HfrRenderOptions *opt, int warning, const char *fmt, ...)
+{
+    if (!opt->note)
+        return;
+    char line[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(line, sizeof line, fmt, ap);
+    va_end(ap);
+    opt->note(opt->note_user, warning, line);
+}
+
+static void options(const HfrScene *scene, const HfrClContext *ctx, const HfrRenderOptions *opt,
+                    HfrTessOptions *o)
 {
     o->level = scene->technique.tess_level;
     o->pixels = scene->technique.tess_pixels;
     o->memory_bytes = (uint64_t)scene->technique.tess_memory_mib << 20;
     o->max_alloc = ctx->device.max_alloc;
+    if (o->pixels > 0.0f && o->pixels < HFR_TESS_MIN_PIXELS) {
+        note(opt, 1, "%s: technique.tess_pixels %g is finer than a pixel's sample can tell: using %g",
+             scene->path, (double)o->pixels, (double)HFR_TESS_MIN_PIXELS);
+        o->pixels = HFR_TESS_MIN_PIXELS;
+    }
+}
+
+/* The plan, before the work: how much micro-geometry the frame will make. */
+static void note_plan(const HfrRenderOptions *opt, const HfrTessOptions *o, const HfrTessPlan *plan)
+{
+    char dicing[64];
+    if (o->pixels > 0.0f)
+        snprintf(dicing, sizeof dicing, "adaptive, %g px per micro-edge", (double)o->pixels);
+    else
+        snprintf(dicing, sizeof dicing, "uniform, level %d", o->level);
+    note(opt, 0,
+         "tessellation plan (%s): %d patches (%d culled), %llu vertices, %llu micro-triangles, "
+         "%d chunk(s) of at most %.1f MiB",
+         dicing, plan->patch_count, plan->culled, (unsigned long long)plan->vertices,
+         (unsigned long long)plan->triangles, plan->chunk_count, (double)plan->chunk_bytes_max / 1048576.0);
 }
 
 static HfrStatus allocate(HfrClContext *ctx, const HfrTessPlan *plan, const HfrRenderParams *p,
@@ -102,11 +140,12 @@ HfrStatus hfr_tess_render_hits(HfrClContext *ctx, const HfrScene *scene, const H
     TessDevice d;
     memset(&d, 0, sizeof d);
     HfrTessOptions o;
-    options(scene, ctx, &o);
+    options(scene, ctx, opt, &o);
     HfrTessPlan plan;
     if (hfr_tess_kernels_check_device(&ctx->device, err) ||
         hfr_tess_plan_make(p, &o, scene->path, &plan, err))
         return err->status;
+    note_plan(opt, &o, &plan);
     if (hfr_tess_kernels_create(ctx, !opt->no_cache, &d.k, &frame->build_seconds, err) == HFR_OK &&
         allocate(ctx, &plan, p, &d, err) == HFR_OK)
         run(ctx, &d, &plan, p, b, frame, err);
