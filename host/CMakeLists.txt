@@ -69,6 +69,7 @@ add_library(hfr_core_base STATIC
   study/compare_metrics.c
   study/compare_results.c
   study/compare_images.c
+  study/compare_lock.c
   study/report_results.c
   study/report_text.c
   study/report_embed.c

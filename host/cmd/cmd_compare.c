@@ -14,6 +14,7 @@
 #include "cmd/commands.h"
 #include "study/compare_args.h"
 #include "study/compare_images.h"
+#include "study/compare_lock.h"
 #include "study/compare_metrics.h"
 #include "study/compare_plan.h"
 #include "study/compare_results.h"
@@ -56,6 +57,7 @@ typedef struct Run {
     HfrClContext ctx;
     HfrCompareMetrics metrics;
     HfrCompareResults results;
+    HfrCompareLock lock; /* held from before the results are read until the run ends */
     char images_dir[4200];
     int total, done; /* configurations in the sweep, and passed so far */
 } Run;
@@ -385,12 +387,22 @@ static HfrStatus validate(Run *run, HfrError *err)
     return hfr_compare_results_check(a->out_dir, err);
 }
 
+/* One run per results folder (docs/compare.md): taken as soon as the folder exists, so a
+ * second run into an existing folder stops before it opens the device. */
+static HfrStatus lock_out_dir(Run *run, HfrError *err)
+{
+    if (run->lock.fd >= 0 || !hfr_file_is_dir(run->args->out_dir))
+        return HFR_OK;
+    return hfr_compare_lock_take(run->args->out_dir, &run->lock, err);
+}
+
 /* Folders and results files are created only once the device and kernel are known to work. */
 static HfrStatus open_outputs(Run *run, HfrError *err)
 {
     const char *dir = run->args->out_dir;
     snprintf(run->images_dir, sizeof run->images_dir, "%s/images", dir);
-    if (make_dir(dir, err) != HFR_OK || (run->args->images && make_dir(run->images_dir, err) != HFR_OK))
+    if (make_dir(dir, err) != HFR_OK || lock_out_dir(run, err) != HFR_OK ||
+        (run->args->images && make_dir(run->images_dir, err) != HFR_OK))
         return err->status;
     return hfr_compare_results_open(dir, &run->results, err);
 }
@@ -404,8 +416,11 @@ static void print_paths(const Run *run)
 
 static HfrStatus compare(Run *run, HfrError *err)
 {
-    if (validate(run, err) != HFR_OK || hfr_cl_runtime_open(run->args->device, &run->ctx, err) != HFR_OK)
+    if (validate(run, err) != HFR_OK || lock_out_dir(run, err) != HFR_OK ||
+        hfr_cl_runtime_open(run->args->device, &run->ctx, err) != HFR_OK) {
+        hfr_compare_lock_release(&run->lock);
         return err->status;
+    }
     if (run->args->verbose)
         fprintf(stderr, "compare: device %s (%s, driver %s); %d configurations per view\n", run->ctx.device.name,
                 run->ctx.device.platform_name, run->ctx.device.driver_version, run->config_count);
@@ -415,6 +430,7 @@ static HfrStatus compare(Run *run, HfrError *err)
     hfr_compare_results_close(&run->results);
     hfr_compare_metrics_close(&run->metrics);
     hfr_cl_runtime_close(&run->ctx);
+    hfr_compare_lock_release(&run->lock); /* last: the results are closed */
     return err->status;
 }
 
@@ -430,6 +446,7 @@ HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err)
     }
     memset(&run, 0, sizeof run);
     run.args = &args;
+    run.lock.fd = -1;
     compare(&run, err);
     free(run.sources);
     return err->status;
