@@ -7,7 +7,7 @@
 
 #include "io/image_io.h"
 
-/* FNV-1a, 64 bits: tells apart long keys whose slugs are cut to the same prefix. */
+/* FNV-1a, 64 bits, of the whole key: what tells apart keys whose readable parts agree. */
 static unsigned long long fnv1a(const char *s)
 {
     unsigned long long h = 1469598103934665603ull;
@@ -18,15 +18,17 @@ static unsigned long long fnv1a(const char *s)
 
 void hfr_compare_images_slug(const char *key, char *out, size_t size)
 {
-    /* file names are limited to 255 bytes: long keys keep a prefix and a hash of the rest */
-    size_t len = strlen(key), keep = len > HFR_COMPARE_SLUG_MAX ? HFR_COMPARE_SLUG_MAX - 17 : len;
+    /* the readable part maps many keys to one ("m-1.png" and "m_1.png" both read m_1_png),
+     * so the hash always follows; '-' never occurs in the readable part. File names are
+     * limited to 255 bytes: a long key's readable part is cut. */
+    size_t keep = strlen(key) < HFR_COMPARE_SLUG_MAX - 17 ? strlen(key) : HFR_COMPARE_SLUG_MAX - 17;
     size_t i = 0;
     for (; i < keep && i + 1 < size; i++)
-        out[i] = isalnum((unsigned char)key[i]) ? key[i] : '_';
+        out[i] = isalnum((unsigned char)key[i]) && (unsigned char)key[i] < 128 ? key[i] : '_';
     if (size)
         out[i] = '\0';
-    if (keep < len && i + 1 < size)
-        snprintf(out + i, size - i, "_%016llx", fnv1a(key));
+    if (i + 1 < size)
+        snprintf(out + i, size - i, "-%016llx", fnv1a(key));
 }
 
 void hfr_compare_images_ramp(float t, float rgb[3])

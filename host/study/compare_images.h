@@ -14,9 +14,10 @@
 
 #define HFR_COMPARE_SLUG_MAX 200
 
-/* The config key with every non-alphanumeric character replaced by '_'; a key longer than
- * HFR_COMPARE_SLUG_MAX keeps its first HFR_COMPARE_SLUG_MAX - 17 characters plus "_" and 16
- * hex digits of its hash, so file names stay within the 255-byte limit. */
+/* An image name's stem: the config key with every byte but an ASCII letter or digit replaced
+ * by '_' (its first HFR_COMPARE_SLUG_MAX - 17 characters when longer), then '-' and 16 hex
+ * digits of a 64-bit hash of the whole key, so that keys the readable part maps alike get
+ * distinct names, and names stay within the 255-byte limit. hfr report finds images by it. */
 void hfr_compare_images_slug(const char *key, char *out, size_t size);
 /* The heat map's perceptual ramp (viridis, display-encoded): t in [0, 1], clamped. */
 void hfr_compare_images_ramp(float t, float rgb[3]);

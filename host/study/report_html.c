@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "base/file_util.h"
+#include "study/compare_images.h"
 #include "study/report_embed.h"
 #include "study/report_summary.h"
 #include "version.h"
@@ -313,7 +314,7 @@ static HfrStatus worst_case(HfrReportText *t, const char *dir, const HfrReportRo
     static const char *const kinds[] = {"error", "render"};
     char slug[PATH_SIZE / 2], name[PATH_SIZE], path[PATH_SIZE], label[256];
     int shown = 0;
-    hfr_report_summary_slug(row->config, slug, sizeof slug);
+    hfr_compare_images_slug(row->config, slug, sizeof slug); /* the name compare gave them */
     hfr_report_summary_label(row, label, sizeof label);
     hfr_report_text_append(t, "<h3>");
     hfr_report_text_escape(t, label);

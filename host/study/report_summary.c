@@ -1,7 +1,6 @@
 /* Distinct values, best and worst configurations: the analysis behind the page's tables. */
 #include "study/report_summary.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -134,15 +133,6 @@ int hfr_report_summary_worst(const HfrReportResults *r, int *rows, int n)
         count = count < n ? count + 1 : n;
     }
     return count;
-}
-
-void hfr_report_summary_slug(const char *config, char *out, size_t size)
-{
-    size_t i = 0;
-    for (; config[i] && i + 1 < size; i++)
-        out[i] = isalnum((unsigned char)config[i]) && (unsigned char)config[i] < 128 ? config[i] : '_';
-    if (size)
-        out[i] = '\0';
 }
 
 void hfr_report_summary_label(const HfrReportRow *row, char *out, size_t size)

@@ -45,8 +45,6 @@ int hfr_report_summary_most_accurate(const HfrReportResults *r, const HfrReportV
 /* Up to n row indices with the largest max_uv_texels, largest first, the exact reference and
  * unmeasured rows left out; returns how many. */
 int hfr_report_summary_worst(const HfrReportResults *r, int *rows, int n);
-/* docs/compare.md's image name stem: the config key, non-alphanumerics (bytewise) as '_'. */
-void hfr_report_summary_slug(const char *config, char *out, size_t size);
 /* "pom 32 secant:1": the technique and what sets its cost. */
 void hfr_report_summary_label(const HfrReportRow *row, char *out, size_t size);
 

@@ -74,7 +74,12 @@ run "$HFR" compare "$SCENE" "${SMALL[@]}" --techniques steep --steps 8 --maps si
 expect_rc 0
 expect_stderr_empty
 expect_stdout_exactly img/results.csv img/results.jsonl img/images
-slug=$(echo "$SCENE|sine|40|steep|8|none||64x48" | sed 's/[^A-Za-z0-9]/_/g')
+# the name: the key's readable part, '-', 16 hex digits of the key's hash (docs/compare.md)
+readable=$(echo "$SCENE|sine|40|steep|8|none||64x48" | sed 's/[^A-Za-z0-9]/_/g')
+names=(img/images/"$readable"-????????????????_render.png)
+[ "${#names[@]}" -eq 1 ] && [ -f "${names[0]}" ] || fail "no image named ${readable}-HASH_render.png: $(ls img/images)"
+slug=${names[0]#img/images/}
+slug=${slug%_render.png}
 for f in render.png error.exr error.png layer.png; do expect_file "img/images/${slug}_$f"; done
 expect_image_size "img/images/${slug}_render.png" 64x48
 expect_image_size "img/images/${slug}_layer.png" 64x48

@@ -1,10 +1,11 @@
 /* hfr report's pieces without the command: the results.csv reader (RFC 4180 quoting, torn
- * last line, missing columns), the summary picks, slugs, base64 and HTML escaping. */
+ * last line, missing columns), the summary picks, image names, base64 and HTML escaping. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "study/compare_images.h"
 #include "study/report_embed.h"
 #include "study/report_results.h"
 #include "study/report_summary.h"
@@ -127,8 +128,8 @@ static void test_fixture(const char *data)
     for (int i = 1; i < 6; i++)
         CHECK(r.rows[worst[i - 1]].max_uv >= r.rows[worst[i]].max_uv);
     char slug[512];
-    hfr_report_summary_slug(r.rows[worst[0]].config, slug, sizeof slug);
-    CHECK(strcmp(slug, "relief__demo____v1__bricks_30_parallax___64x48") == 0);
+    hfr_compare_images_slug(r.rows[worst[0]].config, slug, sizeof slug); /* its images' name */
+    CHECK(strncmp(slug, "relief__demo____v1__bricks_30_parallax___64x48-", 47) == 0 && strlen(slug) == 63);
     hfr_report_results_free(&r);
 }
 
@@ -146,9 +147,6 @@ static void test_text(void)
     hfr_report_text_escape(&t, "a<b>&\"c\"'d'");
     CHECK(strcmp(t.data, "a&lt;b&gt;&amp;&quot;c&quot;&#39;d&#39;") == 0);
     hfr_report_text_free(&t);
-    char slug[8];
-    hfr_report_summary_slug("ab|c\xc3\xa9xyz", slug, sizeof slug); /* bytewise, cut to the buffer */
-    CHECK(strcmp(slug, "ab_c__x") == 0);
 }
 
 static void test_listing(const char *data)

@@ -4,6 +4,7 @@
 hfr_add_c_test(test_compare_metrics host hfr_core host/test_compare_metrics.c)
 hfr_add_c_test(test_compare_plan host hfr_core host/test_compare_plan.c)
 hfr_add_c_test(test_compare_results host hfr_core host/test_compare_results.c)
+hfr_add_c_test(test_compare_images host hfr_core host/test_compare_images.c)
 hfr_add_c_test(test_compare_lock host hfr_core host/test_compare_lock.c)
 hfr_add_c_test(test_compare_kernel opencl hfr_core opencl/test_compare_kernel.c)
 hfr_add_cli_test(cli_compare cli_compare.sh)
