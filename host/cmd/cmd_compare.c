@@ -268,7 +268,7 @@ static HfrStatus measure(Run *run, const Source *src, const HfrFrame *ref, const
     if (hfr_compare_metrics_run(&run->metrics, &run->ctx, &p, ref->hits, test->hits, px, err) != HFR_OK ||
         hfr_compare_metrics_reduce(px, n, (double)src->scene.material.depth_scale, stats, err) != HFR_OK)
         return err->status;
-    if (run->args->images)
+    if (run->args->images && hfr_compare_images_check(run->images_dir, key, err) == HFR_OK)
         hfr_compare_images_write(run->images_dir, key, test, px, stats->p99_uv, err);
     return err->status;
 }
@@ -316,6 +316,13 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
 
 /* ---- one view ----------------------------------------------------------------------------- */
 
+static HfrCompareView view_of(const Run *run, const Source *src, double angle)
+{
+    HfrCompareView v = {src->scene_path, src->map_label,
+                        run->args->angle_count ? angle : hfr_compare_plan_elevation(&src->scene)};
+    return v;
+}
+
 static int pending(const Run *run, const HfrCompareView *v)
 {
     char key[HFR_COMPARE_KEY_MAX];
@@ -347,8 +354,7 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
 
 static HfrStatus run_view(Run *run, const Source *src, double angle, HfrError *err)
 {
-    HfrCompareView v = {src->scene_path, src->map_label,
-                        run->args->angle_count ? angle : hfr_compare_plan_elevation(&src->scene)};
+    HfrCompareView v = view_of(run, src, angle);
     HfrFrame ref = {0};
     char key[HFR_COMPARE_KEY_MAX];
     if (pending(run, &v) && render_reference(run, src, &v, angle, &ref, err) != HFR_OK)
@@ -378,13 +384,37 @@ static HfrStatus run_all(Run *run, HfrError *err)
 
 /* ---- the command -------------------------------------------------------------------------- */
 
+/* With --images: every name the sweep will write is free or a regular file, before any work. */
+static HfrStatus check_images(const Run *run, HfrError *err)
+{
+    const HfrCompareArgs *a = run->args;
+    char key[HFR_COMPARE_KEY_MAX];
+    int angles = a->angle_count ? a->angle_count : 1;
+    if (!a->images || !hfr_file_exists(run->images_dir))
+        return HFR_OK;
+    if (!hfr_file_is_dir(run->images_dir))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: not a folder: --images writes its images there", run->images_dir);
+    for (int s = 0; s < run->source_count; s++)
+        for (int i = 0; i < angles; i++) {
+            HfrCompareView v = view_of(run, &run->sources[s], a->angle_count ? a->angles[i] : 0.0);
+            for (int c = 0; c < run->config_count; c++) {
+                hfr_compare_plan_key(&v, &run->configs[c], a->width, a->height, key, sizeof key);
+                if (hfr_compare_images_check(run->images_dir, key, err) != HFR_OK)
+                    return err->status;
+            }
+        }
+    return HFR_OK;
+}
+
 static HfrStatus validate(Run *run, HfrError *err)
 {
     const HfrCompareArgs *a = run->args;
+    snprintf(run->images_dir, sizeof run->images_dir, "%s/images", a->out_dir);
     if (hfr_compare_plan_configs(a, run->configs, &run->config_count, err) != HFR_OK ||
-        load_sources(run, err) != HFR_OK || check_out_dir(a->out_dir, err) != HFR_OK)
+        load_sources(run, err) != HFR_OK || check_out_dir(a->out_dir, err) != HFR_OK ||
+        hfr_compare_results_check(a->out_dir, err) != HFR_OK)
         return err->status;
-    return hfr_compare_results_check(a->out_dir, err);
+    return check_images(run, err);
 }
 
 /* One run per results folder (docs/compare.md): taken as soon as the folder exists, so a
@@ -400,7 +430,6 @@ static HfrStatus lock_out_dir(Run *run, HfrError *err)
 static HfrStatus open_outputs(Run *run, HfrError *err)
 {
     const char *dir = run->args->out_dir;
-    snprintf(run->images_dir, sizeof run->images_dir, "%s/images", dir);
     if (make_dir(dir, err) != HFR_OK || lock_out_dir(run, err) != HFR_OK ||
         (run->args->images && make_dir(run->images_dir, err) != HFR_OK))
         return err->status;

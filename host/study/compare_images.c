@@ -1,9 +1,11 @@
+#define _POSIX_C_SOURCE 200809L /* lstat */
 #include "study/compare_images.h"
 
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "io/image_io.h"
 
@@ -207,4 +209,23 @@ HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFr
         return err->status;
     path_for(dir, key, "layer.png", path, sizeof path);
     return write_layer_png(path, w, h, px, err);
+}
+
+/* The four names hfr_compare_images_write uses, checked before anything is rendered: what is
+ * there must be nothing or a regular file, since a link would be written through (perhaps out
+ * of the results folder) and anything else replaced by a regular file. */
+HfrStatus hfr_compare_images_check(const char *dir, const char *key, HfrError *err)
+{
+    static const char *const suffixes[] = {"render.png", "error.exr", "error.png", "layer.png"};
+    char path[4400];
+    for (int i = 0; i < 4; i++) {
+        struct stat st;
+        path_for(dir, key, suffixes[i], path, sizeof path);
+        if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode))
+            return hfr_error_set(err, HFR_ERR_IO,
+                                 "%s: %s, not a regular file: hfr compare writes only regular files "
+                                 "in its results folder", path,
+                                 S_ISLNK(st.st_mode) ? "a symbolic link" : S_ISDIR(st.st_mode) ? "a folder" : "a special file");
+    }
+    return HFR_OK;
 }

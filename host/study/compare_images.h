@@ -24,6 +24,9 @@ void hfr_compare_images_ramp(float t, float rgb[3]);
 /* The heat map scale's top, texels: max(1, p99 of the uv error). */
 double hfr_compare_images_scale(double p99_uv);
 
+/* Fails (HFR_ERR_IO) when one of the names below is taken by a link, a folder or another
+ * non-regular file; looks only. */
+HfrStatus hfr_compare_images_check(const char *dir, const char *key, HfrError *err);
 /* Writes dir/<slug>_render.png, _error.exr, _error.png and _layer.png. */
 HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFrame *frame,
                                    const HfrPixelError *px, double p99_uv, HfrError *err);

@@ -312,13 +312,32 @@ static HfrStatus check_header(const char *path, const Lines *l, HfrError *err)
     return HFR_OK;
 }
 
+/* Nothing or a regular file: a link's target would be cut on resume and appended to, perhaps
+ * outside the results folder, and anything else cannot hold results (issue 17). */
+static HfrStatus check_regular(const char *path, HfrError *err)
+{
+    struct stat st;
+    if (lstat(path, &st) != 0 || S_ISREG(st.st_mode))
+        return HFR_OK;
+    return hfr_error_set(err, HFR_ERR_IO, "%s: %s, not a regular file: hfr compare writes only regular files "
+                         "in its results folder", path, S_ISLNK(st.st_mode) ? "a symbolic link"
+                                                        : S_ISDIR(st.st_mode) ? "a folder" : "a special file");
+}
+
+static HfrStatus check_both(const HfrCompareResults *r, HfrError *err)
+{
+    if (check_regular(r->csv_path, err) != HFR_OK)
+        return err->status;
+    return check_regular(r->jsonl_path, err);
+}
+
 HfrStatus hfr_compare_results_check(const char *dir, HfrError *err)
 {
     HfrCompareResults r;
     Lines l;
     paths(dir, &r);
-    if (hfr_file_exists(r.csv_path) && hfr_file_is_dir(r.csv_path))
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: is a directory", r.csv_path);
+    if (check_both(&r, err) != HFR_OK)
+        return err->status;
     if (lines_read(r.csv_path, &l, err) == HFR_OK)
         check_header(r.csv_path, &l, err);
     lines_free(&l);
@@ -409,10 +428,10 @@ static HfrStatus open_csv(HfrCompareResults *r, int is_new, HfrError *err)
 
 HfrStatus hfr_compare_results_open(const char *dir, HfrCompareResults *r, HfrError *err)
 {
-    Lines csv;
+    Lines csv = {0};
     memset(r, 0, sizeof *r);
     paths(dir, r);
-    if (lines_read(r->csv_path, &csv, err) == HFR_OK && check_header(r->csv_path, &csv, err) == HFR_OK &&
+    if (check_both(r, err) == HFR_OK && lines_read(r->csv_path, &csv, err) == HFR_OK && check_header(r->csv_path, &csv, err) == HFR_OK &&
         cut(r->csv_path, csv.complete, err) == HFR_OK && load_keys(r, &csv, err) == HFR_OK &&
         open_csv(r, csv.count == 0, err) == HFR_OK)
         sync_jsonl(r, &csv, err);
