@@ -279,6 +279,8 @@ static HfrStatus lines_read(const char *path, Lines *l, HfrError *err)
     for (int n = 0; n < l->count; n++) {
         char *nl = memchr(l->data + start, '\n', size - start);
         *nl = '\0';
+        if (nl > l->data + start && nl[-1] == '\r')
+            nl[-1] = '\0'; /* CRLF, as a spreadsheet or a Windows checkout saves it */
         l->line[n] = l->data + start;
         l->offset[n] = start;
         start = (size_t)(nl - l->data) + 1;

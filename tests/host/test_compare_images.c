@@ -36,6 +36,8 @@ static void test_alike_keys(void)
 static void test_same_key_same_name(void)
 {
     char a[1100], b[1100];
+    hfr_compare_images_slug("s.json|m-1.png|30|steep|8|none||64x48", a, sizeof a);
+    CHECK(strcmp(a, "s_json_m_1_png_30_steep_8_none__64x48-3652393ce7a18ca0") == 0); /* docs/compare.md */
     hfr_compare_images_slug("x|y|45|pom|16|secant:1||32x24", a, sizeof a);
     hfr_compare_images_slug("x|y|45|pom|16|secant:1||32x24", b, sizeof b);
     CHECK(strcmp(a, b) == 0); /* a resumed run finds (and replaces) its own images */
