@@ -14,6 +14,7 @@
 #include "cmd/commands.h"
 #include "study/compare_args.h"
 #include "study/compare_images.h"
+#include "study/compare_lock.h"
 #include "study/compare_metrics.h"
 #include "study/compare_plan.h"
 #include "study/compare_results.h"
@@ -56,6 +57,7 @@ typedef struct Run {
     HfrClContext ctx;
     HfrCompareMetrics metrics;
     HfrCompareResults results;
+    HfrCompareLock lock; /* held from before the results are read until the run ends */
     char images_dir[4200];
     int total, done; /* configurations in the sweep, and passed so far */
 } Run;
@@ -266,7 +268,7 @@ static HfrStatus measure(Run *run, const Source *src, const HfrFrame *ref, const
     if (hfr_compare_metrics_run(&run->metrics, &run->ctx, &p, ref->hits, test->hits, px, err) != HFR_OK ||
         hfr_compare_metrics_reduce(px, n, (double)src->scene.material.depth_scale, stats, err) != HFR_OK)
         return err->status;
-    if (run->args->images)
+    if (run->args->images && hfr_compare_images_check(run->images_dir, key, err) == HFR_OK)
         hfr_compare_images_write(run->images_dir, key, test, px, stats->p99_uv, err);
     return err->status;
 }
@@ -314,6 +316,13 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
 
 /* ---- one view ----------------------------------------------------------------------------- */
 
+static HfrCompareView view_of(const Run *run, const Source *src, double angle)
+{
+    HfrCompareView v = {src->scene_path, src->map_label,
+                        run->args->angle_count ? angle : hfr_compare_plan_elevation(&src->scene)};
+    return v;
+}
+
 static int pending(const Run *run, const HfrCompareView *v)
 {
     char key[HFR_COMPARE_KEY_MAX];
@@ -345,8 +354,7 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
 
 static HfrStatus run_view(Run *run, const Source *src, double angle, HfrError *err)
 {
-    HfrCompareView v = {src->scene_path, src->map_label,
-                        run->args->angle_count ? angle : hfr_compare_plan_elevation(&src->scene)};
+    HfrCompareView v = view_of(run, src, angle);
     HfrFrame ref = {0};
     char key[HFR_COMPARE_KEY_MAX];
     if (pending(run, &v) && render_reference(run, src, &v, angle, &ref, err) != HFR_OK)
@@ -376,21 +384,54 @@ static HfrStatus run_all(Run *run, HfrError *err)
 
 /* ---- the command -------------------------------------------------------------------------- */
 
+/* With --images: every name the sweep will write is free or a regular file, before any work. */
+static HfrStatus check_images(const Run *run, HfrError *err)
+{
+    const HfrCompareArgs *a = run->args;
+    char key[HFR_COMPARE_KEY_MAX];
+    int angles = a->angle_count ? a->angle_count : 1;
+    if (!a->images || !hfr_file_exists(run->images_dir))
+        return HFR_OK;
+    if (!hfr_file_is_dir(run->images_dir))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: not a folder: --images writes its images there", run->images_dir);
+    for (int s = 0; s < run->source_count; s++)
+        for (int i = 0; i < angles; i++) {
+            HfrCompareView v = view_of(run, &run->sources[s], a->angle_count ? a->angles[i] : 0.0);
+            for (int c = 0; c < run->config_count; c++) {
+                hfr_compare_plan_key(&v, &run->configs[c], a->width, a->height, key, sizeof key);
+                if (hfr_compare_images_check(run->images_dir, key, err) != HFR_OK)
+                    return err->status;
+            }
+        }
+    return HFR_OK;
+}
+
 static HfrStatus validate(Run *run, HfrError *err)
 {
     const HfrCompareArgs *a = run->args;
+    snprintf(run->images_dir, sizeof run->images_dir, "%s/images", a->out_dir);
     if (hfr_compare_plan_configs(a, run->configs, &run->config_count, err) != HFR_OK ||
-        load_sources(run, err) != HFR_OK || check_out_dir(a->out_dir, err) != HFR_OK)
+        load_sources(run, err) != HFR_OK || check_out_dir(a->out_dir, err) != HFR_OK ||
+        hfr_compare_results_check(a->out_dir, err) != HFR_OK)
         return err->status;
-    return hfr_compare_results_check(a->out_dir, err);
+    return check_images(run, err);
+}
+
+/* One run per results folder (docs/compare.md): taken as soon as the folder exists, so a
+ * second run into an existing folder stops before it opens the device. */
+static HfrStatus lock_out_dir(Run *run, HfrError *err)
+{
+    if (run->lock.fd >= 0 || !hfr_file_is_dir(run->args->out_dir))
+        return HFR_OK;
+    return hfr_compare_lock_take(run->args->out_dir, &run->lock, err);
 }
 
 /* Folders and results files are created only once the device and kernel are known to work. */
 static HfrStatus open_outputs(Run *run, HfrError *err)
 {
     const char *dir = run->args->out_dir;
-    snprintf(run->images_dir, sizeof run->images_dir, "%s/images", dir);
-    if (make_dir(dir, err) != HFR_OK || (run->args->images && make_dir(run->images_dir, err) != HFR_OK))
+    if (make_dir(dir, err) != HFR_OK || lock_out_dir(run, err) != HFR_OK ||
+        (run->args->images && make_dir(run->images_dir, err) != HFR_OK))
         return err->status;
     return hfr_compare_results_open(dir, &run->results, err);
 }
@@ -404,8 +445,11 @@ static void print_paths(const Run *run)
 
 static HfrStatus compare(Run *run, HfrError *err)
 {
-    if (validate(run, err) != HFR_OK || hfr_cl_runtime_open(run->args->device, &run->ctx, err) != HFR_OK)
+    if (validate(run, err) != HFR_OK || lock_out_dir(run, err) != HFR_OK ||
+        hfr_cl_runtime_open(run->args->device, &run->ctx, err) != HFR_OK) {
+        hfr_compare_lock_release(&run->lock);
         return err->status;
+    }
     if (run->args->verbose)
         fprintf(stderr, "compare: device %s (%s, driver %s); %d configurations per view\n", run->ctx.device.name,
                 run->ctx.device.platform_name, run->ctx.device.driver_version, run->config_count);
@@ -415,6 +459,7 @@ static HfrStatus compare(Run *run, HfrError *err)
     hfr_compare_results_close(&run->results);
     hfr_compare_metrics_close(&run->metrics);
     hfr_cl_runtime_close(&run->ctx);
+    hfr_compare_lock_release(&run->lock); /* last: the results are closed */
     return err->status;
 }
 
@@ -430,6 +475,7 @@ HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err)
     }
     memset(&run, 0, sizeof run);
     run.args = &args;
+    run.lock.fd = -1;
     compare(&run, err);
     free(run.sources);
     return err->status;

@@ -14,15 +14,19 @@
 
 #define HFR_COMPARE_SLUG_MAX 200
 
-/* The config key with every non-alphanumeric character replaced by '_'; a key longer than
- * HFR_COMPARE_SLUG_MAX keeps its first HFR_COMPARE_SLUG_MAX - 17 characters plus "_" and 16
- * hex digits of its hash, so file names stay within the 255-byte limit. */
+/* An image name's stem: the config key with every byte but an ASCII letter or digit replaced
+ * by '_' (its first HFR_COMPARE_SLUG_MAX - 17 characters when longer), then '-' and 16 hex
+ * digits of a 64-bit hash of the whole key, so that keys the readable part maps alike get
+ * distinct names, and names stay within the 255-byte limit. hfr report finds images by it. */
 void hfr_compare_images_slug(const char *key, char *out, size_t size);
 /* The heat map's perceptual ramp (viridis, display-encoded): t in [0, 1], clamped. */
 void hfr_compare_images_ramp(float t, float rgb[3]);
 /* The heat map scale's top, texels: max(1, p99 of the uv error). */
 double hfr_compare_images_scale(double p99_uv);
 
+/* Fails (HFR_ERR_IO) when one of the names below is taken by a link, a folder or another
+ * non-regular file; looks only. */
+HfrStatus hfr_compare_images_check(const char *dir, const char *key, HfrError *err);
 /* Writes dir/<slug>_render.png, _error.exr, _error.png and _layer.png. */
 HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFrame *frame,
                                    const HfrPixelError *px, double p99_uv, HfrError *err);
