@@ -11,6 +11,7 @@ add_library(hfr_base STATIC
   base/error.c
   base/clock.c
   base/file_util.c
+  base/checked_file.c
   base/proc_memory.c
   io/exr_io.c
   scene/scene.c

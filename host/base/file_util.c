@@ -221,7 +221,8 @@ HfrStatus hfr_file_write_atomic(const char *path, const void *data, size_t size,
      * new one, never a renamed but still empty one (ext4's delayed allocation) */
     int failed = put != size || fflush(f) != 0 || fsync(fileno(f)) != 0;
     int e = errno;
-    failed |= fclose(f) != 0;
+    if (fclose(f) != 0 && !failed) /* NFS reports a failed write-back at close */
+        failed = 1, e = errno;
     hfr_file_track_temp(NULL);
     if (failed) {
         remove(tmp);

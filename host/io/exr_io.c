@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/checked_file.h"
 #include "base/file_util.h"
 
 /* The library's own message is more specific than the error code's; the default handler would
@@ -223,39 +224,62 @@ static HfrStatus write_pixels(exr_context_t ctxt, const char *path, int width, i
     return err->status;
 }
 
+/* OpenEXRCore's own writer neither fsyncs nor checks close(): the file goes through ours,
+ * which keeps the first failed write's errno for hfr_checked_file_finish. */
+static int64_t write_checked(exr_const_context_t ctxt, void *user, const void *buf, uint64_t size,
+                             uint64_t offset, exr_stream_error_func_ptr_t error_cb)
+{
+    HfrCheckedFile *f = user;
+    size_t put = hfr_checked_file_pwrite(f, buf, (size_t)size, (int64_t)offset);
+    if (put == size)
+        return (int64_t)put;
+    error_cb(ctxt, EXR_ERR_WRITE_IO, "cannot write %llu bytes: %s", (unsigned long long)size,
+             strerror(f->error));
+    return -1;
+}
+
+/* The header, the pixels, then the chunk offset table (exr_finish): the file is incomplete
+ * until finish succeeds. */
+static HfrStatus write_context(HfrCheckedFile *file, const char *path, int width, int height,
+                               const HfrExrRowSource *src, const HfrExrAttr *attrs, int attr_count,
+                               HfrError *err)
+{
+    exr_context_initializer_t init = make_initializer();
+    init.user_data = file;
+    init.write_fn = write_checked;
+    exr_context_t ctxt = NULL;
+    if (check(exr_start_write(&ctxt, path, EXR_WRITE_FILE_DIRECTLY, &init), path,
+              "cannot create file", err) == HFR_OK &&
+        define_header(ctxt, path, width, height, src, attrs, attr_count, err) == HFR_OK &&
+        write_pixels(ctxt, path, width, height, src, err) == HFR_OK) {
+        HfrStatus st = check(exr_finish(&ctxt), path, "finishing file", err);
+        ctxt = NULL;
+        return st;
+    }
+    if (ctxt)
+        exr_finish(&ctxt);
+    return err->status;
+}
+
 HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
                              const HfrExrAttr *attrs, int attr_count, HfrError *err)
 {
     char tmp[4096];
+    HfrCheckedFile file;
     if (check_write_args(path, width, height, src, attrs, attr_count, err) ||
-        hfr_file_check_writable_dir(path, err) || hfr_file_temp_name(path, tmp, sizeof tmp, err))
+        hfr_file_check_writable_dir(path, err) || hfr_file_temp_name(path, tmp, sizeof tmp, err) ||
+        hfr_checked_file_open(&file, tmp, path, err))
         return err->status;
-
-    exr_context_initializer_t init = make_initializer();
-    exr_context_t ctxt = NULL;
-    HfrStatus st = check(exr_start_write(&ctxt, tmp, EXR_WRITE_FILE_DIRECTLY, &init), path,
-                         "cannot create file", err);
-    if (st)
-        goto fail;
     hfr_file_track_temp(tmp);
-    st = define_header(ctxt, path, width, height, src, attrs, attr_count, err);
-    if (st)
-        goto fail;
-    st = write_pixels(ctxt, path, width, height, src, err);
-    if (st)
-        goto fail;
-    /* finish writes the chunk offset table: the file is incomplete until it succeeds. */
-    st = check(exr_finish(&ctxt), path, "finishing file", err);
-    ctxt = NULL;
-    if (st)
-        goto fail;
-    st = hfr_file_commit(tmp, path, err);
-    hfr_file_track_temp(NULL);
-    return st;
-fail:
-    if (ctxt)
-        exr_finish(&ctxt);
-    remove(tmp);
+    HfrStatus st = write_context(&file, path, width, height, src, attrs, attr_count, err);
+    if (st == HFR_OK)
+        st = hfr_checked_file_finish(&file, path, err);
+    else
+        hfr_checked_file_abandon(&file);
+    if (st == HFR_OK)
+        st = hfr_file_commit(tmp, path, err);
+    else
+        remove(tmp);
     hfr_file_track_temp(NULL);
     return st;
 }

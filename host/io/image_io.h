@@ -52,6 +52,9 @@ typedef int (*HfrImageFillRows)(void *user, int y, int rows, float *dst);
 HfrStatus hfr_image_write_png_rows(const char *path, int width, int height, int channels,
                                    int bits, int srgb, HfrImageFillRows fill, void *user,
                                    HfrError *err);
+/* 1 when path is a regular file that ends in a PNG's IEND chunk (a finished write), for a
+ * resumed run to tell a whole image from one an older hfr left cut short by a full disk. */
+int hfr_image_png_complete(const char *path);
 
 /* Draws text into the image (top-left corner at x, y; size in pixels), in the given colour,
  * with DejaVu Sans or the font file $HFR_FONT names. For labelled grids. */

@@ -3,12 +3,14 @@
 /* error.h and file_util.h have no C++ guards of their own: declare them C before image_io.h
  * pulls error.h in, or hfr_error_set would get C++ linkage. */
 extern "C" {
+#include "base/checked_file.h"
 #include "base/error.h"
 #include "base/file_util.h"
 }
 #include "io/image_io.h"
 #include "io/image_png.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
@@ -274,8 +276,31 @@ bool write_bands(OIIO::ImageOutput &out, OIIO::TypeDesc type, int width, int hei
     return true;
 }
 
-HfrStatus write_file(const char *path, const char *tmp, int width, int height, int channels,
-                     int bits, int srgb, HfrImageFillRows fill, void *user, HfrError *err)
+/* OIIO writes the PNG through this proxy into our checked file: libpng's failed writes are not
+ * always reported by OIIO (a full disk gave a truncated PNG and success), so every write's
+ * result is kept by hfr_checked_file_pwrite instead of trusted to OIIO. */
+class CheckedOutput : public OIIO::Filesystem::IOProxy {
+  public:
+    CheckedOutput(const char *tmp, HfrCheckedFile *file) : IOProxy(tmp, Write), file_(file) {}
+    const char *proxytype() const override { return "hfr-checked"; }
+    size_t write(const void *buf, size_t size) override
+    {
+        size_t put = hfr_checked_file_pwrite(file_, buf, size, m_pos);
+        m_pos += (int64_t)put;
+        return put;
+    }
+    size_t pwrite(const void *buf, size_t size, int64_t offset) override
+    {
+        return hfr_checked_file_pwrite(file_, buf, size, offset);
+    }
+    size_t size() const override { return (size_t)file_->end; }
+
+  private:
+    HfrCheckedFile *file_;
+};
+
+HfrStatus write_file(const char *path, const char *tmp, HfrCheckedFile *file, int width, int height,
+                     int channels, int bits, int srgb, HfrImageFillRows fill, void *user, HfrError *err)
 {
     OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     OIIO::ImageSpec spec(width, height, channels, type);
@@ -284,18 +309,21 @@ HfrStatus write_file(const char *path, const char *tmp, int width, int height, i
     if (srgb)
         spec.attribute("oiio:ColorSpace", "sRGB");
     auto out = OIIO::ImageOutput::create(tmp);
-    if (!out)
+    if (!out || !out->supports("ioproxy"))
         return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO has no PNG writer (%s)",
                              path, one_line(OIIO::geterror()).c_str());
-    bool ok = out->open(tmp, spec);
+    CheckedOutput proxy(tmp, file);
+    bool ok = out->set_ioproxy(&proxy) && out->open(tmp, spec);
     if (ok)
         ok = bits == 8 ? write_bands<uint8_t>(*out, type, width, height, channels, srgb != 0, fill, user)
                        : write_bands<uint16_t>(*out, type, width, height, channels, srgb != 0, fill, user);
     ok = out->close() && ok;
+    if (file->error) /* the OS error says more than OIIO's message */
+        return hfr_checked_file_finish(file, path, err);
     if (!ok)
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write PNG (%s)", path,
                              one_line(out->geterror()).c_str());
-    return HFR_OK;
+    return hfr_image_png_check_end(file, path, err);
 }
 
 HfrStatus write_png_rows(const char *path, int width, int height, int channels, int bits, int srgb,
@@ -306,13 +334,18 @@ HfrStatus write_png_rows(const char *path, int width, int height, int channels, 
     if (hfr_file_check_writable_dir(path, err) != HFR_OK)
         return err->status;
     char tmp[4096];
-    if (hfr_file_temp_name(path, tmp, sizeof tmp, err) != HFR_OK)
+    HfrCheckedFile file;
+    if (hfr_file_temp_name(path, tmp, sizeof tmp, err) != HFR_OK ||
+        hfr_checked_file_open(&file, tmp, path, err) != HFR_OK)
         return err->status;
     hfr_file_track_temp(tmp);
     /* Guarded here too so that an exception still removes the temp file. */
     HfrStatus st = guarded(path, err, [&] {
-        return write_file(path, tmp, width, height, channels, bits, srgb, fill, user, err);
+        return write_file(path, tmp, &file, width, height, channels, bits, srgb, fill, user, err);
     });
+    if (file.fd >= 0 && st == HFR_OK) /* the whole PNG is written: to the disk with it */
+        st = hfr_checked_file_finish(&file, path, err);
+    hfr_checked_file_abandon(&file);
     if (st == HFR_OK)
         st = hfr_file_commit(tmp, path, err);
     else

@@ -1,11 +1,14 @@
 /* image_io.h's whole-image PNG writers and hfr_image_free, in C: the image goes to
  * hfr_image_write_png_rows (image_io_oiio.cpp) as rows read through its own stride, so no copy
- * of it is made. */
+ * of it is made. And the PNG's end, checked after a write and before a resumed run trusts
+ * an image. */
 #include "io/image_png.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/file_util.h"
 #include "io/image_io.h"
 
 HfrStatus hfr_image_png_check(const char *path, int width, int height, int channels, int bits,
@@ -20,6 +23,32 @@ HfrStatus hfr_image_png_check(const char *path, int width, int height, int chann
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: PNG needs 1 to 4 channels, not %d", path,
                              channels);
     return HFR_OK;
+}
+
+/* IEND: length 0, the type, and the CRC of the type (the same in every PNG). */
+static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+enum { PNG_SIGNATURE = 8 };
+
+HfrStatus hfr_image_png_check_end(const HfrCheckedFile *file, const char *path, HfrError *err)
+{
+    unsigned char tail[sizeof iend];
+    if (file->end < PNG_SIGNATURE + (int64_t)sizeof iend ||
+        !hfr_checked_file_pread(file, tail, sizeof tail, file->end - (int64_t)sizeof tail) ||
+        memcmp(tail, iend, sizeof iend) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write: the PNG written (%lld bytes) does "
+                             "not end in its IEND chunk", path, (long long)file->end);
+    return HFR_OK;
+}
+
+int hfr_image_png_complete(const char *path)
+{
+    unsigned char tail[sizeof iend];
+    FILE *f = hfr_file_open_regular(path, NULL);
+    int whole = f && fseek(f, -(long)sizeof tail, SEEK_END) == 0 && ftell(f) >= PNG_SIGNATURE &&
+                fread(tail, 1, sizeof tail, f) == sizeof tail && memcmp(tail, iend, sizeof iend) == 0;
+    if (f)
+        fclose(f);
+    return whole;
 }
 
 /* The first `channels` of each pixel of an image in memory. */

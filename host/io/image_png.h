@@ -3,6 +3,7 @@
 #ifndef HFR_IMAGE_PNG_H
 #define HFR_IMAGE_PNG_H
 
+#include "base/checked_file.h"
 #include "base/error.h"
 
 #ifdef __cplusplus
@@ -12,6 +13,9 @@ extern "C" {
 /* Bit depth, then pixels (width and height > 0), then channels (1 to 4). */
 HfrStatus hfr_image_png_check(const char *path, int width, int height, int channels, int bits,
                               HfrError *err);
+/* A written PNG must end in its IEND chunk: the last check that the writer finished it, made
+ * on the bytes read back from the file (HFR_ERR_IO naming path otherwise). */
+HfrStatus hfr_image_png_check_end(const HfrCheckedFile *file, const char *path, HfrError *err);
 
 #ifdef __cplusplus
 }
