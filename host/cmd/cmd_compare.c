@@ -304,8 +304,10 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
     config_overrides(c, &o);
     if (c->technique != HFR_TECHNIQUE_EXACT && render(run, &o, src->scene_path, &scene, &own, err) == HFR_OK)
         test = &own;
+    /* a finished row that only lacked its images keeps its row: the images are redone alone */
     if (err->status == HFR_OK && measure(run, src, ref, test, key, px, &stats, err) == HFR_OK &&
-        record(run, src, v, c, key, &stats, test, err) == HFR_OK)
+        (hfr_compare_results_has(&run->results, key) ||
+         record(run, src, v, c, key, &stats, test, err) == HFR_OK))
         progress(run, key, &stats, technique_ms(test));
     hfr_render_frame_free(&own);
     free(px);
@@ -314,13 +316,23 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
 
 /* ---- one view ----------------------------------------------------------------------------- */
 
+/* How resume decides: a configuration is done when its row is in the results and, with
+ * --images, its four images are whole; a row is written only after its images, but a folder
+ * from a run without --images, or from an hfr that committed cut-short PNGs on a full disk
+ * (issue 17), has rows without them. */
+static int finished(const Run *run, const char *key)
+{
+    return hfr_compare_results_has(&run->results, key) &&
+           (!run->args->images || hfr_compare_images_complete(run->images_dir, key));
+}
+
 static int pending(const Run *run, const HfrCompareView *v)
 {
     char key[HFR_COMPARE_KEY_MAX];
     int count = 0;
     for (int i = 0; i < run->config_count; i++) {
         hfr_compare_plan_key(v, &run->configs[i], run->args->width, run->args->height, key, sizeof key);
-        count += !hfr_compare_results_has(&run->results, key);
+        count += !finished(run, key);
     }
     return count;
 }
@@ -354,7 +366,7 @@ static HfrStatus run_view(Run *run, const Source *src, double angle, HfrError *e
     for (int i = 0; i < run->config_count && err->status == HFR_OK; i++) {
         hfr_compare_plan_key(&v, &run->configs[i], run->args->width, run->args->height, key, sizeof key);
         run->done++;
-        if (hfr_compare_results_has(&run->results, key))
+        if (finished(run, key))
             progress(run, key, NULL, 0.0);
         else
             run_config(run, src, &v, angle, &run->configs[i], &ref, key, err);

@@ -206,3 +206,18 @@ HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFr
     path_for(dir, key, "layer.png", path, sizeof path);
     return write_layer_png(path, w, h, px, err);
 }
+
+int hfr_compare_images_complete(const char *dir, const char *key)
+{
+    static const char *const pngs[3] = {"render.png", "error.png", "layer.png"};
+    char path[4400];
+    long long w, h;
+    for (int i = 0; i < 3; i++) {
+        path_for(dir, key, pngs[i], path, sizeof path);
+        if (!hfr_image_png_complete(path))
+            return 0;
+    }
+    /* the EXR writer always reported its failures: a readable header is enough */
+    path_for(dir, key, "error.exr", path, sizeof path);
+    return hfr_exr_declared_size(path, &w, &h) == 1;
+}

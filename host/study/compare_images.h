@@ -26,5 +26,8 @@ double hfr_compare_images_scale(double p99_uv);
 /* Writes dir/<slug>_render.png, _error.exr, _error.png and _layer.png. */
 HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFrame *frame,
                                    const HfrPixelError *px, double p99_uv, HfrError *err);
+/* 1 when all four files are there and whole (each PNG ends in IEND, the EXR's header reads):
+ * a resumed run redoes the images of a finished row that lacks them. */
+int hfr_compare_images_complete(const char *dir, const char *key);
 
 #endif

@@ -365,11 +365,37 @@ static int json_has_key(const char *line, const char *key)
     return same;
 }
 
+/* Appends line through the descriptor (no stdio buffer to hold a torn tail and write it out
+ * later), fsyncs, and on any failure cuts the file back to where it was: a row is in a file
+ * whole or not at all (issue 17). *start, when asked, is where the line began. */
+static HfrStatus write_line_at(FILE *f, const char *path, const char *line, off_t *start, HfrError *err)
+{
+    int fd = fileno(f);
+    off_t at = lseek(fd, 0, SEEK_END);
+    size_t size = strlen(line), done = 0;
+    int e = at < 0 ? errno : 0;
+    while (!e && done < size) {
+        ssize_t n = write(fd, line + done, size - done);
+        if (n < 0 && errno != EINTR)
+            e = errno;
+        else if (n > 0)
+            done += (size_t)n;
+    }
+    if (!e && fsync(fd) != 0)
+        e = errno;
+    if (e) {
+        if (at >= 0 && ftruncate(fd, at) == 0)
+            fsync(fd);
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot append: %s", path, strerror(e));
+    }
+    if (start)
+        *start = at;
+    return HFR_OK;
+}
+
 static HfrStatus write_line(FILE *f, const char *path, const char *line, HfrError *err)
 {
-    if (fputs(line, f) == EOF || fflush(f) != 0 || fsync(fileno(f)) != 0)
-        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot append: %s", path, strerror(errno));
-    return HFR_OK;
+    return write_line_at(f, path, line, NULL, err);
 }
 
 /* The JSONL keeps the rows of the CSV in the same order. After a kill it can hold fewer (the
@@ -433,11 +459,15 @@ int hfr_compare_results_has(const HfrCompareResults *r, const char *key)
 HfrStatus hfr_compare_results_append(HfrCompareResults *r, const HfrCompareRecord *rec, HfrError *err)
 {
     char *csv = NULL, *json = NULL;
+    off_t csv_start = -1;
     if (hfr_compare_results_csv_line(rec, &csv, err) == HFR_OK &&
         hfr_compare_results_json_line(rec, &json, err) == HFR_OK &&
-        write_line(r->csv, r->csv_path, csv, err) == HFR_OK &&
+        write_line_at(r->csv, r->csv_path, csv, &csv_start, err) == HFR_OK &&
         write_line(r->jsonl, r->jsonl_path, json, err) == HFR_OK)
         add_key(r, rec->key, err);
+    /* the JSONL failed: the CSV's row goes too, so the two agree and a rerun redoes the row */
+    if (err->status != HFR_OK && csv_start >= 0 && ftruncate(fileno(r->csv), csv_start) == 0)
+        fsync(fileno(r->csv));
     free(csv);
     free(json);
     return err->status;
