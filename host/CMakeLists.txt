@@ -12,6 +12,7 @@ add_library(hfr_base STATIC
   base/clock.c
   base/file_util.c
   base/proc_memory.c
+  base/host_memory.c
   io/exr_io.c
   scene/scene.c
   scene/scene_override.c

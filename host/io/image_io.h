@@ -36,6 +36,18 @@ typedef enum HfrImageKind {
 HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err);
 void hfr_image_free(HfrImage *img);
 
+/* What a texture's header declares, read without decoding a pixel: the frame's memory budget
+ * is checked against it before any texture is decoded (render/frame_budget.h). */
+typedef struct HfrImageInfo {
+    int width, height, channels;
+    int sample_bytes;  /* bytes of one stored sample: 1 (8-bit), 2 (16-bit, half), 4 ... */
+    int float_samples; /* 1: 32-bit float, decoded straight into hfr's floats */
+} HfrImageInfo;
+
+/* The same checks as hfr_image_load up to the pixels (missing, not an image, over the size
+ * limit), then the declared size into *info. */
+HfrStatus hfr_image_probe(const char *path, HfrImageInfo *info, HfrError *err);
+
 /* Writes a PNG (8 or 16 bits) through a temp file and rename. With srgb the linear values are
  * encoded with the sRGB transfer first (OIIO does not apply it when quantising). */
 HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb,

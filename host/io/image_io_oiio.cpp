@@ -128,7 +128,7 @@ HfrStatus guarded(const char *path, HfrError *err, F body)
     try {
         return body();
     } catch (const std::bad_alloc &) {
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory", path);
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: out of host memory in OpenImageIO", path);
     } catch (const std::exception &e) {
         return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO failure: %s", path,
                              one_line(e.what()).c_str());
@@ -193,9 +193,10 @@ class MutedStderr {
     int saved_;
 };
 
-HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err)
+/* Opens the file and reads its header only (OIIO decodes nothing before read_image): the
+ * checks every texture passes before anything is sized by what it declares. */
+HfrStatus open_checked(const char *path, std::unique_ptr<OIIO::ImageInput> &in, HfrError *err)
 {
-    MutedStderr muted;
     struct stat st;
     if (stat(path, &st) != 0)
         return hfr_error_set(err, HFR_ERR_IO, "%s: cannot open: %s", path, std::strerror(errno));
@@ -209,25 +210,59 @@ HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err
     /* Straight (unassociated) values as stored: OIIO would otherwise premultiply PNG/TIFF alpha. */
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
+    in = OIIO::ImageInput::open(path, &config);
     if (!in)
         return hfr_error_set(err, HFR_ERR_INPUT,
                              "%s: not an image file OpenImageIO can read (%s)", path,
                              one_line(OIIO::geterror()).c_str());
-    const OIIO::ImageSpec spec = in->spec();
-    if (check_spec(path, spec, err) != HFR_OK)
-        return err->status;
+    return check_spec(path, in->spec(), err);
+}
 
+HfrStatus probe(const char *path, HfrImageInfo *info, HfrError *err)
+{
+    MutedStderr muted;
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (open_checked(path, in, err) != HFR_OK)
+        return err->status;
+    const OIIO::ImageSpec &spec = in->spec();
+    info->width = spec.width;
+    info->height = spec.height;
+    info->channels = spec.nchannels;
+    info->sample_bytes = (int)spec.format.size();
+    info->float_samples = spec.format == OIIO::TypeDesc::FLOAT;
+    in->close();
+    return HFR_OK;
+}
+
+/* The decode's own allocations fail with a line naming the file, its size and the bytes asked
+ * for (exit 2: the image is too big for this host), not a bare "out of memory". */
+HfrStatus out_of_memory(const char *path, const OIIO::ImageSpec &spec, const char *what,
+                        double bytes, HfrError *err)
+{
+    return hfr_error_set(err, HFR_ERR_INPUT, "%s: out of host memory for the %dx%d image's %s "
+                         "(%.1f MiB)", path, spec.width, spec.height, what, bytes / 1048576.0);
+}
+
+HfrStatus load(const char *path, HfrImageKind kind, HfrImage *out, HfrError *err)
+{
+    MutedStderr muted;
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (open_checked(path, in, err) != HFR_OK)
+        return err->status;
+    const OIIO::ImageSpec spec = in->spec();
     size_t count = (size_t)spec.width * spec.height * spec.nchannels;
     /* malloc'd because hfr_image_free (C callers) frees it; owned here until handed out. */
     std::unique_ptr<float, decltype(&std::free)> px(
         (float *)std::malloc(count * sizeof(float)), &std::free);
     if (!px)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: out of memory for %dx%d image", path,
-                             spec.width, spec.height);
-    if (!read_pixels(*in, kind, px.get()))
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: truncated or corrupt image data (%s)",
-                             path, one_line(in->geterror()).c_str());
+        return out_of_memory(path, spec, "floats", (double)count * sizeof(float), err);
+    try {
+        if (!read_pixels(*in, kind, px.get()))
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: truncated or corrupt image data (%s)",
+                                 path, one_line(in->geterror()).c_str());
+    } catch (const std::bad_alloc &) {
+        return out_of_memory(path, spec, "decoded samples", (double)count * spec.format.size(), err);
+    }
     in->close();
     out->width = spec.width;
     out->height = spec.height;
@@ -357,6 +392,12 @@ extern "C" HfrStatus hfr_image_load(const char *path, HfrImageKind kind, HfrImag
 {
     *out = HfrImage{0, 0, 0, nullptr};
     return guarded(path, err, [&] { return load(path, kind, out, err); });
+}
+
+extern "C" HfrStatus hfr_image_probe(const char *path, HfrImageInfo *info, HfrError *err)
+{
+    *info = HfrImageInfo{0, 0, 0, 0, 0};
+    return guarded(path, err, [&] { return probe(path, info, err); });
 }
 
 extern "C" HfrStatus hfr_image_write_png_rows(const char *path, int width, int height,
