@@ -51,6 +51,7 @@ add_library(hfr_core_base STATIC
   render/derived_maps.c
   render/height_pyramid.c
   render/textures.c
+  render/frame_budget.c
   render/texture_cache.c
   render/frame.c
   render/render.c

@@ -114,9 +114,10 @@ static int clamp_runs(int runs) { return runs < 1 ? 1 : runs > HFR_BENCH_MAX_RUN
  * context kept from an earlier frame (programs, cl_build.c; textures, texture_cache.c) is
  * forgotten first, so build_ms measures the warm disk cache and every frame's wall time
  * includes loading its textures. */
-static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, HfrFrame *f, HfrError *err)
+static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, unsigned long long cap,
+                              HfrFrame *f, HfrError *err)
 {
-    HfrRenderOptions opt = {.quiet = 1}; /* the cache on, as users run it; quiet */
+    HfrRenderOptions opt = {.quiet = 1, .memory_cap = cap}; /* the cache on, as users run it */
     hfr_cl_build_forget(ctx);
     hfr_texture_cache_forget(ctx);
     return hfr_render_frame(ctx, scene, &opt, f, err);
@@ -137,12 +138,12 @@ static HfrStatus not_available(HfrBenchMeasure *m, const HfrScene *scene, HfrErr
 /* One measured OpenCL frame into m->samples[i] (i = -1: the warm-up, which absorbs the program
  * build on a cache miss and the driver's compilation at the first enqueue of each kernel and
  * work size). */
-static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, HfrBenchMeasure *m, int i,
-                               HfrError *err)
+static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, unsigned long long cap,
+                               HfrBenchMeasure *m, int i, HfrError *err)
 {
     HfrFrame f;
     double start = hfr_clock_seconds();
-    if (opencl_frame(ctx, scene, &f, err) != HFR_OK)
+    if (opencl_frame(ctx, scene, cap, &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
         m->samples[i] = sample_of(&f);
@@ -155,11 +156,13 @@ static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, HfrBenc
 }
 
 /* The same for the native renderer (its warm-up: OpenMP's thread pool, the textures' page cache). */
-static HfrStatus native_sample(const HfrScene *scene, HfrBenchMeasure *m, int i, HfrError *err)
+static HfrStatus native_sample(const HfrScene *scene, unsigned long long cap, HfrBenchMeasure *m,
+                               int i, HfrError *err)
 {
     HfrFrame f;
     double start = hfr_clock_seconds();
-    if (hfr_native_render_frame(scene, 1, &f, err) != HFR_OK)
+    HfrRenderOptions opt = {.quiet = 1, .memory_cap = cap}; /* the disk cache on, as opencl_frame's */
+    if (hfr_native_render_frame(scene, &opt, &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
         m->samples[i] = sample_of(&f);
@@ -187,12 +190,12 @@ static void measure_end(HfrBenchMeasure *m)
  * the job unavailable (not_available), any other ends the rotation. */
 static HfrStatus job_sample(HfrClContext *ctx, const HfrBenchJob *j, int i, HfrError *err)
 {
-    if (opencl_sample(ctx, j->scene, j->cl, i, err) != HFR_OK) {
+    if (opencl_sample(ctx, j->scene, j->memory_cap, j->cl, i, err) != HFR_OK) {
         j->cl->runs = 0; /* dropped from the rotation */
         return not_available(j->cl, j->scene, err);
     }
-    if ((j->native && native_sample(j->scene, j->native, i, err) != HFR_OK) ||
-        (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->peer, i, err) != HFR_OK))
+    if ((j->native && native_sample(j->scene, j->memory_cap, j->native, i, err) != HFR_OK) ||
+        (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->memory_cap, j->peer, i, err) != HFR_OK))
         return err->status;
     return HFR_OK;
 }

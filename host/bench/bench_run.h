@@ -48,6 +48,7 @@ typedef struct HfrBenchResult {
 typedef struct HfrBenchJob {
     const HfrScene *scene, *peer_scene;
     HfrBenchMeasure *cl, *native, *peer;
+    unsigned long long memory_cap; /* --memory-cap for its frames (frame_budget.h); 0: none */
 } HfrBenchJob;
 
 /* Measures the jobs in rotation: a warm-up frame of each, then run i of every job before run

@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/frame_budget.h"
+
 static int takes_value(const char *opt)
 {
     static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
@@ -63,13 +65,9 @@ static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char
         return add_steps(a, value, err);
     else if (strcmp(opt, "--refine") == 0)
         return add_derived(a, 4, "technique.refine", value, 1, err);
-    else if (strcmp(opt, "--memory-cap") == 0) {
-        char *end = NULL;
-        double mib = strtod(value, &end);
-        if (end == value || *end != '\0' || !(mib >= 1.0 && mib <= 1048576.0))
-            return hfr_error_set(err, HFR_ERR_INPUT, "--memory-cap %s: expected MiB in [1, 1048576]", value);
-        a->memory_cap = (unsigned long long)(mib * 1048576.0);
-    } else if (strcmp(opt, "--tile") == 0) {
+    else if (strcmp(opt, "--memory-cap") == 0)
+        return hfr_frame_budget_parse_cap(value, &a->memory_cap, err);
+    else if (strcmp(opt, "--tile") == 0) {
         char *end = NULL;
         long side = strtol(value, &end, 10);
         if (end == value || *end != '\0' || side < 1 || side > 65536)

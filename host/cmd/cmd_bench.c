@@ -12,10 +12,12 @@
 #include "base/clock.h"
 #include "cmd/commands.h"
 #include "base/file_util.h"
+#include "render/frame_budget.h"
 #include "render/render.h"
 
 static const char *usage =
-    "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D] [--quiet]\n"
+    "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D]\n"
+    "                 [--memory-cap MiB] [--quiet]\n"
     "  times every technique over a sweep of sizes, steps and dicing rates (bench/README.md);\n"
     "  prints a markdown summary, writes results.json and results.md beside it\n"
     "  --quick   tiny sizes, one technique a family, 2 runs: a smoke test, not a measurement\n"
@@ -23,7 +25,8 @@ static const char *usage =
 
 typedef struct BenchArgs {
     int quick, quiet, help, runs;
-    const char *out, *scene, *device;
+    const char *out, *scene, *device, *memory_cap_text;
+    unsigned long long memory_cap; /* --memory-cap, for every frame and child render */
     char scene_buf[4096];
 } BenchArgs;
 
@@ -47,6 +50,8 @@ static HfrStatus take_value(const char *o, const char *v, BenchArgs *a, HfrError
         a->scene = v;
     else if (strcmp(o, "--device") == 0)
         a->device = v;
+    else if (strcmp(o, "--memory-cap") == 0)
+        return hfr_frame_budget_parse_cap(a->memory_cap_text = v, &a->memory_cap, err);
     else if ((a->runs = atoi(v)) < 1 || a->runs > HFR_BENCH_MAX_RUNS)
         return hfr_error_set(err, HFR_ERR_INPUT, "bench: --runs %s: must be in [1, %d]", v, HFR_BENCH_MAX_RUNS);
     return HFR_OK;
@@ -54,7 +59,7 @@ static HfrStatus take_value(const char *o, const char *v, BenchArgs *a, HfrError
 
 static HfrStatus parse(int argc, char **argv, BenchArgs *a, HfrError *err)
 {
-    static const char *const valued[] = {"-o", "--scene", "--runs", "--device"};
+    static const char *const valued[] = {"-o", "--scene", "--runs", "--device", "--memory-cap"};
     memset(a, 0, sizeof *a);
     a->out = "results.json";
     for (int i = 0; i < argc; i++) {
@@ -124,7 +129,7 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
             (peer && load_case_scene(a, peer, &peer_scenes[k], err) != HFR_OK))
             return err->status;
         HfrBenchJob j = {&scenes[k], peer ? &peer_scenes[k] : NULL, &r->cl,
-                         c->native ? &r->native : NULL, &r->peer};
+                         c->native ? &r->native : NULL, &r->peer, a->memory_cap};
         jobs[k] = j;
     }
     int runs = hfr_bench_cases_runs(plan, &plan->cases[index[0]]); /* alike in a group */
@@ -171,6 +176,8 @@ static int render_args(const BenchArgs *a, const char *dir, int w, int h, char b
     }
     if (a->device)
         args[n++] = "--device", args[n++] = a->device;
+    if (a->memory_cap_text)
+        args[n++] = "--memory-cap", args[n++] = a->memory_cap_text;
     args[n] = NULL;
     return n;
 }

@@ -102,12 +102,12 @@ static void print_memory(const HfrFrame *f)
             "memory peaks) for textures %.3f MB, derived maps %.3f MB, %dx%d pixels x %zu B = "
             "%.1f MB; VmHWM %.1f MB resident, libraries' pages included; at exit %.1f MB: "
             "%.1f MB file-backed (libraries' code and data), %.1f MB anonymous (hfr's buffers, "
-            "libraries' heaps)\n",
+            "libraries' heaps); estimated before decoding: %.1f MB host, %.1f MB device\n",
             (double)anon_peak * mb, (double)f->texture_bytes / 1e6, (double)f->derived_bytes / 1e6,
             f->width, f->height, per_pixel,
             (double)f->width * (double)f->height * (double)per_pixel / 1e6,
             (double)m.peak_kb * mb, (double)m.rss_kb * mb, (double)m.file_kb * mb,
-            (double)m.anon_kb * mb);
+            (double)m.anon_kb * mb, (double)f->budget_host / 1e6, (double)f->budget_device / 1e6);
 }
 
 /* glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): once the
@@ -230,13 +230,13 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;
+    HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
+                            .force_progress = args.progress, .memory_cap = args.memory_cap,
+                            .tile_size = args.tile};
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
-        hfr_native_render_frame(&scene, !args.no_cache, &frame, err);
+        hfr_native_render_frame(&scene, &opt, &frame, err);
     } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
-        HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
-                                .force_progress = args.progress, .memory_cap = args.memory_cap,
-                                .tile_size = args.tile};
         hfr_render_frame(&ctx, &scene, &opt, &frame, err);
         hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
     }

@@ -14,7 +14,16 @@ typedef struct HfrRenderOptions {
     int quiet;     /* errors only */
     int force_progress;
     int tile_size; /* pixels per tile side; 0: hfr_render_tile_extent's choice for the device */
-    unsigned long long memory_cap; /* device bytes a frame may use; 0: the device's global memory */
+    /* --memory-cap: the bytes a frame may use, on the device and on the host alike; 0: the
+     * device's memory and the host's available memory (frame_budget.h) */
+    unsigned long long memory_cap;
+    /* host memory the command holds beside the frame (grid's image, compare's reference frame),
+     * counted in the frame's budget, and what it is, for the message ("the 4000x2000 grid") */
+    unsigned long long held_bytes;
+    const char *held_what;
+    /* set by hfr_render_frame for the tessellation path: the device bytes the budget leaves
+     * the micro-geometry (0: technique.tess_memory alone bounds it) */
+    unsigned long long tess_room;
 } HfrRenderOptions;
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
@@ -38,6 +47,8 @@ typedef struct HfrFrame {
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
     unsigned long long device_bytes; /* the frame's device buffers: textures, derived maps, hits, colour */
     unsigned long long texture_bytes, derived_bytes; /* the maps, their derived maps (textures.h) */
+    /* the frame's memory as estimated before anything was decoded (frame_budget.h) */
+    unsigned long long budget_host, budget_device;
     HfrDerivedReport derived[HFR_DERIVED_MAP_COUNT]; /* how each derived map was got */
     HfrTessStats tess;
 } HfrFrame;

@@ -10,6 +10,7 @@
 #include "base/cpu_affinity.h"
 #include "base/frame_pool.h"
 #include "base/proc_memory.h"
+#include "render/frame_budget.h"
 #include "render/render_params.h"
 #include "shared/hfr_pixel.h"
 #include "render/textures.h"
@@ -75,8 +76,8 @@ static void shade_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, cons
     f->shade_ms = 1e3 * (omp_get_wtime() - t0);
 }
 
-HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
-                                  HfrError *err)
+HfrStatus hfr_native_render_frame(const HfrScene *scene, const HfrRenderOptions *opt,
+                                  HfrFrame *frame, HfrError *err)
 {
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
@@ -88,20 +89,24 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFram
     frame->height = scene->camera.height;
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
     HfrTextures tex;
-    if (hfr_textures_load_images(scene, &tex, err) != HFR_OK)
+    HfrFrameBudget budget;
+    if (hfr_frame_budget_check(scene, NULL, 0, opt, &budget, err) != HFR_OK ||
+        hfr_textures_load_images(scene, &tex, err) != HFR_OK)
         return err->status;
-    if (hfr_textures_derive(scene, disk_cache, &tex, err) != HFR_OK) {
+    if (hfr_textures_derive(scene, !opt->no_cache, &tex, err) != HFR_OK) {
         hfr_textures_free(&tex);
         return err->status;
     }
+    frame->budget_host = budget.host;
     memcpy(frame->derived, tex.derived, sizeof frame->derived);
     frame->rgba = hfr_frame_pool_take(pixels * 4 * sizeof(float), 64);
     frame->hits = hfr_frame_pool_take(pixels * sizeof(HfrHit), 64);
     if (!frame->rgba || !frame->hits) {
         hfr_textures_free(&tex);
         hfr_render_frame_free(frame);
-        return hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
-                             frame->width, frame->height);
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: out of host memory for a %dx%d frame's "
+                             "hit and colour buffers (%.1f MiB)", scene->path, frame->width,
+                             frame->height, (double)pixels * (sizeof(HfrHit) + 4 * sizeof(float)) / 1048576.0);
     }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);

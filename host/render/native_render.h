@@ -13,8 +13,9 @@ int hfr_native_render_selected(const char *selector);
 /* A device record describing the host (for --verbose and the EXR header). */
 void hfr_native_render_describe(HfrClDevice *device);
 /* Same outputs as hfr_render_frame; primary_ms/march_ms/shade_ms are wall times of each loop.
- * disk_cache 0 (--no-cache): derived maps are built, the disk cache left alone. */
-HfrStatus hfr_native_render_frame(const HfrScene *scene, int disk_cache, HfrFrame *frame,
-                                  HfrError *err);
+ * Of opt: no_cache (derived maps built, the disk cache left alone) and the budget's fields
+ * (memory_cap, held_bytes: frame_budget.h, checked before anything is decoded). */
+HfrStatus hfr_native_render_frame(const HfrScene *scene, const HfrRenderOptions *opt,
+                                  HfrFrame *frame, HfrError *err);
 
 #endif

@@ -14,6 +14,7 @@
 #include "base/frame_pool.h"
 #include "cl/kernel_variant.h"
 #include "base/progress.h"
+#include "render/frame_budget.h"
 #include "render/render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
 #include "render/stages.h"
@@ -275,39 +276,34 @@ static void *frame_array(const HfrClContext *ctx, size_t bytes)
     return hfr_frame_pool_take(bytes, align);
 }
 
-/* The frame's device buffers must fit the cap (--memory-cap, else the device's memory) and each
- * the device's largest allocation: a clear error before any allocation, never a driver crash. */
-static HfrStatus check_device_memory(const HfrClContext *ctx, const HfrScene *scene,
-                                     const HfrTextures *tex, const HfrRenderOptions *opt,
-                                     size_t pixels, int base_frames, HfrError *err)
+static HfrStatus budget_of(const HfrClContext *ctx, const HfrScene *scene,
+                           const HfrRenderOptions *opt, HfrFrameBudget *b, HfrError *err)
 {
-    unsigned long long texels = (unsigned long long)tex->height.width * tex->height.height;
-    unsigned long long hits = pixels * sizeof(HfrHit), rgba = pixels * 4ull * sizeof(float);
-    unsigned long long frames = base_frames ? pixels * sizeof(HfrBaseFrame) : 0u;
-    unsigned long long textures =
-        sizeof(float) * (texels + (unsigned long long)tex->pyramid.params.total +
-                         4ull * tex->albedo.width * tex->albedo.height +
-                         4ull * tex->normal.width * tex->normal.height);
-    unsigned long long need = frames + hits + rgba + textures;
-    /* A CPU device's memory is the host's, shared with the rest of the process (libraries, the
-     * textures' host copies while they upload, the outputs): a frame may take half of it. */
-    unsigned long long cap = opt->memory_cap ? opt->memory_cap
-                           : (unsigned long long)ctx->device.global_mem /
-                                 ((ctx->device.type & CL_DEVICE_TYPE_CPU) ? 2u : 1u);
-    unsigned long long biggest = frames > hits ? frames : hits;
-    biggest = biggest > rgba ? biggest : rgba;
-    const double mib = 1048576.0;
-    if (need > cap)
-        return hfr_error_set(err, HFR_ERR_INPUT,
-                             "%s: a %dx%d frame needs %.1f MiB of device memory, over the %s of %.1f MiB "
-                             "(render smaller, or raise --memory-cap)", scene->path, scene->camera.width,
-                             scene->camera.height, (double)need / mib,
-                             opt->memory_cap ? "--memory-cap" : "device's budget", (double)cap / mib);
-    if (ctx->device.max_alloc && biggest > (unsigned long long)ctx->device.max_alloc)
-        return hfr_error_set(err, HFR_ERR_INPUT,
-                             "%s: a %dx%d frame needs a %.1f MiB buffer, over the device's largest "
-                             "allocation of %.1f MiB (render smaller)", scene->path, scene->camera.width,
-                             scene->camera.height, (double)biggest / mib, (double)ctx->device.max_alloc / mib);
+    HfrKernelVariant variant;
+    if (hfr_kernel_variant_choose(ctx->device.type, &variant, err))
+        return err->status;
+    return hfr_frame_budget_check(scene, &ctx->device, variant != HFR_KERNEL_VARIANT_SIMD, opt, b,
+                                  err);
+}
+
+HfrStatus hfr_render_check_budget(const HfrClContext *ctx, const HfrScene *scene,
+                                  const HfrRenderOptions *opt, HfrError *err)
+{
+    HfrFrameBudget b;
+    return budget_of(ctx, scene, opt, &b, err);
+}
+
+/* The whole frame against the budget before anything is decoded or allocated (frame_budget.h);
+ * what it leaves the device bounds the tessellation's micro-geometry. */
+static HfrStatus check_budget(const HfrClContext *ctx, const HfrScene *scene,
+                              HfrRenderOptions *opt, HfrFrame *frame, HfrError *err)
+{
+    HfrFrameBudget b;
+    if (budget_of(ctx, scene, opt, &b, err) != HFR_OK)
+        return err->status;
+    opt->tess_room = b.device_cap > b.device ? b.device_cap - b.device : 1u; /* 0: no bound */
+    frame->budget_host = b.host;
+    frame->budget_device = b.device;
     return HFR_OK;
 }
 
@@ -329,7 +325,7 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
 /* The source of a derived map back from the device, for kept textures whose host copies are
  * gone (a frame that needs a map the earlier frames did not). */
 static HfrStatus read_source(HfrClContext *ctx, const FrameDevice *d, const HfrTextures *meta,
-                             HfrImage *img, HfrError *err)
+                             const char *meta_path, HfrImage *img, HfrError *err)
 {
     img->width = meta->height.width;
     img->height = meta->height.height;
@@ -337,7 +333,8 @@ static HfrStatus read_source(HfrClContext *ctx, const FrameDevice *d, const HfrT
     size_t bytes = (size_t)img->width * (size_t)img->height * sizeof(float);
     img->pixels = malloc(bytes);
     if (!img->pixels)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory reading the height map back");
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: out of host memory reading the %dx%d height map "
+                             "back (%.1f MiB)", meta_path, img->width, img->height, (double)bytes / 1048576.0);
     cl_int rc = clEnqueueReadBuffer(ctx->queue, d->buffers.height, CL_TRUE, 0, bytes, img->pixels,
                                     0, NULL, NULL);
     return rc == CL_SUCCESS ? HFR_OK : hfr_cl_errors_fail(err, "clEnqueueReadBuffer(height map)", rc);
@@ -361,7 +358,7 @@ static HfrStatus derive_one(HfrClContext *ctx, const HfrScene *scene, const HfrR
     HfrImage back;
     memset(&back, 0, sizeof back);
     const HfrImage *src = hfr_textures_source(tex, hfr_derived_map_kind(id)->source);
-    if (needed && d->textures_kept && read_source(ctx, d, tex, &back, err) == HFR_OK)
+    if (needed && d->textures_kept && read_source(ctx, d, tex, scene->material.height_map, &back, err) == HFR_OK)
         src = &back;
     if (err->status == HFR_OK &&
         hfr_derived_map_make(id, scene, src, !opt->no_cache, &map, err) == HFR_OK)
@@ -408,11 +405,17 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     memset(&d, 0, sizeof d);
     char key[3 * HFR_SCENE_PATH_MAX + 256]; /* the textures' identity (texture_cache.h) */
     int keyed = !opt->no_cache && hfr_texture_cache_key(scene, key, sizeof key);
+    HfrRenderOptions frame_opt = *opt;
+    if (check_budget(ctx, scene, &frame_opt, frame, err) != HFR_OK)
+        return err->status;
+    opt = &frame_opt;
     if (device_build(ctx, opt, &d, frame, err) != HFR_OK) {
         device_release(&d);
         return err->status;
     }
     d.textures_kept = keyed && hfr_texture_cache_get(ctx, key, &tex, &d.buffers);
+    if (!d.textures_kept)
+        hfr_texture_cache_forget(ctx); /* another frame's textures: not held beside these */
     if (!d.textures_kept && hfr_textures_load_images(scene, &tex, err) != HFR_OK) {
         device_release(&d);
         return err->status;
@@ -425,18 +428,15 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     HfrTextures meta = tex; /* sizes, flags, reports, for the cache: the upload frees tex */
     frame->texture_bytes = hfr_textures_map_bytes(&meta);
     frame->derived_bytes = hfr_textures_derived_bytes(&meta);
-    if (check_device_memory(ctx, scene, &tex, opt, pixels, !d.simd, err) != HFR_OK) {
-        device_release(&d);
-        hfr_textures_free(&tex);
-        return err->status;
-    }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
     frame->rgba = frame_array(ctx, pixels * 4 * sizeof(float));
     frame->hits = frame_array(ctx, pixels * sizeof(HfrHit));
     if (!frame->rgba || !frame->hits)
-        hfr_error_set(err, HFR_ERR_INPUT, "%dx%d: not enough host memory for the frame",
-                      frame->width, frame->height);
+        hfr_error_set(err, HFR_ERR_INPUT, "%s: out of host memory for a %dx%d frame's %s (%.1f MiB)",
+                      scene->path, frame->width, frame->height,
+                      frame->rgba ? "hit buffer" : "colour buffer",
+                      (double)pixels * (frame->rgba ? sizeof(HfrHit) : 4 * sizeof(float)) / 1048576.0);
     else
         render_on_device(ctx, scene, opt, &params, &tex, &d, frame, err);
     frame->device_bytes = device_bytes(&d);

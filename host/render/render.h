@@ -18,6 +18,11 @@
  * a frame rather than once per small tile (bench/simd_notes.md, "Launch size"). */
 void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_t extent[2]);
 
+/* The check hfr_render_frame makes first (frame_budget.h, with the device's kernel variant): for
+ * a command that must know before it writes anything that a frame of this scene fits. */
+HfrStatus hfr_render_check_budget(const HfrClContext *ctx, const HfrScene *scene,
+                                  const HfrRenderOptions *opt, HfrError *err);
+
 /* Renders the scene into frame (frame.h): textures and derived maps to the device, then the
  * stages tile by tile and the read-back. */
 HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRenderOptions *opt,

@@ -13,11 +13,16 @@ typedef struct TessDevice {
     cl_mem patches, vertices, indices;
 } TessDevice;
 
-static void options(const HfrScene *scene, const HfrClContext *ctx, HfrTessOptions *o)
+/* The micro-geometry's cap: technique.tess_memory, lowered to what the frame's budget leaves
+ * (frame_budget.h), so that the chunks fit beside the textures and the frame's buffers. */
+static void options(const HfrScene *scene, const HfrClContext *ctx, const HfrRenderOptions *opt,
+                    HfrTessOptions *o)
 {
     o->level = scene->technique.tess_level;
     o->pixels = scene->technique.tess_pixels;
     o->memory_bytes = (uint64_t)scene->technique.tess_memory_mib << 20;
+    if (opt->tess_room && opt->tess_room < o->memory_bytes)
+        o->memory_bytes = opt->tess_room;
     o->max_alloc = ctx->device.max_alloc;
 }
 
@@ -102,7 +107,7 @@ HfrStatus hfr_tess_render_hits(HfrClContext *ctx, const HfrScene *scene, const H
     TessDevice d;
     memset(&d, 0, sizeof d);
     HfrTessOptions o;
-    options(scene, ctx, &o);
+    options(scene, ctx, opt, &o);
     HfrTessPlan plan;
     if (hfr_tess_kernels_check_device(&ctx->device, err) ||
         hfr_tess_plan_make(p, &o, scene->path, &plan, err))
