@@ -26,7 +26,7 @@ static const char *usage =
     "                   [--refine LIST] [--tess-level LIST] [--tess-pixels LIST]\n"
     "                   [--angles LIST] [--maps LIST] [--width W --height H]\n"
     "                   [--images] [--device D] [--set key.path=value]... [--no-cache]\n"
-    "                   [--quiet|--verbose]\n"
+    "                   [--memory-cap MiB] [--quiet|--verbose]\n"
     "  LISTs are comma-separated; see docs/compare.md\n";
 
 #define OWN_SETS 14 /* the overrides compare adds to the user's */
@@ -137,18 +137,18 @@ static void config_overrides(const HfrCompareConfig *c, Overrides *o)
 
 /* ---- validation --------------------------------------------------------------------------- */
 
+/* The size its header declares: nothing is decoded before a frame's budget is checked. */
 static HfrStatus height_map_size(const HfrScene *scene, int *w, int *h, HfrError *err)
 {
-    HfrImage img;
+    HfrImageInfo info;
     HfrError inner;
     *w = *h = 1; /* no height map: the 1x1 placeholder the renderer uses */
     if (!scene->material.height_map[0])
         return HFR_OK;
     hfr_error_clear(&inner);
-    if (hfr_image_load(scene->material.height_map, HFR_IMAGE_DATA, &img, &inner) != HFR_OK)
+    if (hfr_image_probe(scene->material.height_map, &info, &inner) != HFR_OK)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: material.height_map: %s", scene->path, inner.message);
-    *w = img.width, *h = img.height;
-    hfr_image_free(&img);
+    *w = info.width, *h = info.height;
     return HFR_OK;
 }
 
@@ -186,7 +186,8 @@ static HfrStatus load_sources(Run *run, HfrError *err)
     int maps = a->map_count ? a->map_count : 1;
     run->sources = calloc((size_t)(a->scene_count * maps), sizeof *run->sources);
     if (!run->sources)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "compare: out of host memory");
+        return hfr_error_set(err, HFR_ERR_INPUT, "compare: out of host memory for %d sources",
+                             a->scene_count * maps);
     for (int i = 0; i < a->scene_count; i++)
         for (int m = 0; m < maps; m++)
             if (load_source(a, a->scenes[i], a->map_count ? &a->maps[m] : NULL,
@@ -228,10 +229,14 @@ static HfrStatus make_dir(const char *dir, HfrError *err)
 
 /* ---- one configuration -------------------------------------------------------------------- */
 
-static HfrStatus render(Run *run, const Overrides *o, const char *scene_path, HfrScene *scene,
-                        HfrFrame *frame, HfrError *err)
+/* held: the host bytes the view holds beside this frame (the reference frame and the per-pixel
+ * errors, while a configuration renders), for the frame's budget. */
+static HfrStatus render(Run *run, const Overrides *o, const char *scene_path, unsigned long long held,
+                        HfrScene *scene, HfrFrame *frame, HfrError *err)
 {
-    HfrRenderOptions opt = {.no_cache = run->args->no_cache, .quiet = 1};
+    HfrRenderOptions opt = {.no_cache = run->args->no_cache, .quiet = 1,
+                            .memory_cap = run->args->memory_cap, .held_bytes = held,
+                            .held_what = held ? "the reference frame and the per-pixel errors" : NULL};
     if (hfr_scene_load(scene_path, o->list, o->count, scene, err) != HFR_OK)
         return err->status;
     return hfr_render_frame(&run->ctx, scene, &opt, frame, err);
@@ -299,10 +304,13 @@ static HfrStatus run_config(Run *run, const Source *src, const HfrCompareView *v
     size_t n = (size_t)ref->width * (size_t)ref->height;
     HfrPixelError *px = malloc(n * sizeof *px);
     if (!px)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "compare: out of host memory");
+        return hfr_error_set(err, HFR_ERR_INPUT, "compare: out of host memory for the per-pixel "
+                             "errors of a %dx%d frame (%.1f MiB)", ref->width, ref->height,
+                             (double)(n * sizeof *px) / 1048576.0);
+    unsigned long long held = n * (sizeof *px + sizeof(HfrHit) + 4 * sizeof(float));
     view_overrides(run, src, angle, &o);
     config_overrides(c, &o);
-    if (c->technique != HFR_TECHNIQUE_EXACT && render(run, &o, src->scene_path, &scene, &own, err) == HFR_OK)
+    if (c->technique != HFR_TECHNIQUE_EXACT && render(run, &o, src->scene_path, held, &scene, &own, err) == HFR_OK)
         test = &own;
     if (err->status == HFR_OK && measure(run, src, ref, test, key, px, &stats, err) == HFR_OK &&
         record(run, src, v, c, key, &stats, test, err) == HFR_OK)
@@ -334,7 +342,7 @@ static HfrStatus render_reference(Run *run, const Source *src, const HfrCompareV
                                     {HFR_COMPARE_TESS_NONE, 0, 0.0}};
     view_overrides(run, src, angle, &o);
     config_overrides(&exact, &o);
-    if (render(run, &o, src->scene_path, &scene, ref, err) == HFR_OK && run->args->verbose) {
+    if (render(run, &o, src->scene_path, 0, &scene, ref, err) == HFR_OK && run->args->verbose) {
         char angle_text[64];
         hfr_compare_plan_angle_text(v->angle_deg, angle_text, sizeof angle_text);
         fprintf(stderr, "compare: reference %s|%s|%s (exact, %dx%d): march %.3f ms\n", v->scene_label,
@@ -385,6 +393,24 @@ static HfrStatus validate(Run *run, HfrError *err)
     return hfr_compare_results_check(a->out_dir, err);
 }
 
+/* Each source's reference frame (exact, with its max-mipmap) beside what a configuration's
+ * frame holds with it, against the budget: a view too big is refused before any folder or
+ * results file is made (a configuration's own frame is checked again when it renders). */
+static HfrStatus check_budgets(const Run *run, HfrError *err)
+{
+    static HfrScene scene;
+    unsigned long long pixels = (unsigned long long)run->args->width * (unsigned long long)run->args->height;
+    HfrRenderOptions opt = {.no_cache = run->args->no_cache, .memory_cap = run->args->memory_cap,
+                            .held_bytes = pixels * (sizeof(HfrPixelError) + sizeof(HfrHit) + 4 * sizeof(float)),
+                            .held_what = "the reference frame and the per-pixel errors"};
+    for (int i = 0; i < run->source_count && err->status == HFR_OK; i++) {
+        scene = run->sources[i].scene;
+        scene.technique.id = HFR_TECHNIQUE_EXACT;
+        hfr_render_check_budget(&run->ctx, &scene, &opt, err);
+    }
+    return err->status;
+}
+
 /* Folders and results files are created only once the device and kernel are known to work. */
 static HfrStatus open_outputs(Run *run, HfrError *err)
 {
@@ -409,7 +435,8 @@ static HfrStatus compare(Run *run, HfrError *err)
     if (run->args->verbose)
         fprintf(stderr, "compare: device %s (%s, driver %s); %d configurations per view\n", run->ctx.device.name,
                 run->ctx.device.platform_name, run->ctx.device.driver_version, run->config_count);
-    if (hfr_compare_metrics_open(&run->ctx, !run->args->no_cache, &run->metrics, err) == HFR_OK &&
+    if (check_budgets(run, err) == HFR_OK &&
+        hfr_compare_metrics_open(&run->ctx, !run->args->no_cache, &run->metrics, err) == HFR_OK &&
         open_outputs(run, err) == HFR_OK && run_all(run, err) == HFR_OK)
         print_paths(run);
     hfr_compare_results_close(&run->results);

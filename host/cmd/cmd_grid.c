@@ -15,7 +15,8 @@
 
 static const char *usage =
     "usage: hfr grid SCENE -o grid.png [--techniques a,b,...] [--columns N]\n"
-    "                [--width W --height H] [--device D] [--set key.path=value]... [--quiet]\n"
+    "                [--width W --height H] [--device D] [--set key.path=value]...\n"
+    "                [--memory-cap MiB] [--quiet]\n"
     "  every technique by default; W x H is the size of one cell\n";
 
 typedef struct GridArgs {
@@ -104,24 +105,47 @@ static void blit(HfrImage *grid, const HfrFrame *f, int x0, int y0)
                     f->rgba[4 * ((size_t)y * (size_t)f->width + (size_t)x) + (size_t)c];
 }
 
+/* The grid's image: cells of the first cell's size, `columns` a row. */
+static void grid_extent(const GridArgs *g, int w, int h, int *width, int *height)
+{
+    int rows = (g->count + g->columns - 1) / g->columns;
+    int cols = g->count < g->columns ? g->count : g->columns;
+    *width = w * cols;
+    *height = h * rows;
+}
+
+/* Made once the first cell has rendered: that cell's budget check counted it already. */
+static HfrStatus make_grid(int width, int height, HfrImage *grid, HfrError *err)
+{
+    *grid = (HfrImage){width, height, 3, calloc((size_t)width * (size_t)height * 3, sizeof(float))};
+    if (!grid->pixels)
+        return hfr_error_set(err, HFR_ERR_INPUT, "grid: out of host memory for the %dx%d grid image "
+                             "(%.1f MiB)", width, height, (double)width * height * 3 * sizeof(float) / 1048576.0);
+    return HFR_OK;
+}
+
 static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, HfrImage *grid,
                              HfrError *err)
 {
     static HfrScene scene;
     if (load_cell_scene(g, g->names[index], &scene, err) != HFR_OK)
         return err->status;
-    int w = scene.camera.width, h = scene.camera.height;
-    if (!grid->pixels) {
-        int rows = (g->count + g->columns - 1) / g->columns;
-        int cols = g->count < g->columns ? g->count : g->columns;
-        *grid = (HfrImage){w * cols, h * rows, 3, calloc((size_t)w * cols * (size_t)h * rows * 3, sizeof(float))};
-        if (!grid->pixels)
-            return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
-    }
-    HfrRenderOptions opt = {.no_cache = g->render.no_cache, .quiet = 1};
+    int w = scene.camera.width, h = scene.camera.height, gw, gh;
+    grid_extent(g, w, h, &gw, &gh);
+    /* the grid's image is held beside every cell's frame: the frame's budget counts it */
+    char what[96];
+    snprintf(what, sizeof what, "the %dx%d grid of %d cells", gw, gh, g->count);
+    HfrRenderOptions opt = {.no_cache = g->render.no_cache, .quiet = 1,
+                            .memory_cap = g->render.memory_cap,
+                            .held_bytes = (unsigned long long)gw * (unsigned long long)gh * 3u * sizeof(float),
+                            .held_what = what};
     HfrFrame frame;
     if (hfr_render_frame(ctx, &scene, &opt, &frame, err) != HFR_OK)
         return err->status;
+    if (!grid->pixels && make_grid(gw, gh, grid, err) != HFR_OK) {
+        hfr_render_frame_free(&frame);
+        return err->status;
+    }
     int x0 = (index % g->columns) * w, y0 = (index / g->columns) * h;
     blit(grid, &frame, x0, y0);
     hfr_render_frame_free(&frame);
@@ -138,7 +162,7 @@ HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
     char **rest = calloc((size_t)argc + 1, sizeof *rest);
     int rest_count = 0;
     if (!rest)
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "grid: out of host memory");
+        return hfr_error_set(err, HFR_ERR_INPUT, "grid: out of host memory for its arguments");
     if (parse(argc, argv, &g, rest, &rest_count, err) == HFR_OK && g.render.help)
         fputs(usage, stdout);
     else if (err->status == HFR_OK && !g.render.png)

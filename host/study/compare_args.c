@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "render/frame_budget.h"
 #include "shared/hfr_limits.h"
 
 #ifndef HFR_COMPARE_ASSET_DIR
@@ -263,6 +264,8 @@ static int option_with_value(HfrCompareArgs *a, const char *opt, const char *v, 
         a->device = v;
     else if (strcmp(opt, "--set") == 0)
         add_set(a, v, err);
+    else if (strcmp(opt, "--memory-cap") == 0)
+        hfr_frame_budget_parse_cap(v, &a->memory_cap, err);
     else
         return 0;
     return 1;
@@ -314,7 +317,7 @@ static int takes_value(const char *arg)
 {
     static const char *const opts[] = {"-o", "--techniques", "--steps", "--refine", "--tess-level",
                                        "--tess-pixels", "--angles", "--maps", "--width", "--height",
-                                       "--device", "--set"};
+                                       "--device", "--set", "--memory-cap"};
     for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++)
         if (strcmp(arg, opts[i]) == 0)
             return 1;

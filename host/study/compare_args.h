@@ -63,6 +63,7 @@ typedef struct HfrCompareArgs {
     const char *sets[HFR_SCENE_MAX_SETS];
     int set_count;
     const char *device, *out_dir;
+    unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: the default budgets */
     int images, quiet, verbose, no_cache, help;
 } HfrCompareArgs;
 
