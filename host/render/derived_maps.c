@@ -127,10 +127,13 @@ HfrStatus hfr_derived_map_make(HfrDerivedMapId id, const HfrScene *scene, const 
         return HFR_OK;
     out->count = k->floats(source->width, source->height);
     out->values = out->count ? malloc(out->count * sizeof(float)) : NULL;
+    if (!out->values && out->count)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s of a %dx%d map: out of host memory (%.1f MiB)",
+                             k->name, source->width, source->height,
+                             (double)out->count * sizeof(float) / 1048576.0);
     if (!out->values)
-        return hfr_error_set(err, out->count ? HFR_ERR_INTERNAL : HFR_ERR_INPUT,
-                             "%s: cannot make one for a %dx%d map", k->name, source->width,
-                             source->height);
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot make one for a %dx%d map", k->name,
+                             source->width, source->height);
     if (build_or_load(k, source, disk_cache, out, err) != HFR_OK)
         hfr_derived_map_free(out);
     return err->status;

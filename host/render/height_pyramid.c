@@ -107,7 +107,7 @@ HfrStatus hfr_height_pyramid_build(const float *texels, int width, int height, i
     if (!out->values) {
         int total = out->params.total;
         memset(out, 0, sizeof *out);
-        return hfr_error_set(err, HFR_ERR_INTERNAL,
+        return hfr_error_set(err, HFR_ERR_INPUT,
                              "height pyramid: out of host memory (%d floats)", total);
     }
     build_all(texels, width, height, address, convention, &out->params, out->values);

@@ -14,8 +14,8 @@ typedef struct HfrHeightPyramid {
 /* Builds the pyramid of a width x height single-channel map (`texels` as stored, rows top to
  * bottom) for HFR_ADDRESS_WRAP_MODE or HFR_ADDRESS_CLAMP_MODE and HFR_CONVENTION_HEIGHT or
  * HFR_CONVENTION_DEPTH (a depth map stores 1 - elevation). Fails with HFR_ERR_INPUT on bad
- * arguments, a map larger than HFR_PYRAMID_MAX_SIZE or a non-finite texel, HFR_ERR_INTERNAL
- * when out of memory; `out` is then zeroed. */
+ * arguments, a map larger than HFR_PYRAMID_MAX_SIZE, a non-finite texel or when out of memory
+ * (too big for this host); `out` is then zeroed. */
 HfrStatus hfr_height_pyramid_build(const float *texels, int width, int height, int address,
                                    int convention, HfrHeightPyramid *out, HfrError *err);
 /* The same into values, which holds hfr_pyramid_layout(width, height)'s total floats (the

@@ -71,11 +71,27 @@ static HfrStatus load_one(const HfrScene *scene, const char *field, const char *
     *present = path[0] != '\0';
     if (!*present)
         return placeholder(img, channels) ? HFR_OK
-                                          : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+                                          : hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: out of host memory "
+                                                          "for its 1x1 placeholder", scene->path, field);
     HfrError inner;
     hfr_error_clear(&inner);
     if (hfr_image_load(path, kind, img, &inner) != HFR_OK)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: %s", scene->path, field, inner.message);
+    return HFR_OK;
+}
+
+/* Each map to the channels the kernels read; out of memory names the map and the bytes. */
+static HfrStatus reshape_all(const HfrScene *scene, HfrTextures *tex, HfrError *err)
+{
+    HfrImage *imgs[3] = {&tex->height, &tex->albedo, &tex->normal};
+    const char *fields[3] = {"material.height_map", "material.albedo", "material.normal_map"};
+    const int channels[3] = {1, 4, 4};
+    for (int i = 0; i < 3; i++)
+        if (!reshape(imgs[i], channels[i]))
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: out of host memory for the %dx%d map "
+                                 "as %d channels (%.1f MiB)", scene->path, fields[i], imgs[i]->width,
+                                 imgs[i]->height, channels[i],
+                                 (double)imgs[i]->width * imgs[i]->height * channels[i] * 4.0 / 1048576.0);
     return HFR_OK;
 }
 
@@ -92,9 +108,8 @@ HfrStatus hfr_textures_load_images(const HfrScene *scene, HfrTextures *tex, HfrE
         load_one(scene, "material.normal_map", m->normal_map, HFR_IMAGE_DATA, 4, &tex->normal,
                  &tex->has_normal, err);
     hfr_proc_memory_sample_anon(); /* the three maps as decoded */
-    if (err->status == HFR_OK &&
-        (!reshape(&tex->height, 1) || !reshape(&tex->albedo, 4) || !reshape(&tex->normal, 4)))
-        hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+    if (err->status == HFR_OK)
+        reshape_all(scene, tex, err);
     if (err->status != HFR_OK) {
         hfr_textures_free(tex);
         return err->status;
@@ -118,7 +133,8 @@ static HfrStatus attach_max_mip(HfrTextures *tex, HfrDerivedMap *map, HfrError *
     if (map->report.origin == HFR_DERIVED_NOT_NEEDED) {
         p->values = calloc(1, sizeof(float));
         p->params.total = 1;
-        return p->values ? HFR_OK : hfr_error_set(err, HFR_ERR_INTERNAL, "out of host memory");
+        return p->values ? HFR_OK : hfr_error_set(err, HFR_ERR_INPUT, "out of host memory for the "
+                                                  "max-mipmap's 1-float placeholder");
     }
     hfr_pyramid_layout(tex->height.width, tex->height.height, &p->params);
     p->values = map->values; /* NULL when kept on the device */
