@@ -13,6 +13,7 @@ add_library(hfr_base STATIC
   base/file_util.c
   base/checked_file.c
   base/proc_memory.c
+  base/host_memory.c
   io/exr_io.c
   scene/scene.c
   scene/scene_override.c
@@ -51,6 +52,7 @@ add_library(hfr_core_base STATIC
   render/derived_maps.c
   render/height_pyramid.c
   render/textures.c
+  render/frame_budget.c
   render/texture_cache.c
   render/frame.c
   render/render.c

@@ -30,12 +30,16 @@ static void note(const HfrRenderOptions *opt, int warning, const char *fmt, ...)
     opt->note(opt->note_user, warning, line);
 }
 
+/* The micro-geometry's cap: technique.tess_memory, lowered to what the frame's budget leaves
+ * (frame_budget.h), so that the chunks fit beside the textures and the frame's buffers. */
 static void options(const HfrScene *scene, const HfrClContext *ctx, const HfrRenderOptions *opt,
                     HfrTessOptions *o)
 {
     o->level = scene->technique.tess_level;
     o->pixels = scene->technique.tess_pixels;
     o->memory_bytes = (uint64_t)scene->technique.tess_memory_mib << 20;
+    if (opt->tess_room && opt->tess_room < o->memory_bytes)
+        o->memory_bytes = opt->tess_room;
     o->max_alloc = ctx->device.max_alloc;
     if (o->pixels > 0.0f && o->pixels < HFR_TESS_MIN_PIXELS) {
         note(opt, 1, "%s: technique.tess_pixels %g is finer than a pixel's sample can tell: using %g",
