@@ -11,6 +11,7 @@ add_library(hfr_base STATIC
   base/error.c
   base/clock.c
   base/file_util.c
+  base/path_print.c
   base/checked_file.c
   base/proc_memory.c
   base/host_memory.c
@@ -41,6 +42,7 @@ add_library(hfr_core_base STATIC
   base/frame_pool.c
   base/progress.c
   cl/cl_errors.c
+  cl/cl_icd_check.c
   cl/cl_runtime.c
   cl/cl_build.c
   cl/cl_launch.c

@@ -9,6 +9,7 @@
 #include <strings.h>
 
 #include "cl/cl_errors.h"
+#include "cl/cl_icd_check.h"
 #include "base/cpu_affinity.h"
 
 #define NO_ICD_HINT \
@@ -74,7 +75,11 @@ HfrStatus hfr_cl_runtime_list(HfrClDevice **devices, int *count, HfrError *err)
     cl_uint np = 0;
     hfr_cpu_affinity_pin_pocl(); /* before PoCL starts its threads (cpu_affinity.h) */
     cl_int rc = clGetPlatformIDs(0, NULL, &np);
-    if (rc == -1001 /* CL_PLATFORM_NOT_FOUND_KHR: the ICD loader found no driver */ || np == 0)
+    char why[2048];
+    if ((rc == -1001 /* CL_PLATFORM_NOT_FOUND_KHR: the ICD loader found no driver */ || np == 0) &&
+        hfr_cl_icd_explain(why, sizeof why))
+        return hfr_error_set(err, HFR_ERR_OPENCL, "no OpenCL platform could be loaded: %s", why);
+    if (rc == -1001 || np == 0)
         return hfr_error_set(err, HFR_ERR_OPENCL, NO_ICD_HINT);
     if (rc != CL_SUCCESS)
         return hfr_cl_errors_fail(err, "clGetPlatformIDs", rc);

@@ -18,6 +18,7 @@
 #include "study/compare_metrics.h"
 #include "study/compare_plan.h"
 #include "study/compare_results.h"
+#include "base/path_print.h"
 #include "base/file_util.h"
 #include "io/image_io.h"
 #include "render/render.h"
@@ -478,7 +479,7 @@ static void print_paths(const Run *run)
 {
     printf("%s\n%s\n", run->results.csv_path, run->results.jsonl_path);
     if (run->args->images)
-        printf("%s\n", run->images_dir);
+        hfr_path_print(stdout, run->images_dir);
 }
 
 static HfrStatus compare(Run *run, HfrError *err)

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "cl/cl_runtime.h"
+#include "base/path_print.h"
 #include "base/clock.h"
 #include "cmd/commands.h"
 #include "gen/gen_device.h"
@@ -141,7 +142,7 @@ static HfrStatus gen_one(HfrClContext *ctx, const HfrGenDevice *dev, const HfrGe
     hfr_gen_output_write(a->out_dir, hfr_gen_patterns_get(p->pattern)->name, &maps, description,
                          paths, &written, err);
     for (int k = 0; k < written; k++)
-        printf("%s\n", paths[k]);
+        hfr_path_print(stdout, paths[k]);
     if (a->verbose)
         fprintf(stderr, "gen: %s (%.3f s)\n", description, hfr_clock_seconds() - t0);
     hfr_gen_device_free_maps(&maps);

@@ -6,6 +6,7 @@
 #include "cl/cl_runtime.h"
 #include "cmd/cli_args.h"
 #include "cmd/commands.h"
+#include "base/path_print.h"
 #include "base/file_util.h"
 #include "io/image_io.h"
 #include "render/render.h"
@@ -176,7 +177,7 @@ HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
             hfr_cl_runtime_close(&ctx);
         }
         if (err->status == HFR_OK && hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
-            printf("%s\n", g.render.png);
+            hfr_path_print(stdout, g.render.png);
         hfr_image_free(&grid);
     }
     free(rest);

@@ -5,6 +5,7 @@
 #include "cl/cl_runtime.h"
 #include "cmd/cli_args.h"
 #include "cmd/commands.h"
+#include "base/path_print.h"
 #include "base/file_util.h"
 #include "render/native_render.h"
 #include "base/proc_memory.h"
@@ -210,9 +211,9 @@ static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame
     while (tracked-- > 0)
         hfr_file_track_temp(NULL);
     if (err->status == HFR_OK && png)
-        printf("%s\n", png);
+        hfr_path_print(stdout, png);
     if (err->status == HFR_OK && exr)
-        printf("%s\n", exr);
+        hfr_path_print(stdout, exr);
     return err->status;
 }
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cmd/commands.h"
+#include "base/path_print.h"
 #include "base/file_util.h"
 #include "study/report_html.h"
 #include "study/report_results.h"
@@ -81,7 +82,7 @@ static HfrStatus write_report(const ReportArgs *a, const char *csv, const char *
             fprintf(stderr, "hfr report: note: ignored the torn last line of %s\n", csv);
         for (int i = 0; i < notes.count && !a->quiet; i++)
             fprintf(stderr, "hfr report: note: %s\n", notes.lines[i]);
-        printf("%s\n", out);
+        hfr_path_print(stdout, out);
     }
     hfr_report_text_free(&page);
     hfr_report_results_free(&results);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "base/file_util.h"
 #include "scene/scene_checks.h"
@@ -205,6 +206,10 @@ static HfrStatus check_input_file(const Ctx *c, const char *path, const char *gi
         return hfr_scene_field_error(c, path, "cannot read \"%s\": is a directory%s", given, where);
     if (!S_ISREG(st.st_mode))
         return hfr_scene_field_error(c, path, "cannot read \"%s\": not a regular file%s", given, where);
+    /* A file the system will not let us read is an I/O refusal (exit 3), not a bad image: the
+     * decoder would only say "not an image file OpenImageIO can read". */
+    if (access(resolved, R_OK) != 0)
+        return hfr_scene_field_io_error(c, path, "cannot read \"%s\": %s%s", given, strerror(errno), where);
     return HFR_OK;
 }
 
@@ -394,6 +399,8 @@ static HfrStatus read_scene_text(const char *path, char **text, size_t *size, Hf
                              strerror(errno));
     if (S_ISDIR(st.st_mode))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: is a directory", path);
+    if (access(path, R_OK) != 0) /* the system's refusal, not a bad scene: exit 3 */
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot read scene: %s", path, strerror(errno));
     HfrError local;
     hfr_error_clear(&local);
     if (hfr_file_read_limited(path, HFR_SCENE_MAX_BYTES, text, size, &local) == HFR_OK)
@@ -406,38 +413,61 @@ static HfrStatus read_scene_text(const char *path, char **text, size_t *size, Hf
     return hfr_error_set(err, HFR_ERR_INPUT, "%s: cannot read scene: %s", path, why);
 }
 
-/* Where a string of the JSON text holds the escape \u0000, or NULL. cJSON decodes it into a C
- * string, which ends there: "fov_y\u0000zzz" would be read as the key fov_y. */
-static const char *find_escaped_nul(const char *text, size_t size)
+/* What the JSON text holds that cJSON would misread or call malformed, found in one pass over
+ * it, outside and inside strings: the first string escape \u0000 (cJSON decodes it into a C
+ * string, which ends there: "fov_y\u0000zzz" would be read as the key fov_y), and the first
+ * bracket nested deeper than cJSON's limit (valid JSON that it refuses as malformed). */
+typedef struct TextScan {
+    const char *nul, *too_deep;
+} TextScan;
+
+static void scan_text(const char *text, size_t size, TextScan *scan)
 {
-    int in_string = 0;
-    for (size_t i = 0; i < size; i++) {
-        if (text[i] == '"')
+    int in_string = 0, depth = 0;
+    memset(scan, 0, sizeof *scan);
+    for (size_t i = 0; i < size && !scan->nul && !scan->too_deep; i++) {
+        char ch = text[i];
+        if (ch == '"')
             in_string = !in_string;
-        else if (in_string && text[i] == '\\' && i + 1 < size) {
+        else if (in_string && ch == '\\' && i + 1 < size) {
             if (text[i + 1] == 'u' && i + 5 < size && strncmp(text + i + 2, "0000", 4) == 0)
-                return text + i;
+                scan->nul = text + i;
             i++; /* the escaped character, a quote among them */
-        }
+        } else if (!in_string && (ch == '[' || ch == '{') && ++depth > CJSON_NESTING_LIMIT)
+            scan->too_deep = text + i;
+        else if (!in_string && (ch == ']' || ch == '}'))
+            depth--;
     }
-    return NULL;
+}
+
+static HfrStatus text_error(const char *path, const char *text, const char *at, const char *what,
+                            HfrError *err)
+{
+    int line, column;
+    locate(text, (size_t)(at - text), &line, &column);
+    return hfr_error_set(err, HFR_ERR_INPUT, "%s: line %d column %d: %s", path, line, column, what);
 }
 
 static HfrStatus parse_scene(const char *path, cJSON **root, HfrError *err)
 {
     char *text;
     size_t size;
+    *root = NULL;
     if (read_scene_text(path, &text, &size, err) != HFR_OK)
         return err->status;
-    const char *nul = find_escaped_nul(text, size);
-    if (nul) {
-        int line, column;
-        locate(text, (size_t)(nul - text), &line, &column);
+    TextScan scan;
+    scan_text(text, size, &scan);
+    char deep[96];
+    snprintf(deep, sizeof deep, "nested deeper than %d arrays or objects, the parser's limit",
+             CJSON_NESTING_LIMIT);
+    if (scan.nul || scan.too_deep) {
+        text_error(path, text, scan.nul ? scan.nul : scan.too_deep,
+                   scan.nul ? "a string holds \\u0000 (a NUL character), which no key, name or "
+                              "path may contain"
+                            : deep,
+                   err);
         free(text);
-        *root = NULL;
-        return hfr_error_set(err, HFR_ERR_INPUT,
-                             "%s: line %d column %d: a string holds \\u0000 (a NUL character), "
-                             "which no key, name or path may contain", path, line, column);
+        return err->status;
     }
     const char *end = NULL;
     /* size + 1 takes in the NUL, which cJSON's trailing-garbage check wants to see. */

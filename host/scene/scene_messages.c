@@ -40,17 +40,33 @@ static void flatten_line(char *s)
             *s = '?';
 }
 
-HfrStatus hfr_scene_field_error(const HfrSceneContext *c, const char *path, const char *fmt, ...)
+static HfrStatus field_error(const HfrSceneContext *c, HfrStatus status, const char *path,
+                             const char *fmt, va_list args)
 {
     char problem[1024], line[sizeof c->err->message];
-    va_list args;
-    va_start(args, fmt);
     vsnprintf(problem, sizeof problem, fmt, args);
-    va_end(args);
     snprintf(line, sizeof line, "%s: %s: %s%s", c->file, path, problem,
              path_from_override(c, path) ? " (from the command line)" : "");
     flatten_line(line);
-    return hfr_error_set(c->err, HFR_ERR_INPUT, "%s", line);
+    return hfr_error_set(c->err, status, "%s", line);
+}
+
+HfrStatus hfr_scene_field_error(const HfrSceneContext *c, const char *path, const char *fmt, ...)
+{
+    va_list args;
+    va_start(args, fmt);
+    HfrStatus status = field_error(c, HFR_ERR_INPUT, path, fmt, args);
+    va_end(args);
+    return status;
+}
+
+HfrStatus hfr_scene_field_io_error(const HfrSceneContext *c, const char *path, const char *fmt, ...)
+{
+    va_list args;
+    va_start(args, fmt);
+    HfrStatus status = field_error(c, HFR_ERR_IO, path, fmt, args);
+    va_end(args);
+    return status;
 }
 
 const char *hfr_scene_json_kind(const cJSON *item)

@@ -111,6 +111,38 @@ expect_rc 2
 expect_one_line_stderr
 expect_stderr_contains "4194305 bytes, over the 4194304 bytes"
 
+# Permission denied is the system refusing, not a bad file: exit 3 and the OS's words (a
+# texture used to say "not an image file OpenImageIO can read", exit 2). root reads anything,
+# so as root the commands run as nobody (setpriv), from a folder nobody may enter.
+as_reader() { "$@"; }
+if [ "$(id -u)" -eq 0 ]; then
+    as_reader() { setpriv --reuid=65534 --regid=65534 --clear-groups "$@"; }
+fi
+mkdir -p "$SCRATCH/denied"
+cp "$(shipped_scene)" "$SCRATCH/denied/scene.json"
+head -c 64 /dev/urandom >"$SCRATCH/denied/h.png"
+chmod 000 "$SCRATCH/denied/scene.json" "$SCRATCH/denied/h.png"
+chmod 777 "$SCRATCH/denied"
+cat >"$SCRATCH/denied/ok.json" <<JSON
+{"camera": {"position": [0, 2, 3], "look_at": [0, 0, 0], "width": 8, "height": 6},
+ "material": {"height_map": "h.png"}}
+JSON
+chmod 644 "$SCRATCH/denied/ok.json"
+if as_reader test -x "$HFR" && as_reader test -r "$SCRATCH/denied/ok.json"; then
+    check "an unreadable scene: exit 3, one line, 'Permission denied'"
+    run as_reader "$HFR" render "$SCRATCH/denied/scene.json" -o "$SCRATCH/denied/out.png"
+    expect_rc 3
+    expect_one_line_stderr "scene.json: cannot read scene: Permission denied"
+    check "an unreadable texture: exit 3, one line naming the field, 'Permission denied'"
+    run as_reader "$HFR" render "$SCRATCH/denied/ok.json" -o "$SCRATCH/denied/out.png"
+    expect_rc 3
+    expect_one_line_stderr "material.height_map: cannot read \"h.png\": Permission denied"
+    expect_no_file "$SCRATCH/denied/out.png"
+else
+    note "skipped the permission checks: nobody cannot run $HFR or read the scratch folder"
+fi
+chmod 644 "$SCRATCH/denied/scene.json" "$SCRATCH/denied/h.png"
+
 expect_no_source_outputs
 expect_no_temps "$SCRATCH"
 pass

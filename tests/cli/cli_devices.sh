@@ -72,4 +72,16 @@ expect_rc_nonzero
 expect_stdout_empty
 expect_one_line_stderr "no OpenCL platform found" "pocl-opencl-icd"
 expect_no_file "$SCRATCH/n.png"
+
+# A registered driver that does not load (as under `ulimit -v 600M`, where glibc cannot map
+# libLLVM) used to get the install hint too: the line now names the .icd, the library and
+# the loader's own reason.
+check "a driver registered but not loadable: exit 4, one line naming the .icd, library and reason"
+mkdir -p "$SCRATCH/vendors"
+echo "$SCRATCH/no-such-libOpenCL-driver.so" >"$SCRATCH/vendors/broken.icd"
+run env OCL_ICD_VENDORS="$SCRATCH/vendors" "$HFR" devices
+expect_rc 4
+expect_stdout_empty
+expect_one_line_stderr "no OpenCL platform could be loaded: $SCRATCH/vendors/broken.icd names" \
+    "no-such-libOpenCL-driver.so, which could not be loaded:" "No such file or directory"
 pass

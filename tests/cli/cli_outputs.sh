@@ -265,5 +265,14 @@ expect_stdout_exactly "$SCRATCH/out/alone.png" "$SCRATCH/out/alone.exr"
 expect_image_size "$SCRATCH/out/alone.png" 64x48
 [ "$(ls "$SCRATCH/alone")" = hfr ] || fail "the lone hfr left files beside itself"
 
+# stdout lists the files written, one a line: a name with a newline would read as two files.
+check "output names holding a newline or a tab are printed quoted with C escapes; the files are written"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/two"$'\n'"lines.png" --exr "$SCRATCH/out/t"$'\t'"ab.exr"
+expect_rc 0
+expect_stdout_exactly "\"$SCRATCH/out/two\\nlines.png\"" "\"$SCRATCH/out/t\\tab.exr\""
+expect_image_size "$SCRATCH/out/two"$'\n'"lines.png" 64x48
+[ -s "$SCRATCH/out/t"$'\t'"ab.exr" ] || fail "the EXR with a tab in its name is missing"
+rm -f "$SCRATCH/out/two"$'\n'"lines.png" "$SCRATCH/out/t"$'\t'"ab.exr"
+
 expect_no_temps "$SCRATCH/out"
 pass
