@@ -89,8 +89,9 @@ expect_file disk/big.exr
 rm -f disk/keep.png disk/big.exr
 
 check "compare --images, room for the images and the CSV row, not the JSONL's: no row in either"
-# the CSV's header page holds the row too; the empty JSONL needs a page of its own
-free=1
+# the CSV's header page holds the row too; the empty JSONL needs a page of its own; the
+# folder's lock file (.hfr-compare.lock, holding the PID) takes one more
+free=2
 for f in $(images_of ref_cmp 8 render.png error.exr error.png layer.png); do free=$((free + $(pages "$f"))); done
 leave_free "$free"
 run "$HFR" compare "$SCENE" --techniques pom --steps 8 --width 96 --height 72 --images -q -o disk/one
@@ -100,8 +101,9 @@ expect_one_line_stderr "disk/one/results.jsonl: cannot append: No space left on 
 rm -rf disk/one
 
 check "compare --images, no room for the second configuration's error.png: exit 3, its row not written"
-# the results files take a page each; the first configuration all four images, the second two
-free=2
+# the results files and the lock file take a page each; the first configuration all four
+# images, the second two
+free=3
 for f in $(images_of ref_cmp 8 render.png error.exr error.png layer.png) \
          $(images_of ref_cmp 16 render.png error.exr); do
     free=$((free + $(pages "$f")))
