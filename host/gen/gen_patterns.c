@@ -67,6 +67,12 @@ static const HfrGenParamInfo flat_params[] = {
     {"level", HFR_FLAT_LEVEL, 1.0f, 0, 1, 0, "the constant height (1: at the reference plane)"},
 };
 
+static const HfrGenParamInfo ledges_params[] = {
+    {"freq", HFR_LEDGES_FREQ, 3, 0, 4096, 1, "wave periods across the texture along u and v (below size / 2)"},
+    {"count", HFR_LEDGES_COUNT, 4, 2, 1024, 1, "checker squares per side (even, so the checker tiles); the raised ones sit a step higher"},
+    {"step", HFR_LEDGES_STEP, 0.35f, 0, 1, 0, "height of the step at every square's border; the waves span 1 - step"},
+};
+
 #define ROWS(a) a, (int)(sizeof a / sizeof a[0])
 
 static const HfrGenPatternInfo patterns[HFR_PATTERN_COUNT] = {
@@ -79,6 +85,7 @@ static const HfrGenPatternInfo patterns[HFR_PATTERN_COUNT] = {
     {"terraces", HFR_PATTERN_TERRACES, "stepped plateaus: discontinuities, secant refinement's hard case", ROWS(terraces_params)},
     {"rings", HFR_PATTERN_RINGS, "concentric grooves rising in frequency toward the rim: aliasing, under-sampling", ROWS(rings_params)},
     {"flat", HFR_PATTERN_FLAT, "constant height: zero parallax offset everywhere", ROWS(flat_params)},
+    {"ledges", HFR_PATTERN_LEDGES, "smooth waves cut by 0.35-high steps on a checker: the bench's deep-relief scene", ROWS(ledges_params)},
 };
 
 static const HfrGenParamInfo normal_scale_param = {
@@ -282,6 +289,22 @@ static HfrStatus check_sine(const HfrGenParams *p, HfrError *err)
     return HFR_OK;
 }
 
+/* The checker tiles only with an even count (squares alternate across the seam too), and the
+ * waves need two texels a period. */
+static HfrStatus check_ledges(const HfrGenParams *p, HfrError *err)
+{
+    int count = (int)p->param[HFR_LEDGES_COUNT], freq = (int)p->param[HFR_LEDGES_FREQ];
+    if (count % 2)
+        return hfr_error_set(err, HFR_ERR_INPUT,
+                             "gen: ledges: count=%d must be even (the checker alternates across the seam)", count);
+    if (count > p->size)
+        return hfr_error_set(err, HFR_ERR_INPUT, "gen: ledges: count=%d must be at most size %d", count, p->size);
+    if (2 * freq >= p->size)
+        return hfr_error_set(err, HFR_ERR_INPUT, "gen: ledges: freq=%d must be below size / 2 = %d (Nyquist)",
+                             freq, p->size / 2);
+    return HFR_OK;
+}
+
 /* A needle spans 2 ceil(radius) - 1 texels and keeps its cell's first texel as ground. */
 static HfrStatus check_spikes(const HfrGenParams *p, HfrError *err)
 {
@@ -305,6 +328,7 @@ HfrStatus hfr_gen_patterns_check(const HfrGenParams *p, HfrError *err)
     case HFR_PATTERN_TILES: return check_tiles(p, err);
     case HFR_PATTERN_SINE: return check_sine(p, err);
     case HFR_PATTERN_SPIKES: return check_spikes(p, err);
+    case HFR_PATTERN_LEDGES: return check_ledges(p, err);
     default: return HFR_OK;
     }
 }

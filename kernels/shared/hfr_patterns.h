@@ -39,7 +39,8 @@ HFR_STATIC_ASSERT(sizeof(HfrGenParams) == 64, "HfrGenParams layout");
 #define HFR_PATTERN_TERRACES 6
 #define HFR_PATTERN_RINGS 7
 #define HFR_PATTERN_FLAT 8
-#define HFR_PATTERN_COUNT 9
+#define HFR_PATTERN_LEDGES 9
+#define HFR_PATTERN_COUNT 10
 
 #define HFR_BRICKS_ROWS 0
 #define HFR_BRICKS_COLS 1
@@ -83,6 +84,10 @@ HFR_STATIC_ASSERT(sizeof(HfrGenParams) == 64, "HfrGenParams layout");
 #define HFR_RINGS_DEPTH 2
 
 #define HFR_FLAT_LEVEL 0
+
+#define HFR_LEDGES_FREQ 0
+#define HFR_LEDGES_COUNT 1
+#define HFR_LEDGES_STEP 2
 
 /* Cobbles' gaps sit at this height (documented in docs/gen.md). */
 #define HFR_COBBLES_GAP_HEIGHT 0.1f
@@ -358,6 +363,25 @@ HFR_INLINE hfr_float4 hfr_patterns_flat(const HfrGenParams *p, int i, int j)
                                p->param[HFR_FLAT_LEVEL]);
 }
 
+/* ---- ledges: smooth waves cut by a checker of raised squares (the bench's deep relief) ---- */
+
+/* h = step c + (1 - step) w: the waves w = 0.5 + 0.25 (sin 2 pi f u + sin 2 pi f v) in [0, 1]
+ * (exactly periodic, hfr_patterns_sine_wave), and c = 1 on the raised squares of a count x
+ * count checker, 0 on the others, so every square's border is a vertical step of exactly
+ * `step` on a smooth slope: seen through a deep slab, rays cross long stretches of gentle
+ * relief and then meet walls, so neighbouring pixels' searches end at very different steps. */
+HFR_INLINE hfr_float4 hfr_patterns_ledges(const HfrGenParams *p, int i, int j)
+{
+    int n = p->size, count = (int)p->param[HFR_LEDGES_COUNT], freq = (int)p->param[HFR_LEDGES_FREQ];
+    float step = p->param[HFR_LEDGES_STEP];
+    float w = 0.5f + 0.25f * (hfr_patterns_sine_wave(i, n, freq) + hfr_patterns_sine_wave(j, n, freq));
+    int raised = ((i * count / n) + (j * count / n)) & 1;
+    float h = hfr_clamp((raised ? step : 0.0f) + (1.0f - step) * w, 0.0f, 1.0f);
+    hfr_float4 low = hfr_vec3(0.10f, 0.16f, 0.22f), high = hfr_vec3(0.70f, 0.62f, 0.45f);
+    hfr_float4 c = hfr_patterns_mix(low, high, w);
+    return hfr_patterns_result(raised ? c : hfr_scale(c, 0.7f), h);
+}
+
 /* Albedo (linear, xyz) and height (w) of texel (i, j) of the pattern p->pattern. */
 HFR_INLINE hfr_float4 hfr_patterns_texel(const HfrGenParams *p, int i, int j)
 {
@@ -370,6 +394,7 @@ HFR_INLINE hfr_float4 hfr_patterns_texel(const HfrGenParams *p, int i, int j)
     case HFR_PATTERN_SPIKES: return hfr_patterns_spikes(p, i, j);
     case HFR_PATTERN_TERRACES: return hfr_patterns_terraces(p, i, j);
     case HFR_PATTERN_RINGS: return hfr_patterns_rings(p, i, j);
+    case HFR_PATTERN_LEDGES: return hfr_patterns_ledges(p, i, j);
     default: return hfr_patterns_flat(p, i, j);
     }
 }

@@ -27,6 +27,6 @@ while read -r fresh; do
         failures=$((failures + 1))
     fi
 done <"$SCRATCH/files.txt"
-[ "$(wc -l <"$SCRATCH/files.txt")" -eq 40 ] || { echo "FAIL: expected 40 files" >&2; failures=$((failures + 1)); }
+[ "$(wc -l <"$SCRATCH/files.txt")" -eq 48 ] || { echo "FAIL: expected 48 files" >&2; failures=$((failures + 1)); }
 [ "$failures" -eq 0 ] && echo "gen_assets: ok"
 exit $((failures > 0))

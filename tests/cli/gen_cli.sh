@@ -14,14 +14,14 @@ fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 # determinism: same arguments, same bytes (every file of every pattern)
 "$HFR" gen all --size 48 --seed 3 -o a >a.out 2>a.err || fail "gen all (a) exited $?"
 "$HFR" gen all --size 48 --seed 3 -o b/ >b.out 2>b.err || fail "gen all (b) exited $?"
-[ "$(wc -l <a.out)" -eq 36 ] || fail "expected 36 files listed, got $(wc -l <a.out)"
+[ "$(wc -l <a.out)" -eq 40 ] || fail "expected 40 files listed, got $(wc -l <a.out)"
 [ -s a.err ] && fail "stderr not empty without --verbose: $(cat a.err)"
 grep -qx 'a/bricks_height.png' a.out || fail "stdout does not list a/bricks_height.png"
 grep -qx 'b/flat_normal.png' b.out || fail "stdout does not list b/flat_normal.png (trailing slash)"
 for f in a/*; do
     cmp -s "$f" "b/${f#a/}" || fail "$f differs between two identical runs"
 done
-[ "$(ls a | wc -l)" -eq 36 ] || fail "expected 36 files in a/"
+[ "$(ls a | wc -l)" -eq 40 ] || fail "expected 40 files in a/"
 ls -a a | grep -q '\.tmp' && fail "temp files left in a/"
 
 # a different seed changes the random patterns, not the deterministic ones

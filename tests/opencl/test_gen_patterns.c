@@ -351,6 +351,44 @@ static void test_normals_are_central_differences(void)
     }
 }
 
+/* ledges: the formula against libm's sine; a step of exactly `step` (up to the waves' change
+ * over one texel) at every checker border, along rows and columns and across the seam, and
+ * nowhere else a jump above the waves' slope. */
+static void test_ledges(void)
+{
+    HfrGenParams p = params(HFR_PATTERN_LEDGES, 128, 1);
+    Map m = make_map(&p);
+    int n = 128, count = (int)p.param[HFR_LEDGES_COUNT], freq = (int)p.param[HFR_LEDGES_FREQ];
+    double step = p.param[HFR_LEDGES_STEP], pi2 = 2.0 * acos(-1.0), worst = 0.0;
+    /* the waves change by at most (1 - step) 0.25 2 pi freq / n between neighbours */
+    double slope = (1.0 - step) * 0.25 * pi2 * freq / n + 1e-5;
+    int bad_steps = 0, borders = 0, bad_inner = 0;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++) {
+            double u = (i + 0.5) / n, v = (j + 0.5) / n;
+            int raised = ((i * count / n) + (j * count / n)) & 1;
+            double want = raised * step + (1.0 - step) * (0.5 + 0.25 * (sin(pi2 * freq * u) + sin(pi2 * freq * v)));
+            worst = fmax(worst, fabs(at(&m, i, j) - want));
+            int border = (i * count / n) != (((i + n - 1) % n) * count / n);
+            double jump = fabs(at(&m, i, j) - at(&m, i - 1, j));
+            if (border) {
+                borders++;
+                bad_steps += fabs(jump - step) > slope;
+            } else {
+                bad_inner += jump > slope;
+            }
+        }
+    CHECK_NEAR(worst, 0.0, 2e-6);
+    CHECK(borders == count * n); /* one border per square along every row, the seam's included */
+    CHECK(bad_steps == 0);
+    CHECK(bad_inner == 0);
+    free_map(&m);
+    HfrError err;
+    hfr_error_clear(&err);
+    p.param[HFR_LEDGES_COUNT] = 5; /* an odd checker would not alternate across the seam */
+    CHECK(hfr_gen_patterns_check(&p, &err) == HFR_ERR_INPUT);
+}
+
 int main(void)
 {
     test_all_patterns_ranges_and_tiling();
@@ -363,5 +401,6 @@ int main(void)
     test_bricks();
     test_noise_and_cobbles();
     test_normals_are_central_differences();
+    test_ledges();
     return test_report("test_gen_patterns");
 }
