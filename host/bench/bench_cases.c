@@ -101,6 +101,59 @@ static void add_dicing_sweep(HfrBenchPlan *p, int quick)
             add_tessellation(p, dicing_rates[i], HFR_BENCH_SWEEP_DICING);
 }
 
+/* The scenes that stress divergence (bench/README.md, "Scenes"): deep relief, where rays
+ * cross hundreds of texels inside the slab and meet walls, and a grazing view. */
+static const HfrBenchScene divergence_scenes[] = {{"deep", "deep.json"}, {"grazing", "grazing.json"}};
+
+/* pom 32 + secant with shadows off on scene s: the shade target's frame (shade against the
+ * march, as the issue measured it: the shadow ray is a march of its own). */
+static void add_unshadowed_pom(HfrBenchPlan *p, int s)
+{
+    HfrBenchCase *c = add(p, "pom", 32, "secant:1", p->ref_width, p->ref_height, HFR_BENCH_SWEEP_SCENES);
+    snprintf(c->shadows, sizeof c->shadows, "off");
+    snprintf(c->key, sizeof c->key, "pom32-unlit");
+    snprintf(c->label, sizeof c->label, "pom 32 secant:1 shadows off %dx%d", c->width, c->height);
+    c->scene = s;
+}
+
+/* "deep: pom 32 secant:1 1920x1080" */
+static void prefix_label(HfrBenchCase *c, const char *scene)
+{
+    char label[sizeof c->label];
+    snprintf(label, sizeof label, "%s", c->label);
+    snprintf(c->label, sizeof c->label, "%.24s: %.64s", scene, label);
+}
+
+/* pom 32 + secant (its native run beside it), the same with shadows off, and exact (pom 32
+ * timed alternately with it) on divergence scene s: what each scene's targets read.
+ * Baselines of the same algorithm on the same scene go here too. */
+static void add_scene_cases(HfrBenchPlan *p, int s)
+{
+    int w = p->ref_width, h = p->ref_height, first = p->count;
+    HfrBenchCase *pom = add(p, "pom", 32, "secant:1", w, h, HFR_BENCH_SWEEP_SCENES);
+    pom->native = 1;
+    snprintf(pom->key, sizeof pom->key, "pom32");
+    add_unshadowed_pom(p, s);
+    HfrBenchCase *exact = add(p, "exact", 0, "", w, h, HFR_BENCH_SWEEP_SCENES);
+    snprintf(exact->key, sizeof exact->key, "exact");
+    snprintf(exact->peer, sizeof exact->peer, "pom32");
+    for (int i = first; i < p->count; i++) {
+        p->cases[i].scene = s;
+        prefix_label(&p->cases[i], p->scenes[s].name);
+    }
+}
+
+static void add_scenes(HfrBenchPlan *p)
+{
+    snprintf(p->scenes[0].name, sizeof p->scenes[0].name, "reference");
+    p->scene_count = 1;
+    add_unshadowed_pom(p, 0); /* the reference scene's others are its technique table's */
+    for (size_t i = 0; i < sizeof divergence_scenes / sizeof divergence_scenes[0]; i++) {
+        p->scenes[p->scene_count] = divergence_scenes[i];
+        add_scene_cases(p, p->scene_count++);
+    }
+}
+
 void hfr_bench_cases_make(int quick, HfrBenchPlan *p)
 {
     memset(p, 0, sizeof *p);
@@ -112,6 +165,7 @@ void hfr_bench_cases_make(int quick, HfrBenchPlan *p)
     add_pixel_sweep(p, quick);
     add_step_sweep(p, quick);
     add_dicing_sweep(p, quick);
+    add_scenes(p);
 }
 
 int hfr_bench_cases_step_sweep_runs(const HfrBenchPlan *plan)
@@ -139,17 +193,24 @@ int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SET
         snprintf(buf[n++], 96, "technique.refine=\"%.16s\"", c->refine);
     if (c->tess_pixels > 0.0f)
         snprintf(buf[n++], 96, "technique.tess_pixels=%g", (double)c->tess_pixels);
+    if (c->shadows[0] && n < HFR_BENCH_CASE_SETS)
+        snprintf(buf[n++], 96, "technique.shadows=\"%.7s\"", c->shadows);
     for (int i = 0; i < n; i++)
         sets[i] = buf[i];
     return n;
 }
 
-const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key)
+const HfrBenchCase *hfr_bench_cases_find_in(const HfrBenchPlan *plan, const char *key, int scene)
 {
     for (int i = 0; i < plan->count; i++)
-        if (plan->cases[i].key[0] && strcmp(plan->cases[i].key, key) == 0)
+        if (plan->cases[i].scene == scene && plan->cases[i].key[0] && strcmp(plan->cases[i].key, key) == 0)
             return &plan->cases[i];
     return NULL;
+}
+
+const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key)
+{
+    return hfr_bench_cases_find_in(plan, key, 0);
 }
 
 int hfr_bench_cases_is_tessellation(const HfrBenchCase *c)

@@ -2,7 +2,8 @@
 #ifndef HFR_BENCH_CASES_H
 #define HFR_BENCH_CASES_H
 
-#define HFR_BENCH_MAX_CASES 32
+#define HFR_BENCH_MAX_CASES 48
+#define HFR_BENCH_MAX_SCENES 4 /* the reference scene and the divergence scenes */
 #define HFR_BENCH_MAX_GROUP 8 /* cases in one rotation */
 #define HFR_BENCH_CASE_SETS 6 /* overrides a case puts on the scene */
 #define HFR_BENCH_MAX_RUNS 32   /* measured runs of one case */
@@ -18,7 +19,9 @@ enum {
     HFR_BENCH_SWEEP_TECHNIQUE = 1, /* the per-technique table at the reference size */
     HFR_BENCH_SWEEP_PIXELS = 2,    /* time against pixels */
     HFR_BENCH_SWEEP_STEPS = 4,     /* march time against linear-search steps */
-    HFR_BENCH_SWEEP_DICING = 8     /* time against micro-triangles */
+    HFR_BENCH_SWEEP_DICING = 8,    /* time against micro-triangles */
+    HFR_BENCH_SWEEP_SCENES = 16    /* the per-scene cases: pom 32 + secant and exact on every
+                                    * bench scene (the reference scene's are its technique table's) */
 };
 
 typedef struct HfrBenchCase {
@@ -28,6 +31,7 @@ typedef struct HfrBenchCase {
     char refine[16];    /* "secant:1", "binary:6"; "" for none */
     int width, height;
     float tess_pixels;  /* tessellation dicing rate, pixels per micro-edge; 0 otherwise */
+    char shadows[8];    /* technique.shadows ("off"); "" for the scene's own */
     int sweeps;         /* HFR_BENCH_SWEEP_* bits */
     int native;         /* also time the native C renderer on the same scene */
     char key[16];       /* the targets' name for this case ("pom32", "exact", "tess1"), or "" */
@@ -35,7 +39,17 @@ typedef struct HfrBenchCase {
                          * are timed again alternating with this case's ("pom32"), or "" */
     int group;          /* non-zero: a series of one frame size (a technique's step sweep, the
                          * dicing sweep), whose cases are measured in rotation (bench_run.h) */
+    int scene;          /* index into HfrBenchPlan.scenes: 0 the reference scene (--scene),
+                         * whose cases make the whole sweep; the others, the divergence scenes */
 } HfrBenchCase;
+
+/* A scene of the bench: its name in labels and targets, and its file; scene 0's file is
+ * --scene (cmd_bench.c fills its name from the file's stem), the others' are found in
+ * assets/scenes/ (the current folder's, else the source tree's). */
+typedef struct HfrBenchScene {
+    char name[32];
+    char file[32]; /* in assets/scenes/; "" for scene 0 */
+} HfrBenchScene;
 
 typedef struct HfrBenchPlan {
     int quick;
@@ -44,6 +58,8 @@ typedef struct HfrBenchPlan {
     int ref_width, ref_height;
     HfrBenchCase cases[HFR_BENCH_MAX_CASES];
     int count;
+    HfrBenchScene scenes[HFR_BENCH_MAX_SCENES];
+    int scene_count;
 } HfrBenchPlan;
 
 /* The full sweep, or with quick the smoke-test one (tiny sizes, one technique a family). */
@@ -52,8 +68,10 @@ void hfr_bench_cases_make(int quick, HfrBenchPlan *plan);
  * returns their count. */
 int hfr_bench_cases_overrides(const HfrBenchCase *c, char buf[HFR_BENCH_CASE_SETS][96],
                               const char *sets[HFR_BENCH_CASE_SETS]);
-/* The case with this key, or NULL. */
+/* The reference scene's case with this key, or NULL. */
 const HfrBenchCase *hfr_bench_cases_find(const HfrBenchPlan *plan, const char *key);
+/* The case with this key on scene `scene`, or NULL. */
+const HfrBenchCase *hfr_bench_cases_find_in(const HfrBenchPlan *plan, const char *key, int scene);
 int hfr_bench_cases_is_tessellation(const HfrBenchCase *c);
 /* The runs c is measured for: the plan's, or HFR_BENCH_STEP_SWEEP_RUNS times as many (at most
  * HFR_BENCH_MAX_RUNS) for a case of a step sweep's rotation. */

@@ -175,8 +175,12 @@ static void env_section(Text *t, const HfrBenchReport *r)
         e->device_type, e->compute_units, e->device_version, e->driver, e->platform, e->platform_version);
     put(t, "- build: %s, %s, flags `%s`; kernels `%s`\n", e->build_type, e->compiler, e->c_flags,
         e->kernel_options);
-    put(t, "- commit: %s%s; scene: %s\n", e->git_commit[0] ? e->git_commit : "unknown",
+    put(t, "- commit: %s%s; scene: %s", e->git_commit[0] ? e->git_commit : "unknown",
         e->git_dirty ? " (with uncommitted changes)" : "", r->scene);
+    for (int i = 1; i < r->plan->scene_count; i++) /* the divergence scenes' cases */
+        put(t, "%s%s: %s", i == 1 ? "; per-scene cases on " : ", ", r->plan->scenes[i].name,
+            r->scene_files ? r->scene_files[i] : "?");
+    put(t, "\n");
 }
 
 char *hfr_bench_report_markdown(const HfrBenchReport *r)

@@ -62,19 +62,21 @@ static cJSON *measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int 
 
 static cJSON *sweeps_json(int sweeps)
 {
-    static const char *const names[] = {"technique", "pixels", "steps", "dicing"};
+    static const char *const names[] = {"technique", "pixels", "steps", "dicing", "scenes"};
     cJSON *a = cJSON_CreateArray();
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 5; i++)
         if (sweeps & (1 << i))
             cJSON_AddItemToArray(a, cJSON_CreateString(names[i]));
     return a;
 }
 
-static cJSON *case_json(const HfrBenchResult *r)
+static cJSON *case_json(const HfrBenchPlan *plan, const HfrBenchResult *r)
 {
     const HfrBenchCase *c = &r->c;
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "label", c->label);
+    cJSON_AddStringToObject(o, "scene", plan->scenes[c->scene].name);
+    c->shadows[0] ? cJSON_AddStringToObject(o, "shadows", c->shadows) : cJSON_AddNullToObject(o, "shadows");
     cJSON_AddStringToObject(o, "technique", c->technique);
     c->steps > 0 ? cJSON_AddNumberToObject(o, "steps", c->steps) : cJSON_AddNullToObject(o, "steps");
     c->refine[0] ? cJSON_AddStringToObject(o, "refine", c->refine) : cJSON_AddNullToObject(o, "refine");
@@ -212,11 +214,18 @@ char *hfr_bench_report_json(const HfrBenchReport *r)
     cJSON_AddNumberToObject(ref, "width", r->plan->ref_width);
     cJSON_AddNumberToObject(ref, "height", r->plan->ref_height);
     cJSON_AddStringToObject(root, "scene", r->scene);
+    cJSON *scenes = cJSON_AddArrayToObject(root, "scenes"); /* the cases' "scene" names */
+    for (int i = 0; i < r->plan->scene_count; i++) {
+        cJSON *s = cJSON_CreateObject();
+        cJSON_AddStringToObject(s, "name", r->plan->scenes[i].name);
+        cJSON_AddStringToObject(s, "file", r->scene_files ? r->scene_files[i] : "");
+        cJSON_AddItemToArray(scenes, s);
+    }
     cJSON_AddNumberToObject(root, "total_seconds", r->total_seconds);
     cJSON_AddItemToObject(root, "environment", env_json(&r->env));
     cJSON *cases = cJSON_AddArrayToObject(root, "cases");
     for (int i = 0; i < r->count; i++)
-        cJSON_AddItemToArray(cases, case_json(&r->results[i]));
+        cJSON_AddItemToArray(cases, case_json(r->plan, &r->results[i]));
     cJSON *series = cJSON_AddArrayToObject(root, "scaling");
     for (int i = 0; i < r->series_count; i++)
         cJSON_AddItemToArray(series, series_json(&r->series[i]));

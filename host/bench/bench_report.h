@@ -15,6 +15,7 @@ typedef struct HfrBenchReport {
     HfrBenchEnv env;
     const HfrBenchPlan *plan;
     const char *scene;
+    const char *const *scene_files; /* each of plan->scenes' files (scene 0: scene) */
     const HfrBenchResult *results;
     int count;
     HfrBenchSeries series[HFR_BENCH_MAX_SERIES];

@@ -4,9 +4,9 @@
 #include <string.h>
 
 static const HfrBenchResult *by_key(const HfrBenchPlan *plan, const HfrBenchResult *results,
-                                    int count, const char *key)
+                                    int count, const char *key, int scene)
 {
-    const HfrBenchCase *c = hfr_bench_cases_find(plan, key);
+    const HfrBenchCase *c = hfr_bench_cases_find_in(plan, key, scene);
     for (int i = 0; c && i < count; i++)
         if (strcmp(results[i].c.label, c->label) == 0)
             return results[i].cl.available ? &results[i] : NULL;
@@ -34,16 +34,21 @@ static void measure(HfrBenchTarget *t, int available, double value, double limit
     t->pass = available && (at_most ? value <= limit : value >= limit);
 }
 
-static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
-                              HfrBenchTarget *out, int *n)
+/* "name [scene]" */
+static void scene_name(char *out, size_t size, const char *name, const HfrBenchPlan *plan, int scene)
 {
-    const HfrBenchResult *pom = by_key(plan, results, count, "pom32");
-    const HfrBenchResult *exact = by_key(plan, results, count, "exact");
-    const HfrBenchResult *tess = by_key(plan, results, count, "tess1");
+    snprintf(out, size, "%.80s [%.24s]", name, plan->scenes[scene].name);
+}
+
+static void pom_speedup_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                               int scene, HfrBenchTarget *t)
+{
+    const HfrBenchResult *pom = by_key(plan, results, count, "pom32", scene);
+    char name[112];
+    scene_name(name, sizeof name, "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)", plan, scene);
     /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
      * itself (its primary_ms is 0), the native renderer runs them as two loops */
-    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)",
-                               4.0, 0, "x", "");
+    target(t, name, 4.0, 0, "x", "");
     double speedup = pom && pom->native.available
                          ? hfr_bench_run_paired_ratio(&pom->native, &pom->cl, hfr_bench_setup_march_ms) : 0.0;
     measure(t, speedup > 0.0, speedup, 4.0, 0);
@@ -51,7 +56,15 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
         snprintf(t->note, sizeof t->note, "median of the runs' ratios of native primary + march loops "
                  "ms to OpenCL primary + march kernels ms, frames alternating (medians %.1f and %.1f ms)",
                  hfr_bench_setup_march_ms(&pom->native.median), hfr_bench_setup_march_ms(&pom->cl.median));
-    t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x", "");
+}
+
+static void exact_pom_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                             int scene, HfrBenchTarget *t)
+{
+    const HfrBenchResult *exact = by_key(plan, results, count, "exact", scene);
+    char name[112];
+    scene_name(name, sizeof name, "exact cost / pom 32+secant cost (all kernels)", plan, scene);
+    target(t, name, 2.0, 1, "x", "");
     double ratio = exact && exact->peer.available
                        ? hfr_bench_run_paired_ratio(&exact->cl, &exact->peer, hfr_bench_kernels_ms) : 0.0;
     measure(t, ratio > 0.0, ratio, 2.0, 1);
@@ -59,9 +72,46 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
         snprintf(t->note, sizeof t->note, "median of the runs' ratios of summed stage kernel times, "
                  "pom 32 timed alternately with exact (medians %.1f and %.1f ms)",
                  exact->cl.median.kernels_ms, exact->peer.median.kernels_ms);
+}
+
+/* Median over runs of shade / (ray set-up + march) of the same frame: both stages of one frame
+ * see the same load. 0 without a run that marched. */
+static double shade_march_ratio(const HfrBenchMeasure *m)
+{
+    double ratios[HFR_BENCH_MAX_RUNS];
+    int n = 0;
+    for (int i = 0; i < m->runs; i++)
+        if (hfr_bench_setup_march_ms(&m->samples[i]) > 0.0)
+            ratios[n++] = m->samples[i].shade_ms / hfr_bench_setup_march_ms(&m->samples[i]);
+    return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
+}
+
+static void shade_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                         int scene, HfrBenchTarget *t)
+{
+    const HfrBenchResult *pom = by_key(plan, results, count, "pom32-unlit", scene);
+    char name[112];
+    scene_name(name, sizeof name, "shade / pom 32+secant ray set-up + march, shadows off", plan, scene);
+    target(t, name, HFR_BENCH_SHADE_MARCH_GOAL, 1, "x", "");
+    snprintf(t->goal, sizeof t->goal, "<= 1/3");
+    double ratio = pom ? shade_march_ratio(&pom->cl) : 0.0;
+    measure(t, ratio > 0.0, ratio, HFR_BENCH_SHADE_MARCH_GOAL, 1);
+    if (ratio > 0.0)
+        snprintf(t->note, sizeof t->note, "median of the runs' shade kernel ms / primary + march kernels "
+                 "ms of the same frame (medians %.1f and %.1f ms)", pom->cl.median.shade_ms,
+                 hfr_bench_setup_march_ms(&pom->cl.median));
+}
+
+static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                              HfrBenchTarget *out, int *n)
+{
+    const HfrBenchResult *pom = by_key(plan, results, count, "pom32", 0);
+    const HfrBenchResult *tess = by_key(plan, results, count, "tess1", 0);
+    pom_speedup_target(plan, results, count, 0, &out[(*n)++]);
+    exact_pom_target(plan, results, count, 0, &out[(*n)++]);
     /* the issue's "whole frame": tessellate + raster + resolve + shade; the frame's wall time,
      * texture loading and program build included, is in the note */
-    t = target(&out[(*n)++], "tessellation, 1 px dicing: whole frame (tessellate + raster + resolve + shade)",
+    HfrBenchTarget *t = target(&out[(*n)++], "tessellation, 1 px dicing: whole frame (tessellate + raster + resolve + shade)",
                0.3, 1, "s", "");
     const HfrBenchSample *ts = tess ? &tess->cl.median : NULL;
     measure(t, tess != NULL,
@@ -76,6 +126,18 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
     measure(t, pom && pom->cl.median.build_from_cache, pom ? pom->cl.median.build_ms : 0.0, 50.0, 1);
     if (pom && !pom->cl.median.build_from_cache)
         snprintf(t->note, sizeof t->note, "the measured builds did not all come from the cache");
+}
+
+/* The reference scene's shade target, then every divergence scene's three. */
+static void scene_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                          HfrBenchTarget *out, int *n)
+{
+    shade_target(plan, results, count, 0, &out[(*n)++]);
+    for (int s = 1; s < plan->scene_count && *n + 3 <= HFR_BENCH_MAX_TARGETS; s++) {
+        pom_speedup_target(plan, results, count, s, &out[(*n)++]);
+        exact_pom_target(plan, results, count, s, &out[(*n)++]);
+        shade_target(plan, results, count, s, &out[(*n)++]);
+    }
 }
 
 double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc)
@@ -117,11 +179,12 @@ int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *resu
     int n = 0;
     per_pixel_targets(plan, results, count, out, &n);
     process_targets(proc, out, &n);
+    scene_targets(plan, results, count, out, &n);
     /* The targets are stated for 1920x1080; a quick run measures them at its tiny sizes. */
     for (int i = 0; plan->quick && i < n; i++) {
         char note[sizeof out[i].note];
         snprintf(note, sizeof note, "%s", out[i].note);
-        snprintf(out[i].note, sizeof out[i].note, "quick run, not the reference size; %.120s", note);
+        snprintf(out[i].note, sizeof out[i].note, "quick run, not the reference size; %.200s", note);
     }
     return n;
 }

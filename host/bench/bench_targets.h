@@ -6,16 +6,16 @@
 #include "bench/bench_memory.h"
 #include "bench/bench_run.h"
 
-#define HFR_BENCH_MAX_TARGETS 8
+#define HFR_BENCH_MAX_TARGETS 24
 
 typedef struct HfrBenchTarget {
-    char name[80];
+    char name[112];
     char goal[24];      /* ">= 4x", "<= 0.3 s" */
     double value;       /* in the goal's unit */
     char unit[8];
     int available;      /* 0: not measured (note says why) */
     int pass;
-    char note[160];
+    char note[256];
 } HfrBenchTarget;
 
 /* The peak anonymous memory a render may reach: its textures, their derived maps (the
@@ -26,7 +26,13 @@ typedef struct HfrBenchTarget {
 /* Bytes: texture_bytes + derived_bytes + peak_width * peak_height * pixel_bytes + the allowance. */
 double hfr_bench_memory_bound_bytes(const HfrBenchProcess *proc);
 
-/* Returns the number of targets written to out. */
+/* The shade target's goal: the shade kernel within a third of pom 32's ray set-up + march. */
+#define HFR_BENCH_SHADE_MARCH_GOAL (1.0 / 3.0)
+
+/* Returns the number of targets written to out: the reference scene's per-pixel targets
+ * (pom 32 speed-up, exact / pom, tessellation, build), the process's (render, memory), the
+ * reference scene's shade / march, then each divergence scene's pom 32 speed-up, exact / pom
+ * and shade / march. Per-scene names end in " [scene]". */
 int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                             const HfrBenchProcess *proc, HfrBenchTarget *out);
 

@@ -21,13 +21,15 @@ static const char *usage =
     "  times every technique over a sweep of sizes, steps and dicing rates (bench/README.md);\n"
     "  prints a markdown summary, writes results.json and results.md beside it\n"
     "  --quick   tiny sizes, one technique a family, 2 runs: a smoke test, not a measurement\n"
-    "  SCENE     default assets/scenes/default.json\n";
+    "  SCENE     default assets/scenes/default.json (the whole sweep); pom and exact also run on\n"
+    "            assets/scenes/deep.json and grazing.json\n";
 
 typedef struct BenchArgs {
     int quick, quiet, help, runs;
     const char *out, *scene, *device, *memory_cap_text;
     unsigned long long memory_cap; /* --memory-cap, for every frame and child render */
     char scene_buf[4096];
+    char scene_paths[HFR_BENCH_MAX_SCENES][4096]; /* HfrBenchPlan.scenes' files; [0] is scene */
 } BenchArgs;
 
 /* The flags without a value; 1 when o is one of them (and sets it). */
@@ -79,24 +81,40 @@ static HfrStatus parse(int argc, char **argv, BenchArgs *a, HfrError *err)
     return HFR_OK;
 }
 
-/* The reference scene from the current folder (the repository root), else from the source
+/* assets/scenes/NAME from the current folder (the repository root), else from the source
  * tree this hfr was built from, so the bench also runs from a build folder. */
-static const char *default_scene(BenchArgs *a)
+static const char *shipped_scene(const char *name, char *buf, size_t size)
 {
-    static const char *rel = "assets/scenes/default.json";
-    if (hfr_file_exists(rel))
-        return rel;
-    snprintf(a->scene_buf, sizeof a->scene_buf, "%s/%s", hfr_bench_env_source_dir(), rel);
-    return a->scene_buf;
+    snprintf(buf, size, "assets/scenes/%s", name);
+    if (!hfr_file_exists(buf))
+        snprintf(buf, size, "%s/assets/scenes/%s", hfr_bench_env_source_dir(), name);
+    return buf;
 }
 
-/* The bench's scene with the case's overrides. */
+static const char *default_scene(BenchArgs *a)
+{
+    return shipped_scene("default.json", a->scene_buf, sizeof a->scene_buf);
+}
+
+/* Every scene's file, and the reference scene's name: its file's stem. */
+static void resolve_scenes(BenchArgs *a, HfrBenchPlan *plan)
+{
+    const char *slash = strrchr(a->scene, '/'), *stem = slash ? slash + 1 : a->scene;
+    const char *dot = strrchr(stem, '.');
+    int len = dot && dot != stem ? (int)(dot - stem) : (int)strlen(stem);
+    snprintf(plan->scenes[0].name, sizeof plan->scenes[0].name, "%.*s", len < 31 ? len : 31, stem);
+    snprintf(a->scene_paths[0], sizeof a->scene_paths[0], "%s", a->scene);
+    for (int s = 1; s < plan->scene_count; s++)
+        shipped_scene(plan->scenes[s].file, a->scene_paths[s], sizeof a->scene_paths[s]);
+}
+
+/* The case's scene with the case's overrides. */
 static HfrStatus load_case_scene(const BenchArgs *a, const HfrBenchCase *c, HfrScene *scene, HfrError *err)
 {
     char buf[HFR_BENCH_CASE_SETS][96];
     const char *sets[HFR_BENCH_CASE_SETS];
     int n = hfr_bench_cases_overrides(c, buf, sets);
-    return hfr_scene_load(a->scene, sets, n, scene, err);
+    return hfr_scene_load(a->scene_paths[c->scene], sets, n, scene, err);
 }
 
 static void print_case(const BenchArgs *a, const HfrBenchResult *r)
@@ -104,9 +122,9 @@ static void print_case(const BenchArgs *a, const HfrBenchResult *r)
     if (a->quiet)
         return;
     if (!r->cl.available)
-        fprintf(stderr, "bench: %-36s %s\n", r->c.label, r->cl.note);
+        fprintf(stderr, "bench: %-44s %s\n", r->c.label, r->cl.note);
     else
-        fprintf(stderr, "bench: %-36s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", r->c.label,
+        fprintf(stderr, "bench: %-44s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", r->c.label,
                 r->cl.median.wall_ms, r->cl.median.kernels_ms, r->c.native ? ", + native" : "",
                 r->peer.available ? ", + " : "", r->peer.available ? r->peer_case.label : "");
 }
@@ -119,7 +137,7 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
     HfrBenchJob jobs[HFR_BENCH_MAX_GROUP];
     for (int k = 0; k < n; k++) {
         const HfrBenchCase *c = &plan->cases[index[k]];
-        const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
+        const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find_in(plan, c->peer, c->scene) : NULL;
         HfrBenchResult *r = &results[index[k]];
         memset(r, 0, sizeof *r);
         r->c = *c;
@@ -275,6 +293,10 @@ static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err
     if (err->status == HFR_OK && process_in_temp_dir(a, plan, &rep.process, err) == HFR_OK) {
         rep.plan = plan;
         rep.scene = a->scene;
+        static const char *files[HFR_BENCH_MAX_SCENES];
+        for (int s = 0; s < plan->scene_count; s++)
+            files[s] = a->scene_paths[s];
+        rep.scene_files = files;
         rep.results = results;
         rep.count = plan->count;
         rep.total_seconds = hfr_clock_seconds() - start;
@@ -299,13 +321,15 @@ HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results file must end in .json", a.out);
     if (hfr_file_check_writable_dir(a.out, err) != HFR_OK)
         return err->status;
-    char md[4096];
-    hfr_bench_report_markdown_path(a.out, md, sizeof md);
-    if (hfr_file_same(a.out, a.scene) || hfr_file_same(md, a.scene))
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results would replace the bench's scene "
-                             "%s: an output never replaces an input", a.out, a.scene);
     static HfrBenchPlan plan;
     hfr_bench_cases_make(a.quick, &plan);
+    resolve_scenes(&a, &plan);
+    char md[4096];
+    hfr_bench_report_markdown_path(a.out, md, sizeof md);
+    for (int s = 0; s < plan.scene_count; s++)
+        if (hfr_file_same(a.out, a.scene_paths[s]) || hfr_file_same(md, a.scene_paths[s]))
+            return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results would replace the bench's scene "
+                                 "%s: an output never replaces an input", a.out, a.scene_paths[s]);
     if (a.runs > 0)
         plan.runs = a.runs;
     return run_bench(&a, &plan, err);

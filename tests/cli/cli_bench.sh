@@ -61,7 +61,7 @@ exact = [c for c in d["cases"] if c["technique"] == "exact" and c["native"]][0]
 peer = exact["peer"]
 assert peer and peer["key"] == "pom32" and peer["label"] == pom[0]["label"], peer
 assert len(peer["opencl"]["samples"]) == 2, "peer runs"
-assert all(c["peer"] is None for c in d["cases"] if c is not exact), "only exact has a peer"
+assert all(c["peer"] is None for c in d["cases"] if c["technique"] != "exact"), "only exact has a peer"
 ratios = sorted(a["kernels_ms"] / b["kernels_ms"]
                 for a, b in zip(exact["opencl"]["samples"], peer["opencl"]["samples"]))
 want = statistics.median(ratios)
@@ -111,7 +111,7 @@ sxy = sum((x - mx) * (y - my) for x, y in want)
 sxx, syy = (sum((p[i] - m) ** 2 for p in want) for i, m in ((0, mx), (1, my)))
 assert abs(fit["r2"] - sxy * sxy / (sxx * syy)) <= 1e-9, (fit["r2"], sxy * sxy / (sxx * syy))
 assert abs(fit["slope"] - sxy / sxx) <= 1e-9 * abs(sxy / sxx), fit
-assert len(d["targets"]) == 6
+assert len(d["targets"]) == 13  # 6, the reference scene's shade, 3 per divergence scene
 for t in d["targets"]:
     need(t, ["name", "goal", "value", "unit", "result", "note"], "target")
     assert t["result"] in ("PASS", "MISS", "not measured"), t
@@ -176,4 +176,31 @@ cmp -s "$SCENE" "$SCRATCH/own.json" || fail "the scene was changed"
 run "$HFR" bench --help
 expect_rc 0
 grep -qF "usage: hfr bench" "$OUT_FILE" || fail "no usage on stdout"
+
+check "every bench scene has its pom 32, its shadows-off pom 32 and exact, and its targets"
+python3 - "$SCRATCH/r.json" "$SRC" <<'PY' || fail "the per-scene cases are not what bench/README.md describes"
+import json, os, statistics, sys
+d = json.load(open(sys.argv[1]))
+names = [s["name"] for s in d["scenes"]]
+assert names == ["default_scene", "deep", "grazing"], names
+for s in d["scenes"][1:]:
+    assert os.path.samefile(s["file"], os.path.join(sys.argv[2], "assets/scenes", s["name"] + ".json")), s
+for name in names:
+    mine = [c for c in d["cases"] if c["scene"] == name and "scenes" in c["sweeps"] or
+            (c["scene"] == name and name == names[0] and "technique" in c["sweeps"])]
+    pom = [c for c in mine if c["technique"] == "pom" and c["shadows"] is None and c["native"]]
+    unlit = [c for c in mine if c["technique"] == "pom" and c["shadows"] == "off"]
+    exact = [c for c in mine if c["technique"] == "exact" and c["peer"]]
+    assert len(pom) == len(unlit) == len(exact) == 1, (name, [c["label"] for c in mine])
+    assert exact[0]["peer"]["label"] == pom[0]["label"], exact[0]["peer"]
+    assert pom[0]["opencl"]["fetches"] > 0, name
+    # the shade target: the median of each run's shade / (set-up + march), recomputed
+    want = statistics.median(s["shade_ms"] / (s["primary_ms"] + s["march_ms"])
+                             for s in unlit[0]["opencl"]["samples"])
+    t = [t for t in d["targets"] if t["name"].startswith("shade / pom 32") and t["name"].endswith(f"[{name}]")]
+    assert len(t) == 1 and abs(t[0]["value"] - want) <= 1e-9 * want, (t, want)
+    for prefix in ["pom 32+secant: OpenCL speed-up", "exact cost / pom"]:
+        assert len([t for t in d["targets"] if t["name"].startswith(prefix) and t["name"].endswith(f"[{name}]")]) == 1
+PY
+grep -qF "deep: pom 32 secant:1" "$SCRATCH/r.md" || fail "r.md has no deep-scene case"
 pass

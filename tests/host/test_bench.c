@@ -271,7 +271,7 @@ static void test_scaling_and_targets(void)
     CHECK_NEAR(hfr_bench_memory_bound_bytes(&proc), 221.5328e6, 1.0);
     HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
     int count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
-    CHECK(count == 6);
+    CHECK(count == 6 + 1 + 3 * (p.scene_count - 1)); /* + shade, + 3 a divergence scene */
     CHECK(t[0].available && t[0].pass && fabs(t[0].value - 4.0) < 1e-9); /* paired runs' median */
     CHECK(t[1].available && !t[1].pass && fabs(t[1].value - 3.0) < 1e-9); /* exact 3x pom */
     for (int i = 0; i < p.count; i++) /* without pom's alternating frames: not measured */
@@ -341,6 +341,54 @@ static void test_markdown_path(void)
     CHECK(strcmp(out, "a.b/results.md") == 0);
 }
 
+/* The divergence scenes: each has pom 32 + secant with its native run, the same with shadows
+ * off and exact beside pom 32, at the reference size; the reference scene has its shadows-off
+ * pom too. The shade target is the median of each run's shade / (set-up + march) of the
+ * shadows-off frame, per scene, named by its scene. */
+static void test_scenes(void)
+{
+    static HfrBenchPlan p;
+    static HfrBenchResult results[HFR_BENCH_MAX_CASES];
+    hfr_bench_cases_make(0, &p);
+    CHECK(p.scene_count == 3 && strcmp(p.scenes[1].file, "deep.json") == 0 &&
+          strcmp(p.scenes[2].file, "grazing.json") == 0);
+    for (int s = 0; s < p.scene_count; s++) {
+        const HfrBenchCase *pom = hfr_bench_cases_find_in(&p, "pom32", s);
+        const HfrBenchCase *unlit = hfr_bench_cases_find_in(&p, "pom32-unlit", s);
+        const HfrBenchCase *exact = hfr_bench_cases_find_in(&p, "exact", s);
+        CHECK(pom && unlit && exact && pom->native && strcmp(exact->peer, "pom32") == 0);
+        CHECK(unlit && unlit->width == 1920 && unlit->height == 1080 && unlit->steps == 32);
+        if (s > 0)
+            CHECK(pom && strncmp(pom->label, p.scenes[s].name, strlen(p.scenes[s].name)) == 0);
+        char buf[HFR_BENCH_CASE_SETS][96];
+        const char *sets[HFR_BENCH_CASE_SETS];
+        int n = unlit ? hfr_bench_cases_overrides(unlit, buf, sets) : 0;
+        CHECK(n == 6 && strcmp(sets[n - 1], "technique.shadows=\"off\"") == 0);
+    }
+    /* shade / march per run: 4/12, 6/12, 5/10 -> median 0.5 (the ratio of medians: 5/12) */
+    const double shade_ms[] = {4.0, 6.0, 5.0}, march_ms[] = {12.0, 12.0, 10.0};
+    for (int i = 0; i < p.count; i++) {
+        results[i] = fake(&p.cases[i], 10.0, 5.0);
+        if (strcmp(p.cases[i].key, "pom32-unlit") == 0 && p.cases[i].scene == 1) {
+            results[i].cl.runs = 3;
+            for (int k = 0; k < 3; k++)
+                results[i].cl.samples[k].shade_ms = shade_ms[k], results[i].cl.samples[k].march_ms = march_ms[k];
+        }
+    }
+    HfrBenchProcess proc;
+    memset(&proc, 0, sizeof proc);
+    HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
+    int count = hfr_bench_targets_check(&p, results, p.count, &proc, t), found = 0;
+    for (int i = 0; i < count; i++)
+        if (strcmp(t[i].name, "shade / pom 32+secant ray set-up + march, shadows off [deep]") == 0) {
+            found++;
+            CHECK(t[i].available && !t[i].pass && fabs(t[i].value - 0.5) < 1e-12);
+            CHECK(strcmp(t[i].goal, "<= 1/3") == 0);
+        }
+    CHECK(found == 1);
+    CHECK(strstr(t[count - 1].name, "[grazing]") != NULL);
+}
+
 int main(void)
 {
     test_fit_exact_line();
@@ -354,5 +402,6 @@ int main(void)
     test_scaling_and_targets();
     test_scaling_cancels_round_effects();
     test_markdown_path();
+    test_scenes();
     return test_report("test_bench");
 }
