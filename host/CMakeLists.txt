@@ -22,6 +22,8 @@ add_library(hfr_base STATIC
   scene/scene_fields.c
   scene/scene_messages.c
   scene/scene_describe.c
+  scene/technique_params.c
+  scene/scene_warnings.c
 )
 target_include_directories(hfr_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels
                            ${PROJECT_BINARY_DIR}/generated)
@@ -71,6 +73,7 @@ add_library(hfr_core_base STATIC
   render/tess/stage_resolve.c
   study/compare_args.c
   study/compare_plan.c
+  study/compare_applies.c
   study/compare_metrics.c
   study/compare_results.c
   study/compare_images.c

@@ -13,6 +13,7 @@
 #include "render/render_output.h"
 #include "render/texture_cache.h"
 #include "scene/scene.h"
+#include "scene/scene_warnings.h"
 
 static const char *usage =
     "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
@@ -65,6 +66,8 @@ static void print_note(void *user, int warning, const char *line)
     if (warning ? !l->quiet : l->verbose)
         fprintf(stderr, warning ? "hfr: warning: %s\n" : "%s\n", line);
 }
+
+static void print_warning(void *user, const char *line) { print_note(user, 1, line); }
 
 static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
 {
@@ -231,6 +234,9 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
     warn_camera_below(&scene, args.quiet);
+    NoteLevel level = {args.quiet, args.verbose};
+    hfr_scene_override_warnings(&scene, (const char *const *)args.sets, args.set_count,
+                                print_warning, &level);
     const char *png, *exr;
     char png_buf[1024], exr_buf[1024];
     choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
@@ -243,7 +249,6 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrClContext ctx;
     memset(&ctx, 0, sizeof ctx);
     HfrFrame frame;
-    NoteLevel level = {args.quiet, args.verbose};
     HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                             .force_progress = args.progress, .memory_cap = args.memory_cap,
                             .tile_size = args.tile, .note = print_note, .note_user = &level};

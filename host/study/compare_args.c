@@ -1,5 +1,6 @@
 #define _XOPEN_SOURCE 700
 #include "study/compare_args.h"
+#include "study/compare_applies.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -288,22 +289,13 @@ static HfrStatus flag(HfrCompareArgs *a, const char *opt, HfrError *err)
     return HFR_OK;
 }
 
-static int lists_tessellation(const HfrCompareArgs *a)
-{
-    for (int i = 0; i < a->technique_count; i++)
-        if (hfr_technique_has(a->techniques[i], HFR_TRAIT_RASTERIZED))
-            return 1;
-    return 0;
-}
-
 static HfrStatus apply_defaults(HfrCompareArgs *a, HfrError *err)
 {
     if (!a->technique_count)
         hfr_compare_args_techniques(default_techniques, a->techniques, &a->technique_count, err);
-    /* the lists configure one technique only: without it they would silently do nothing */
-    if ((a->tess_level_count || a->tess_pixels_count) && !lists_tessellation(a))
-        return hfr_error_set(err, HFR_ERR_INPUT, "compare: %s needs tessellation in --techniques",
-                             a->tess_level_count ? "--tess-level" : "--tess-pixels");
+    /* a list no listed technique reads would silently do nothing */
+    if (err->status == HFR_OK && hfr_compare_applies_check(a, a->steps_count > 0, err) != HFR_OK)
+        return err->status;
     if (!a->steps_count)
         hfr_compare_args_steps(default_steps, a->steps, &a->steps_count, err);
     a->width = a->width ? a->width : 320;

@@ -36,29 +36,18 @@ static HfrStatus add(const HfrCompareConfig *c, HfrCompareConfig *out, int *coun
     return HFR_OK;
 }
 
-/* The --refine items of the preset's kind; the preset (pom secant:1, relief binary:6) when none. */
-static int refine_items(const HfrCompareArgs *a, HfrCompareRefine preset, HfrCompareRefine *out)
-{
-    int n = 0;
-    for (int i = 0; i < a->refine_count; i++)
-        if (a->refine[i].kind == preset.kind)
-            out[n++] = a->refine[i];
-    if (n == 0)
-        out[n++] = preset;
-    return n;
-}
-
-/* One configuration per steps item x refine item of the technique's kind. */
+/* The --refine items, every one of them, for every technique that searches (the sweep is their
+ * cross product: pom with binary:4 is pom with binary:4); the technique's preset (steep none,
+ * pom secant:1, relief binary:6) when --refine is not given. */
 static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrCompareConfig *out,
                               int *count, HfrError *err)
 {
-    HfrCompareRefine refine[HFR_COMPARE_MAX_ITEMS], preset;
+    HfrCompareRefine preset;
     hfr_scene_technique_refine_preset(t, &preset.kind, &preset.steps);
-    int n = 1;
     if (preset.kind == HFR_REFINE_NONE)
-        refine[0] = (HfrCompareRefine){HFR_REFINE_NONE, 0};
-    else
-        n = refine_items(a, preset, refine);
+        preset.steps = 0;
+    const HfrCompareRefine *refine = a->refine_count ? a->refine : &preset;
+    int n = a->refine_count ? a->refine_count : 1;
     for (int s = 0; s < a->steps_count; s++)
         for (int r = 0; r < n; r++) {
             HfrCompareConfig c = {t, 1, a->steps[s], 1, refine[r], {HFR_COMPARE_TESS_NONE, 0, 0.0}};
@@ -88,22 +77,6 @@ static HfrStatus add_tessellations(const HfrCompareArgs *a, HfrCompareConfig *ou
     return err->status;
 }
 
-static int lists_technique(const HfrCompareArgs *a, HfrTechniqueId t)
-{
-    for (int i = 0; i < a->technique_count; i++)
-        if (a->techniques[i] == t)
-            return 1;
-    return 0;
-}
-
-static int lists_refine_none(const HfrCompareArgs *a)
-{
-    for (int i = 0; i < a->refine_count; i++)
-        if (a->refine[i].kind == HFR_REFINE_NONE)
-            return 1;
-    return 0;
-}
-
 HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *out, int *count,
                                    HfrError *err)
 {
@@ -120,9 +93,6 @@ HfrStatus hfr_compare_plan_configs(const HfrCompareArgs *a, HfrCompareConfig *ou
             add(&c, out, count, err);
         }
     }
-    /* "--refine none" asks for the unrefined search even when steep is not listed */
-    if (err->status == HFR_OK && lists_refine_none(a) && !lists_technique(a, HFR_TECHNIQUE_STEEP))
-        add_searches(a, HFR_TECHNIQUE_STEEP, out, count, err);
     return err->status;
 }
 

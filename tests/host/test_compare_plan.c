@@ -55,8 +55,17 @@ static void test_errors(void)
                  "--tess-pixels 0: pixels per micro-edge");
     expect_error("s.json -o d --techniques tessellation --tess-pixels -1", "--tess-pixels -1");
     expect_error("s.json -o d --techniques tessellation --tess-pixels nan", "--tess-pixels nan");
-    expect_error("s.json -o d --tess-level 16", "--tess-level needs tessellation in --techniques");
-    expect_error("s.json -o d --techniques pom --tess-pixels 1", "--tess-pixels needs tessellation");
+    expect_error("s.json -o d --tess-level 16",
+                 "--tess-level has no effect on --techniques parallax,parallax-limited,steep,pom,"
+                 "relief: it applies to tessellation only");
+    expect_error("s.json -o d --techniques pom --tess-pixels 1",
+                 "--tess-pixels has no effect on --techniques pom: it applies to tessellation only");
+    /* no quiet skips: a refinement or steps for techniques that do not search */
+    expect_error("s.json -o d --techniques parallax --refine binary:4",
+                 "compare: --refine has no effect on --techniques parallax: it applies to steep, "
+                 "pom, relief only");
+    expect_error("s.json -o d --techniques exact,tessellation --steps 8",
+                 "--steps has no effect on --techniques exact,tessellation");
 }
 
 static void test_defaults(void)
@@ -85,24 +94,40 @@ static void test_configs(void)
     CHECK(parse("s.json -o d --techniques pom,relief,exact,pom --steps 8,4:16 "
                 "--refine secant:2,binary:3,secant:4,none,secant", &err) == HFR_OK);
     CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
-    /* pom 2 steps x 3 secants (secant = secant:1), relief 2 x 1, exact, then steep for none
-     * (2 steps); the repeated pom adds nothing */
-    CHECK(n == 6 + 2 + 1 + 2);
-    CHECK(c[0].technique == HFR_TECHNIQUE_POM && c[0].refine.steps == 2 && c[2].refine.steps == 1);
-    CHECK(c[3].steps.min == 4 && c[3].steps.max == 16 && !c[3].steps.fixed);
-    CHECK(c[6].technique == HFR_TECHNIQUE_RELIEF && c[6].refine.steps == 3);
-    CHECK(c[8].technique == HFR_TECHNIQUE_EXACT && !c[8].has_steps && !c[8].has_refine);
-    CHECK(c[9].technique == HFR_TECHNIQUE_STEEP && c[10].technique == HFR_TECHNIQUE_STEEP);
+    /* the cross product: pom and relief each 2 steps x all 5 refinements (secant = secant:1),
+     * exact; the repeated pom adds nothing */
+    CHECK(n == 10 + 10 + 1);
+    CHECK(c[0].technique == HFR_TECHNIQUE_POM && c[0].refine.steps == 2 && c[2].refine.steps == 4);
+    CHECK(c[1].technique == HFR_TECHNIQUE_POM && c[1].refine.kind == HFR_REFINE_BINARY &&
+          c[1].refine.steps == 3);
+    CHECK(c[3].refine.kind == HFR_REFINE_NONE && c[4].refine.steps == 1);
+    CHECK(c[5].steps.min == 4 && c[5].steps.max == 16 && !c[5].steps.fixed);
+    CHECK(c[10].technique == HFR_TECHNIQUE_RELIEF && c[10].refine.kind == HFR_REFINE_SECANT &&
+          c[11].refine.kind == HFR_REFINE_BINARY && c[11].refine.steps == 3);
+    CHECK(c[20].technique == HFR_TECHNIQUE_EXACT && !c[20].has_steps && !c[20].has_refine);
+    /* the mixed list: parallax (no steps, no refine) one row, steep x every refinement */
+    HfrCompareConfig d[HFR_COMPARE_MAX_CONFIGS];
+    int m;
+    CHECK(parse("s.json -o d --techniques parallax,steep --steps 8 --refine none,binary:4", &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, d, &m, &err) == HFR_OK);
+    CHECK(m == 1 + 2 && d[0].technique == HFR_TECHNIQUE_PARALLAX && !d[0].has_refine);
+    CHECK(d[2].technique == HFR_TECHNIQUE_STEEP && d[2].refine.kind == HFR_REFINE_BINARY);
+    CHECK(parse("s.json -o d --techniques steep --steps 8", &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, d, &m, &err) == HFR_OK);
+    CHECK(m == 1 && d[0].refine.kind == HFR_REFINE_NONE); /* steep's preset */
 
+    CHECK(parse("s.json -o d --techniques pom,relief,exact --steps 8,4:16 --refine secant:2,none",
+                &err) == HFR_OK);
+    CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
     HfrCompareView v = {"scenes/a.json", "sine", 30.0};
     char key[HFR_COMPARE_KEY_MAX];
-    hfr_compare_plan_key(&v, &c[3], 64, 48, key, sizeof key);
+    hfr_compare_plan_key(&v, &c[2], 64, 48, key, sizeof key);
     CHECK(strcmp(key, "scenes/a.json|sine|30|pom|4:16|secant:2||64x48") == 0);
     hfr_compare_plan_key(&v, &c[8], 64, 48, key, sizeof key);
     CHECK(strcmp(key, "scenes/a.json|sine|30|exact||||64x48") == 0);
     v.angle_deg = 22.5;
-    hfr_compare_plan_key(&v, &c[9], 320, 240, key, sizeof key);
-    CHECK(strcmp(key, "scenes/a.json|sine|22.5|steep|8|none||320x240") == 0);
+    hfr_compare_plan_key(&v, &c[1], 320, 240, key, sizeof key);
+    CHECK(strcmp(key, "scenes/a.json|sine|22.5|pom|8|none||320x240") == 0);
 }
 
 /* One tessellation configuration per --tess-level item, then per --tess-pixels item (in that
