@@ -43,6 +43,7 @@ add_library(hfr_core_base STATIC
   base/cpu_affinity.c
   base/frame_pool.c
   base/progress.c
+  base/stderr_capture.c
   cl/cl_errors.c
   cl/cl_icd_check.c
   cl/cl_runtime.c

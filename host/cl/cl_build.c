@@ -7,11 +7,31 @@
 #include <string.h>
 #include <time.h>
 
+#include "base/stderr_capture.h"
 #include "cl/cl_errors.h"
 #include "cl/kernel_assembly.h"
 #include "cl/program_cache.h"
 
-static HfrStatus build_failure(HfrClContext *ctx, cl_program program, cl_int rc, HfrError *err)
+static int echo_compiler; /* hfr_cl_build_echo_compiler */
+
+void hfr_cl_build_echo_compiler(int on) { echo_compiler = on; }
+
+/* clBuildProgram with what the compiler prints on fd 2 held back (base/stderr_capture.h):
+ * *printed gets it (malloc'd, or NULL) for a failure's message; --verbose echoes it. */
+static cl_int build_quietly(HfrClContext *ctx, cl_program program, const char *options,
+                            char **printed)
+{
+    HfrStderrCapture capture;
+    hfr_stderr_capture_begin(&capture);
+    cl_int rc = clBuildProgram(program, 1, &ctx->device.device, options, NULL, NULL);
+    *printed = hfr_stderr_capture_end(&capture);
+    if (echo_compiler && rc == CL_SUCCESS && *printed && **printed)
+        fprintf(stderr, "compiler output (%s):\n%s", ctx->device.name, *printed);
+    return rc;
+}
+
+static HfrStatus build_failure(HfrClContext *ctx, cl_program program, cl_int rc,
+                               const char *printed, HfrError *err)
 {
     size_t size = 0;
     clGetProgramBuildInfo(program, ctx->device.device, CL_PROGRAM_BUILD_LOG, 0, NULL, &size);
@@ -19,8 +39,9 @@ static HfrStatus build_failure(HfrClContext *ctx, cl_program program, cl_int rc,
     if (log && clGetProgramBuildInfo(program, ctx->device.device, CL_PROGRAM_BUILD_LOG, size,
                                      log, NULL) == CL_SUCCESS) {
         log[size] = '\0';
-        hfr_error_set(err, HFR_ERR_OPENCL, "kernel build failed on %s (%s); build log:\n%s",
-                      ctx->device.name, hfr_cl_errors_name(rc), log);
+        hfr_error_set(err, HFR_ERR_OPENCL, "kernel build failed on %s (%s); build log:\n%s%s%s",
+                      ctx->device.name, hfr_cl_errors_name(rc), log,
+                      printed && *printed ? "\ncompiler output:\n" : "", printed ? printed : "");
     } else {
         hfr_cl_errors_fail(err, "clBuildProgram", rc);
     }
@@ -30,12 +51,14 @@ static HfrStatus build_failure(HfrClContext *ctx, cl_program program, cl_int rc,
 
 static HfrStatus build(HfrClContext *ctx, cl_program program, const char *options, HfrError *err)
 {
-    cl_int rc = clBuildProgram(program, 1, &ctx->device.device, options, NULL, NULL);
+    char *printed = NULL;
+    cl_int rc = build_quietly(ctx, program, options, &printed);
     if (rc == CL_BUILD_PROGRAM_FAILURE || rc == CL_INVALID_BUILD_OPTIONS)
-        return build_failure(ctx, program, rc, err);
-    if (rc != CL_SUCCESS)
-        return hfr_cl_errors_fail(err, "clBuildProgram", rc);
-    return HFR_OK;
+        build_failure(ctx, program, rc, printed, err);
+    else if (rc != CL_SUCCESS)
+        hfr_cl_errors_fail(err, "clBuildProgram", rc);
+    free(printed);
+    return err->status;
 }
 
 /* A cached binary that the driver refuses is treated as a miss. */
@@ -53,7 +76,10 @@ static cl_program program_from_cache(HfrClContext *ctx, const HfrProgramCacheKey
     free(binary);
     if (rc != CL_SUCCESS || bin_status != CL_SUCCESS)
         return NULL;
-    if (clBuildProgram(program, 1, &ctx->device.device, options, NULL, NULL) != CL_SUCCESS) {
+    char *printed = NULL;
+    rc = build_quietly(ctx, program, options, &printed);
+    free(printed);
+    if (rc != CL_SUCCESS) {
         clReleaseProgram(program);
         return NULL;
     }

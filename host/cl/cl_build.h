@@ -18,6 +18,10 @@ typedef struct HfrBuildInfo {
 HfrStatus hfr_cl_build_program(HfrClContext *ctx, const char *const *files, int file_count,
                                const char *options, int use_cache, cl_program *program,
                                HfrBuildInfo *info, HfrError *err);
+/* What the device compiler prints itself (clang's "N warnings generated.") is held back from
+ * stderr; on, it is echoed after each build (--verbose). A failed build's message holds it
+ * either way, after the build log. */
+void hfr_cl_build_echo_compiler(int on);
 /* Releases the programs the context kept: the next builds go to the disk cache again. */
 void hfr_cl_build_forget(HfrClContext *ctx);
 HfrStatus hfr_cl_build_kernel(cl_program program, const char *name, cl_kernel *kernel,

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "cl/cl_build.h"
 #include "cl/cl_runtime.h"
 #include "cmd/commands.h"
 #include "study/compare_args.h"
@@ -513,6 +514,7 @@ HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err)
         fputs(usage, stdout);
         return HFR_OK;
     }
+    hfr_cl_build_echo_compiler(args.verbose); /* the compiler's own lines: --verbose only */
     memset(&run, 0, sizeof run);
     run.args = &args;
     run.lock.fd = -1;

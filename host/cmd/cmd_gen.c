@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "cl/cl_build.h"
 #include "cl/cl_runtime.h"
 #include "base/path_print.h"
 #include "base/clock.h"
@@ -180,6 +181,7 @@ HfrStatus hfr_cmd_gen(int argc, char **argv, HfrError *err)
             hfr_gen_patterns_list(stdout);
         return HFR_OK;
     }
+    hfr_cl_build_echo_compiler(a.verbose); /* the compiler's own lines: --verbose only */
     HfrGenParams params[HFR_PATTERN_COUNT];
     int count;
     if (hfr_gen_patterns_resolve(a.pattern, a.size, a.seed, a.sets, a.set_count, params, &count, err) ||

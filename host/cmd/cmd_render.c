@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cl/cl_build.h"
 #include "cl/cl_runtime.h"
 #include "cmd/cli_args.h"
 #include "cmd/commands.h"
@@ -229,6 +230,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         fputs(usage, stdout);
         return HFR_OK;
     }
+    hfr_cl_build_echo_compiler(args.verbose); /* the compiler's own lines: --verbose only */
     keep_large_blocks_mapped();
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
