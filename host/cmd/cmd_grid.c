@@ -28,14 +28,14 @@ typedef struct GridArgs {
 } GridArgs;
 
 /* Takes --techniques and --columns out of argv; the rest are render's options. */
-/* Every technique of the table but the rasterized one, slow at cell sizes: named when wanted. */
+/* Every technique of the table, as the usage says (tessellation too: its adaptive default
+ * dices to the cell's pixels, so it costs what the cell's size does). */
 static void default_techniques(char *out, size_t size)
 {
     size_t n = 0;
     out[0] = '\0';
     for (int id = 0; id < HFR_TECHNIQUE_COUNT && n < size; id++)
-        if (!hfr_technique_has(id, HFR_TRAIT_RASTERIZED))
-            n += (size_t)snprintf(out + n, size - n, "%s%s", n ? "," : "", hfr_scene_technique_name(id));
+        n += (size_t)snprintf(out + n, size - n, "%s%s", n ? "," : "", hfr_scene_technique_name(id));
 }
 
 static HfrStatus parse(int argc, char **argv, GridArgs *g, char **rest, int *rest_count, HfrError *err)

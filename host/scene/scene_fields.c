@@ -81,7 +81,7 @@ static const HfrSceneField light_fields[] = {
     {0},
 };
 
-/* Preset-dependent defaults (steps, refine, shadows) start at -1 and are resolved after reading. */
+/* Preset-dependent defaults (steps, refine, shadows, tess_level/tess_pixels) start at -1 and are resolved after reading. */
 static const HfrSceneField technique_fields[] = {
     {.key = "name", .kind = K_TECHNIQUE, .flags = F_REQUIRED, .def = {HFR_TECHNIQUE_FLAT}},
     {.key = "steps", .kind = K_STEPS, .offset = OFF(technique.min_steps),
@@ -94,8 +94,8 @@ static const HfrSceneField technique_fields[] = {
     NUM("reference_plane", technique.reference_plane, R_CLOSED(0, 1), 1),
     NUM("parallax_min_cos", technique.parallax_min_cos, R_OPEN(0, 1.0000001), 0.1),
     NUM("shadow_softness", technique.shadow_softness, R_POSITIVE_LEVEL, 4),
-    INT("tess_level", technique.tess_level, R_CLOSED(1, 4096), 64),
-    NUM("tess_pixels", technique.tess_pixels, R_LEVEL, 0),
+    INT("tess_level", technique.tess_level, R_CLOSED(1, 4096), -1),
+    NUM("tess_pixels", technique.tess_pixels, R_LEVEL, -1),
     INT("tess_memory", technique.tess_memory_mib, R_CLOSED(16, 1048576), 1024),
     {0},
 };
@@ -194,4 +194,11 @@ void hfr_scene_fields_presets(HfrSceneTechnique *t)
         t->refine_steps = t->refine_kind == HFR_REFINE_BINARY ? 6 : 1;
     if ((int)t->shadows < 0)
         t->shadows = (HfrShadowMode)p->shadows;
+    /* Adaptive dicing (1 pixel per micro-edge) looks right at any distance and angle; a scene
+     * that names a tess_level alone asks for uniform dicing at that level, not for a level
+     * the default tess_pixels would then silently ignore. */
+    if (t->tess_pixels < 0.0f)
+        t->tess_pixels = t->tess_level < 0 ? 1.0f : 0.0f;
+    if (t->tess_level < 0)
+        t->tess_level = 64;
 }

@@ -58,12 +58,12 @@ static HfrStatus add_searches(const HfrCompareArgs *a, HfrTechniqueId t, HfrComp
 }
 
 /* One configuration per --tess-level item, then per --tess-pixels item; the scene format's
- * default (level:64) when neither is given. */
+ * default (pixels:1, adaptive) when neither is given. */
 static HfrStatus add_tessellations(const HfrCompareArgs *a, HfrCompareConfig *out, int *count,
                                    HfrError *err)
 {
     HfrCompareConfig c = {HFR_TECHNIQUE_TESSELLATION, 0, {0, 0, 0}, 0, {HFR_REFINE_NONE, 0},
-                          {HFR_COMPARE_TESS_LEVEL, 64, 0.0}};
+                          {HFR_COMPARE_TESS_PIXELS, 0, 1.0}};
     if (!a->tess_level_count && !a->tess_pixels_count)
         return add(&c, out, count, err);
     for (int i = 0; i < a->tess_level_count && err->status == HFR_OK; i++) {

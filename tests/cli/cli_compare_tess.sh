@@ -23,7 +23,7 @@ for bad in "--tess-level 0" "--tess-level 8,,64" "--tess-pixels 0" "--tess-pixel
 done
 run "$HFR" compare "$SCENE" --techniques pom --tess-level 8 -o out
 expect_rc 2
-expect_one_line_stderr "--tess-level needs tessellation in --techniques"
+expect_one_line_stderr "--tess-level has no effect on --techniques pom: it applies to tessellation only"
 expect_no_file out
 
 check "two levels, one pixel target and pom: one row each, keys and the tess column"

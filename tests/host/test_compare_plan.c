@@ -157,12 +157,12 @@ static void test_tess_configs(void)
     hfr_compare_plan_tess_text(&c[4], text, sizeof text);
     CHECK(text[0] == '\0');
 
-    /* no list: the scene format's default level */
+    /* no list: the scene format's default, adaptive dicing at 1 pixel per micro-edge */
     CHECK(parse("s.json -o d --techniques tessellation", &err) == HFR_OK);
     CHECK(hfr_compare_plan_configs(&args, c, &n, &err) == HFR_OK);
-    CHECK(n == 1 && c[0].tess.kind == HFR_COMPARE_TESS_LEVEL && c[0].tess.level == 64);
+    CHECK(n == 1 && c[0].tess.kind == HFR_COMPARE_TESS_PIXELS && c[0].tess.pixels == 1.0);
     hfr_compare_plan_tess_text(&c[0], text, sizeof text);
-    CHECK(strcmp(text, "level:64") == 0);
+    CHECK(strcmp(text, "pixels:1") == 0);
 }
 
 static void test_maps(void)
