@@ -60,9 +60,9 @@ check "--device host honours --memory-cap: a 2000x2000 frame over 100 MiB names 
 run "$HFR" render "$SCENE" --device host --width 2000 --height 2000 --memory-cap 100 -o out.png
 expect_budget "a 2000x2000 frame" host 100.0
 
-check "grid honours --memory-cap and counts its image: refused before the first cell"
+check "grid honours --memory-cap and counts its image: refused before the first cell (9 default cells: tessellation is one)"
 run "$HFR" grid "$SCENE" -o out.png --width 1000 --height 1000 --memory-cap 120
-expect_budget "the 4000x2000 grid of 8 cells and a 1000x1000 frame" host 120.0
+expect_budget "the 4000x3000 grid of 9 cells and a 1000x1000 frame" host 120.0
 
 check "compare takes --memory-cap"
 run "$HFR" compare "$SCENE" -o results --techniques pom --width 2000 --height 2000 --memory-cap 100 -q
