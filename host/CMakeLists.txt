@@ -89,6 +89,7 @@ add_library(hfr_core_base STATIC
   bench/bench_scaling.c
   bench/bench_targets.c
   bench/bench_report.c
+  bench/bench_pom_naive.c
   gen/gen_patterns.c
   gen/gen_device.c
   gen/gen_output.c

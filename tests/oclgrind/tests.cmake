@@ -74,3 +74,11 @@ hfr_add_oclgrind_test(oclgrind_compare_exact -- compare FIXTURE/scene.json --tec
   --width 12 --height 9 --no-cache --quiet -o results)
 hfr_add_oclgrind_test(oclgrind_compare_pom --no-uninitialized -- compare FIXTURE/scene.json
   --techniques pom --steps 4 --width 12 --height 9 --no-cache --quiet -o results)
+# The bench's naive pom baseline (kernels/baseline/pom_naive.cl), which no hfr command renders:
+# its own test (tests/opencl/test_pom_naive.c) on the fixture, under Oclgrind.
+add_test(NAME oclgrind_baseline_pom_naive
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oclgrind/run.sh $<TARGET_FILE:test_pom_naive>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/oclgrind_baseline_pom_naive
+          -- FIXTURE/scene.json 12 9)
+set_tests_properties(oclgrind_baseline_pom_naive PROPERTIES LABELS oclgrind TIMEOUT 300
+  ENVIRONMENT "HFR_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")

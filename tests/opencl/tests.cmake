@@ -14,3 +14,6 @@ hfr_add_c_test(test_silhouette opencl hfr_core opencl/test_silhouette.c)
 include(opencl/compare.cmake)
 include(opencl/tess.cmake)
 include(opencl/simd.cmake)
+# The bench's naive pom baseline (kernels/baseline/pom_naive.cl): a flat field's known answer,
+# and hfr's pom hits pixel for pixel.
+hfr_add_c_test(test_pom_naive opencl hfr_core opencl/test_pom_naive.c)
