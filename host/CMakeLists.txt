@@ -63,6 +63,8 @@ add_library(hfr_core_base STATIC
   render/stage_march.c
   render/stage_shade.c
   render/native_render.c
+  render/native_isa.c
+  render/native_loops.c
   render/tess/tess_plan.c
   render/tess/tess_kernels.c
   render/tess/tess_render.c
@@ -108,6 +110,25 @@ target_include_directories(hfr_core_base PUBLIC
   ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(hfr_core_base PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_link_libraries(hfr_core_base PUBLIC hfr_base OpenCL::OpenCL OpenMP::OpenMP_C)
+# The native renderer's loops again for newer x86-64 levels, under their own names, picked at
+# run time (render/native_isa.c; docs/decisions.md, "Native build for the host CPU"): the
+# binary stays portable and `--device host` and the bench's baseline still get the host's
+# vector units. -ffp-contract=off in every copy: FMA would change roundings (test_native_isa).
+set_source_files_properties(render/native_loops.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(_hfr_level v3 v4)
+    add_library(hfr_native_${_hfr_level} OBJECT render/native_loops.c)
+    target_compile_options(hfr_native_${_hfr_level} PRIVATE -march=x86-64-${_hfr_level} -mtune=generic)
+    target_compile_definitions(hfr_native_${_hfr_level} PRIVATE HFR_NATIVE_ISA=x86_64_${_hfr_level}
+                               HFR_NATIVE_ISA_NAME="x86-64-${_hfr_level}")
+    target_include_directories(hfr_native_${_hfr_level} PRIVATE
+      ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_BINARY_DIR}/generated)
+    target_link_libraries(hfr_native_${_hfr_level} PRIVATE OpenMP::OpenMP_C OpenCL::OpenCL)
+    target_compile_definitions(hfr_native_${_hfr_level} PRIVATE CL_TARGET_OPENCL_VERSION=120)
+    target_sources(hfr_core_base PRIVATE $<TARGET_OBJECTS:hfr_native_${_hfr_level}>)
+  endforeach()
+  set_source_files_properties(render/native_isa.c PROPERTIES COMPILE_DEFINITIONS HFR_NATIVE_X86_VARIANTS)
+endif()
 # Shipped patterns (compare --maps sine) are looked up here unless $HFR_ASSET_DIR says otherwise.
 set_source_files_properties(study/compare_args.c PROPERTIES
   COMPILE_DEFINITIONS "HFR_COMPARE_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")

@@ -11,6 +11,7 @@
 #include "base/frame_pool.h"
 #include "base/proc_memory.h"
 #include "render/frame_budget.h"
+#include "render/native_isa.h"
 #include "render/render_params.h"
 #include "shared/hfr_pixel.h"
 #include "render/textures.h"
@@ -28,7 +29,12 @@ void hfr_native_render_describe(HfrClDevice *d)
     d->type = CL_DEVICE_TYPE_CPU;
     d->compute_units = (cl_uint)omp_get_max_threads();
     snprintf(d->platform_name, sizeof d->platform_name, "hfr native");
-    snprintf(d->name, sizeof d->name, "host (native C, OpenMP, %d threads)", omp_get_max_threads());
+    const HfrNativeLoops *loops;
+    HfrError ignored = {0}; /* a bad HFR_NATIVE_ISA fails the frame, which says why */
+    if (hfr_native_isa_select(NULL, &loops, &ignored) != HFR_OK)
+        loops = NULL;
+    snprintf(d->name, sizeof d->name, "host (native C%s%s, OpenMP, %d threads)", loops ? " " : "",
+             loops ? loops->isa : "", omp_get_max_threads());
     snprintf(d->driver_version, sizeof d->driver_version, "gcc %d.%d", __GNUC__, __GNUC_MINOR__);
 }
 
@@ -38,49 +44,20 @@ static HfrPixelScene pixel_scene(const HfrRenderParams *p)
     return s;
 }
 
-/* The technique's hits (rows in parallel; every pixel is independent), each from its pixel's
- * base frame made in place from the quad, as the packet kernels make theirs: a buffer of frames
- * would be 48 bytes a pixel written and read again for records a loop computes as fast
- * (bench: the native ray set-up went 14.5 -> 33-36 ms with one, which would flatter every
- * OpenCL speed-up measured against this renderer). So primary_ms is 0, as the packet march's. */
-static void march_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
-                      HfrFrame *f)
-{
-    int w = f->width, h = f->height;
-    double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            HfrBaseFrame frame = hfr_primary_frame(&s->cam, surf, x, y);
-            f->hits[y * w + x] = hfr_pixel_march(s, m, &frame, x, y);
-        }
-    f->primary_ms = 0.0;
-    f->march_ms = 1e3 * (omp_get_wtime() - t0);
-}
-
-/* Shading reads a base frame's axes and Jacobian, never its point (the hit has its own uv and
- * depth), and on the quad those are the same at every pixel: one record serves them all. */
-static void shade_all(const HfrPixelScene *s, const HfrSurfaceParams *surf, const HfrPixelMaps *m,
-                      HfrFrame *f)
-{
-    int w = f->width, h = f->height;
-    HfrBaseFrame axes = hfr_primary_quad_frame(surf);
-    double t0 = omp_get_wtime();
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            hfr_float4 c = hfr_pixel_shade(s, m, &axes, f->hits[y * w + x], x, y);
-            float *out = f->rgba + 4 * ((size_t)y * (size_t)w + (size_t)x);
-            out[0] = c.x, out[1] = c.y, out[2] = c.z, out[3] = c.w;
-        }
-    f->shade_ms = 1e3 * (omp_get_wtime() - t0);
-}
-
 HfrStatus hfr_native_render_frame(const HfrScene *scene, const HfrRenderOptions *opt,
                                   HfrFrame *frame, HfrError *err)
 {
+    return hfr_native_render_frame_isa(scene, opt, NULL, frame, err);
+}
+
+HfrStatus hfr_native_render_frame_isa(const HfrScene *scene, const HfrRenderOptions *opt,
+                                      const char *isa, HfrFrame *frame, HfrError *err)
+{
     double start = omp_get_wtime();
     memset(frame, 0, sizeof *frame);
+    const HfrNativeLoops *loops;
+    if (hfr_native_isa_select(isa, &loops, err) != HFR_OK)
+        return err->status;
     if (hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique %s needs an OpenCL device "
                              "(--device host renders the per-pixel techniques only)", scene->path,
@@ -115,8 +92,8 @@ HfrStatus hfr_native_render_frame(const HfrScene *scene, const HfrRenderOptions 
     frame->derived_bytes = hfr_textures_derived_bytes(&tex);
     HfrPixelMaps m = {tex.height.pixels, tex.albedo.pixels, tex.normal.pixels, tex.pyramid.values};
     hfr_cpu_affinity_openmp_begin(); /* thread i on CPU i, as PoCL's (cpu_affinity.h) */
-    march_all(&s, &params.surface, &m, frame);
-    shade_all(&s, &params.surface, &m, frame);
+    loops->march(&s, &params.surface, &m, frame);
+    loops->shade(&s, &params.surface, &m, frame);
     hfr_cpu_affinity_openmp_end();
     hfr_proc_memory_sample_anon(); /* the maps and the frame, all held */
     hfr_textures_free(&tex);

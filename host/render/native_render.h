@@ -17,5 +17,9 @@ void hfr_native_render_describe(HfrClDevice *device);
  * (memory_cap, held_bytes: frame_budget.h, checked before anything is decoded). */
 HfrStatus hfr_native_render_frame(const HfrScene *scene, const HfrRenderOptions *opt,
                                   HfrFrame *frame, HfrError *err);
+/* The same with the loops compiled for instruction set isa (native_isa.h: "x86-64", the
+ * portable copy; "auto", the newest this CPU runs; NULL: $HFR_NATIVE_ISA, else auto). */
+HfrStatus hfr_native_render_frame_isa(const HfrScene *scene, const HfrRenderOptions *opt,
+                                      const char *isa, HfrFrame *frame, HfrError *err);
 
 #endif

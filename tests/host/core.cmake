@@ -8,3 +8,5 @@ hfr_add_c_test(test_shadow host hfr_core host/test_shadow.c)
 hfr_add_c_test(test_scene_technique host hfr_io host/test_scene_technique.c)
 hfr_add_c_test(test_technique_table host hfr_core host/test_technique_table.c)
 hfr_add_c_test(test_derived_maps host hfr_core host/test_derived_maps.c)
+# The native loops compiled for x86-64-v3/v4 give the portable copy's bits (render/native_isa.h).
+hfr_add_c_test(test_native_isa host hfr_core host/test_native_isa.c)
