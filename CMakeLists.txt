@@ -36,6 +36,17 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(OpenCL REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(MATH_LIBRARY m)
+# Embree 3 (Debian libembree-dev), optional: the bench's peer for exact (host/bench/bench_embree.c;
+# docs/decisions.md). Without it the bench says Embree is not available.
+option(HFR_EMBREE "Use Embree 3 as the bench's peer for exact when it is found" ON)
+if(HFR_EMBREE)
+  find_package(embree 3 CONFIG QUIET)
+endif()
+if(embree_FOUND)
+  message(STATUS "Embree ${EMBREE_VERSION}: the bench traces exact's rays through it too")
+else()
+  message(STATUS "Embree 3 not found (libembree-dev): the bench runs without its exact peer")
+endif()
 
 
 add_subdirectory(host)

@@ -92,6 +92,7 @@ add_library(hfr_core_base STATIC
   bench/bench_targets.c
   bench/bench_report.c
   bench/bench_pom_naive.c
+  bench/bench_embree.c
   gen/gen_patterns.c
   gen/gen_device.c
   gen/gen_output.c
@@ -128,6 +129,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_C_COMPILER_
     target_sources(hfr_core_base PRIVATE $<TARGET_OBJECTS:hfr_native_${_hfr_level}>)
   endforeach()
   set_source_files_properties(render/native_isa.c PROPERTIES COMPILE_DEFINITIONS HFR_NATIVE_X86_VARIANTS)
+endif()
+if(embree_FOUND)
+  set_source_files_properties(bench/bench_embree.c PROPERTIES COMPILE_DEFINITIONS HFR_HAVE_EMBREE)
+  target_link_libraries(hfr_core_base PRIVATE embree)
 endif()
 # Shipped patterns (compare --maps sine) are looked up here unless $HFR_ASSET_DIR says otherwise.
 set_source_files_properties(study/compare_args.c PROPERTIES

@@ -15,6 +15,7 @@
 #include "bench/bench_pom_naive.h"
 #include "cl_fixture.h"
 #include "render/native_render.h"
+#include "test_flat_field.h"
 #include "test_temp_dir.h"
 #include "test_util.h"
 
@@ -50,50 +51,16 @@ static HfrHit *naive_hits(ClFixture *fx, const HfrScene *s)
     return hits;
 }
 
-/* Camera-space depth, u and v where pixel (x, y)'s ray meets the plane at elevation e. */
-static void plane_hit(const HfrRenderParams *p, int x, int y, double e, double out[3])
-{
-    const HfrCameraParams *c = &p->camera;
-    const HfrSurfaceParams *q = &p->surface;
-    double sx = 2.0 * (x + 0.5) / c->width - 1.0, sy = 1.0 - 2.0 * (y + 0.5) / c->height;
-    double dir[3] = {c->forward.x + sx * c->right.x + sy * c->up.x,
-                     c->forward.y + sx * c->right.y + sy * c->up.y,
-                     c->forward.z + sx * c->right.z + sy * c->up.z};
-    double lift = (e - p->technique.reference_plane) * p->material.depth_scale;
-    double n[3] = {q->normal.x, q->normal.y, q->normal.z};
-    double o[3] = {q->center.x + lift * n[0] - c->position.x, q->center.y + lift * n[1] - c->position.y,
-                   q->center.z + lift * n[2] - c->position.z};
-    double t = (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]) / (dir[0] * n[0] + dir[1] * n[1] + dir[2] * n[2]);
-    double rel[3];
-    for (int k = 0; k < 3; k++)
-        rel[k] = (k == 0 ? c->position.x : k == 1 ? c->position.y : c->position.z) + t * dir[k] -
-                 (k == 0 ? q->center.x : k == 1 ? q->center.y : q->center.z);
-    out[0] = t;
-    out[1] = ((rel[0] * q->tangent.x + rel[1] * q->tangent.y + rel[2] * q->tangent.z) / q->size_tiling.x + 0.5) *
-             q->size_tiling.z;
-    out[2] = ((rel[0] * q->bitangent.x + rel[1] * q->bitangent.y + rel[2] * q->bitangent.z) / q->size_tiling.y + 0.5) *
-             q->size_tiling.w;
-}
-
 static void test_flat(ClFixture *fx, const char *scene_path)
 {
-    const double e = 0.6; /* 39321 / 65535 exactly in a 16-bit PNG */
     char dir[4096], png[4200];
     CHECK(test_temp_dir_make(dir, sizeof dir, "test_pom_naive"));
-    snprintf(png, sizeof png, "%s/flat.png", dir);
-    float texels[8 * 8];
-    for (int i = 0; i < 64; i++)
-        texels[i] = (float)e;
-    HfrImage img = {8, 8, 1, texels};
+    CHECK(test_flat_field_png(dir, png, sizeof png));
     HfrScene s;
     HfrError err = {0};
-    CHECK(hfr_image_write_png(png, &img, 16, 0, &err) == HFR_OK);
     CHECK(load(scene_path, png, 48, 36, &s, &err) == HFR_OK);
-    HfrTextures tex;
-    CHECK(hfr_textures_load_images(&s, &tex, &err) == HFR_OK);
     HfrRenderParams p;
-    hfr_render_params_make(&s, &tex, &p);
-    hfr_textures_free(&tex);
+    CHECK(test_flat_field_params(&s, &p));
     HfrHit *hits = naive_hits(fx, &s);
     CHECK(hits != NULL);
     int hit_count = 0;
@@ -103,9 +70,9 @@ static void test_flat(ClFixture *fx, const char *scene_path)
             if (!(h->flags & HFR_HIT_FLAG_HIT))
                 continue;
             double want[3];
-            plane_hit(&p, x, y, e, want);
+            test_flat_field_hit(&p, x, y, TEST_FLAT_FIELD_ELEVATION, want);
             hit_count++;
-            CHECK_NEAR(h->height, e, 1e-6);
+            CHECK_NEAR(h->height, TEST_FLAT_FIELD_ELEVATION, 1e-6);
             CHECK_NEAR(h->depth, want[0], 2e-6 * want[0]);
             CHECK_NEAR(h->u, want[1], 2e-6);
             CHECK_NEAR(h->v, want[2], 2e-6);
