@@ -93,6 +93,8 @@ add_library(hfr_core_base STATIC
   bench/bench_report.c
   bench/bench_pom_naive.c
   bench/bench_embree.c
+  bench/bench_baselines.c
+  bench/bench_baselines_report.c
   gen/gen_patterns.c
   gen/gen_device.c
   gen/gen_output.c

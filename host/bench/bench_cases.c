@@ -1,4 +1,5 @@
 #include "bench/bench_cases.h"
+#include "bench/bench_run.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -56,6 +57,7 @@ static void add_techniques(HfrBenchPlan *p, int quick)
     pom->native = 1;
     pom->group = GROUP_POM;
     snprintf(pom->key, sizeof pom->key, "pom32");
+    pom->baselines = (1 << HFR_BENCH_BASELINE_NAIVE_CL) | (1 << HFR_BENCH_BASELINE_NATIVE_HOST);
     if (!quick) {
         HfrBenchCase *relief = add(p, "relief", 32, "binary:6", w, h, t | HFR_BENCH_SWEEP_STEPS);
         relief->native = 1;
@@ -65,6 +67,7 @@ static void add_techniques(HfrBenchPlan *p, int quick)
     exact->native = 1;
     snprintf(exact->key, sizeof exact->key, "exact");
     snprintf(exact->peer, sizeof exact->peer, "pom32");
+    exact->baselines = 1 << HFR_BENCH_BASELINE_EMBREE;
     add_tessellation(p, 1.0f, t | HFR_BENCH_SWEEP_DICING);
 }
 

@@ -33,6 +33,8 @@ typedef struct HfrBenchCase {
     char key[16];       /* the targets' name for this case ("pom32", "exact", "tess1"), or "" */
     char peer[16];      /* key of the case a target compares this one with, whose OpenCL frames
                          * are timed again alternating with this case's ("pom32"), or "" */
+    int baselines;      /* HFR_BENCH_BASELINE_* bits (bench_baselines.h): the independent
+                         * baselines timed beside this case, run for run */
     int group;          /* non-zero: a series of one frame size (a technique's step sweep, the
                          * dicing sweep), whose cases are measured in rotation (bench_run.h) */
 } HfrBenchCase;

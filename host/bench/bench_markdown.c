@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bench/bench_baselines_report.h"
 #include "bench/bench_report.h"
 
 typedef struct Text {
@@ -185,6 +186,9 @@ char *hfr_bench_report_markdown(const HfrBenchReport *r)
     put(&t, "# hfr bench%s — %dx%d reference\n\n", r->plan->quick ? " --quick" : "",
         r->plan->ref_width, r->plan->ref_height);
     cases_table(&t, r);
+    char *baselines = hfr_bench_baselines_markdown(r);
+    baselines ? put(&t, "%s", baselines) : (void)(t.failed = 1);
+    free(baselines);
     scaling_table(&t, r);
     targets_table(&t, r);
     process_section(&t, r);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "base/file_util.h"
+#include "bench/bench_baselines_report.h"
 
 /* ---- derived rates (bench/README.md says what each means) ---- */
 
@@ -29,7 +30,7 @@ static void add_sample(cJSON *o, const HfrBenchSample *s)
     cJSON_AddBoolToObject(o, "build_from_cache", s->build_from_cache);
 }
 
-static cJSON *measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int device)
+cJSON *hfr_bench_report_measure_json(const HfrBenchMeasure *m, const HfrBenchCase *c, int device)
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddBoolToObject(o, "available", m->available);
@@ -84,21 +85,22 @@ static cJSON *case_json(const HfrBenchResult *r)
     c->tess_pixels > 0.0f ? cJSON_AddNumberToObject(o, "tess_pixels", c->tess_pixels)
                           : cJSON_AddNullToObject(o, "tess_pixels");
     cJSON_AddItemToObject(o, "sweeps", sweeps_json(c->sweeps));
-    cJSON_AddItemToObject(o, "opencl", measure_json(&r->cl, c, 1));
+    cJSON_AddItemToObject(o, "opencl", hfr_bench_report_measure_json(&r->cl, c, 1));
     if (r->peer.available) { /* the peer's OpenCL frames, alternating with this case's */
         cJSON *peer = cJSON_AddObjectToObject(o, "peer");
         cJSON_AddStringToObject(peer, "key", c->peer);
         cJSON_AddStringToObject(peer, "label", r->peer_case.label);
-        cJSON_AddItemToObject(peer, "opencl", measure_json(&r->peer, &r->peer_case, 1));
+        cJSON_AddItemToObject(peer, "opencl", hfr_bench_report_measure_json(&r->peer, &r->peer_case, 1));
     } else {
         cJSON_AddNullToObject(o, "peer");
     }
+    cJSON_AddItemToObject(o, "baselines", hfr_bench_baselines_json(r));
     if (!c->native) {
         cJSON_AddNullToObject(o, "native");
         cJSON_AddNullToObject(o, "speedup");
         return o;
     }
-    cJSON_AddItemToObject(o, "native", measure_json(&r->native, c, 0));
+    cJSON_AddItemToObject(o, "native", hfr_bench_report_measure_json(&r->native, c, 0));
     cJSON *sp = cJSON_AddObjectToObject(o, "speedup"); /* native time / OpenCL time */
     /* ray set-up + march on both sides: a CPU device's packet march does the set-up itself;
      * medians of the runs' ratios (the frames alternate) */

@@ -44,7 +44,7 @@ double hfr_bench_run_paired_ratio(const HfrBenchMeasure *num, const HfrBenchMeas
     return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
 }
 
-static HfrBenchSample sample_of(const HfrFrame *f)
+HfrBenchSample hfr_bench_run_sample_of(const HfrFrame *f)
 {
     HfrBenchSample s;
     memset(&s, 0, sizeof s);
@@ -146,7 +146,7 @@ static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, unsigne
     if (opencl_frame(ctx, scene, cap, &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
-        m->samples[i] = sample_of(&f);
+        m->samples[i] = hfr_bench_run_sample_of(&f);
         m->samples[i].start_s = start;
     }
     if (i == 0)
@@ -155,17 +155,19 @@ static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, unsigne
     return HFR_OK;
 }
 
-/* The same for the native renderer (its warm-up: OpenMP's thread pool, the textures' page cache). */
+/* The same for the native renderer (its warm-up: OpenMP's thread pool, the textures' page cache),
+ * its portable x86-64 copy: the build every x86-64 machine runs (the copy for this CPU is a
+ * baseline of its own, bench_baselines.c). */
 static HfrStatus native_sample(const HfrScene *scene, unsigned long long cap, HfrBenchMeasure *m,
                                int i, HfrError *err)
 {
     HfrFrame f;
     double start = hfr_clock_seconds();
     HfrRenderOptions opt = {.quiet = 1, .memory_cap = cap}; /* the disk cache on, as opencl_frame's */
-    if (hfr_native_render_frame(scene, &opt, &f, err) != HFR_OK)
+    if (hfr_native_render_frame_isa(scene, &opt, "portable", &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
-        m->samples[i] = sample_of(&f);
+        m->samples[i] = hfr_bench_run_sample_of(&f);
         m->samples[i].start_s = start;
     }
     if (i == 0)
@@ -195,6 +197,7 @@ static HfrStatus job_sample(HfrClContext *ctx, const HfrBenchJob *j, int i, HfrE
         return not_available(j->cl, j->scene, err);
     }
     if ((j->native && native_sample(j->scene, j->memory_cap, j->native, i, err) != HFR_OK) ||
+        (j->extra && j->extra(ctx, j->extra_state, i, err) != HFR_OK) ||
         (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->memory_cap, j->peer, i, err) != HFR_OK))
         return err->status;
     return HFR_OK;

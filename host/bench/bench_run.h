@@ -7,6 +7,7 @@
 #include "bench/bench_cases.h"
 #include "cl/cl_runtime.h"
 #include "base/error.h"
+#include "render/frame.h"
 #include "scene/scene.h"
 
 /* One frame. Stage times are kernel times from profiling events (native: wall time of each
@@ -36,11 +37,29 @@ typedef struct HfrBenchMeasure {
     double device_bytes;   /* frame buffers + the most micro-geometry held at once; 0 native */
 } HfrBenchMeasure;
 
+/* The independent baselines (bench_baselines.h), each timed beside its case run for run. */
+enum {
+    HFR_BENCH_BASELINE_NAIVE_CL,    /* pom: the textbook scalar kernel, kernels/baseline/ */
+    HFR_BENCH_BASELINE_NATIVE_HOST, /* pom: the native loops compiled for this CPU */
+    HFR_BENCH_BASELINE_EMBREE,      /* exact: Embree 3 on the triangulated map */
+    HFR_BENCH_BASELINES
+};
+
+typedef struct HfrBenchBaselineInfo {
+    char isa[16];          /* the native-host copy's instruction set ("x86-64-v4") */
+    double build_ms;       /* Embree: triangulation + BVH build, wall */
+    double triangles;      /* Embree: in the triangulated period */
+    int instances, packet; /* Embree: copies of it (0: one mesh), rays per rtcIntersect */
+    double hits;           /* Embree: rays that hit */
+} HfrBenchBaselineInfo;
+
 typedef struct HfrBenchResult {
     HfrBenchCase c;
     HfrBenchMeasure cl, native; /* native.available = 0 when the case has no native run */
     HfrBenchCase peer_case;     /* c.peer's case, and its OpenCL frames alternating with cl's */
     HfrBenchMeasure peer;       /* (available = 0 when the case has no peer) */
+    HfrBenchMeasure baseline[HFR_BENCH_BASELINES]; /* available = 0 where not run (note: why) */
+    HfrBenchBaselineInfo baseline_info;
 } HfrBenchResult;
 
 /* One case's measures in a rotation: its scene and where its frames go; native NULL: no
@@ -49,6 +68,10 @@ typedef struct HfrBenchJob {
     const HfrScene *scene, *peer_scene;
     HfrBenchMeasure *cl, *native, *peer;
     unsigned long long memory_cap; /* --memory-cap for its frames (frame_budget.h); 0: none */
+    /* Run after the job's native frame of each run (i = -1: the warm-up): the baselines
+     * (bench_baselines.h); NULL: none. */
+    HfrStatus (*extra)(HfrClContext *ctx, void *state, int i, HfrError *err);
+    void *extra_state;
 } HfrBenchJob;
 
 /* Measures the jobs in rotation: a warm-up frame of each, then run i of every job before run
@@ -60,6 +83,8 @@ typedef struct HfrBenchJob {
  * why) and the others go on; any other failure is returned. */
 HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int count, int runs,
                                  HfrError *err);
+/* The sample of a finished frame (stage times, wall, build). */
+HfrBenchSample hfr_bench_run_sample_of(const HfrFrame *f);
 /* Fills m's median, mean and fastest from its runs' samples (the rotation does it for the
  * measures it takes). */
 void hfr_bench_run_summarise(HfrBenchMeasure *m);

@@ -34,6 +34,63 @@ static void measure(HfrBenchTarget *t, int available, double value, double limit
     t->pass = available && (at_most ? value <= limit : value >= limit);
 }
 
+/* pom 32 against each baseline timed beside it: the portable native build, the native build for
+ * this CPU, the naive OpenCL kernel (bench_baselines.h); the target is the least of the
+ * speed-ups, i.e. against the fastest baseline. */
+static void pom_target(const HfrBenchResult *pom, HfrBenchTarget *t)
+{
+    target(t, "pom 32+secant: OpenCL speed-up over the fastest baseline (ray set-up + march)", 3.0, 0, "x", "");
+    const HfrBenchMeasure *base[3] = {NULL, NULL, NULL};
+    const char *names[3] = {"native C portable", "native C ", "naive OpenCL pom"};
+    char host_name[32];
+    if (pom) {
+        base[0] = &pom->native;
+        base[1] = &pom->baseline[HFR_BENCH_BASELINE_NATIVE_HOST];
+        base[2] = &pom->baseline[HFR_BENCH_BASELINE_NAIVE_CL];
+        snprintf(host_name, sizeof host_name, "native C %.16s", pom->baseline_info.isa);
+        names[1] = host_name;
+    }
+    double least = 0.0;
+    int fastest = -1, len = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!base[k] || !base[k]->available)
+            continue;
+        double r = hfr_bench_run_paired_ratio(base[k], &pom->cl, hfr_bench_setup_march_ms);
+        if (r > 0.0 && (fastest < 0 || r < least))
+            least = r, fastest = k;
+        len += snprintf(t->note + len, sizeof t->note - (size_t)len, "%s%s %.2fx (%.1f ms)", len ? ", " : "",
+                        names[k], r, hfr_bench_setup_march_ms(&base[k]->median));
+        if (len >= (int)sizeof t->note)
+            break;
+    }
+    measure(t, fastest >= 0, least, 3.0, 0);
+    if (fastest >= 0) {
+        char each[sizeof t->note];
+        snprintf(each, sizeof each, "%s", t->note);
+        snprintf(t->note, sizeof t->note, "fastest: %s; medians of the runs' ratios to OpenCL's %.1f ms, "
+                 "frames alternating: %.200s", names[fastest], hfr_bench_setup_march_ms(&pom->cl.median), each);
+    }
+}
+
+/* exact against Embree's trace of the same primary rays through the triangulated map, timed
+ * beside it; Embree's BVH build is not counted (it is in the note). */
+static void exact_embree_target(const HfrBenchResult *exact, HfrBenchTarget *t)
+{
+    target(t, "exact: OpenCL speed-up over Embree 3's trace (ray set-up + march)", 2.0, 0, "x", "");
+    const HfrBenchMeasure *e = exact ? &exact->baseline[HFR_BENCH_BASELINE_EMBREE] : NULL;
+    double ratio = e && e->available ? hfr_bench_run_paired_ratio(e, &exact->cl, hfr_bench_setup_march_ms) : 0.0;
+    measure(t, ratio > 0.0, ratio, 2.0, 0);
+    if (ratio > 0.0) {
+        const HfrBenchBaselineInfo *i = &exact->baseline_info;
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios, Embree's trace %.1f ms (%d-ray packets, "
+                 "%.2f M triangles x %d instances; BVH build %.0f ms, not counted) to exact's %.1f ms",
+                 e->median.march_ms, i->packet, i->triangles / 1e6, i->instances, i->build_ms,
+                 hfr_bench_setup_march_ms(&exact->cl.median));
+    } else {
+        snprintf(t->note, sizeof t->note, "%s", e ? e->note : "exact not measured");
+    }
+}
+
 static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                               HfrBenchTarget *out, int *n)
 {
@@ -42,15 +99,8 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
     const HfrBenchResult *tess = by_key(plan, results, count, "tess1");
     /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
      * itself (its primary_ms is 0), the native renderer runs them as two loops */
-    HfrBenchTarget *t = target(&out[(*n)++], "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)",
-                               4.0, 0, "x", "");
-    double speedup = pom && pom->native.available
-                         ? hfr_bench_run_paired_ratio(&pom->native, &pom->cl, hfr_bench_setup_march_ms) : 0.0;
-    measure(t, speedup > 0.0, speedup, 4.0, 0);
-    if (speedup > 0.0)
-        snprintf(t->note, sizeof t->note, "median of the runs' ratios of native primary + march loops "
-                 "ms to OpenCL primary + march kernels ms, frames alternating (medians %.1f and %.1f ms)",
-                 hfr_bench_setup_march_ms(&pom->native.median), hfr_bench_setup_march_ms(&pom->cl.median));
+    HfrBenchTarget *t;
+    pom_target(pom, &out[(*n)++]);
     t = target(&out[(*n)++], "exact cost / pom 32+secant cost (all kernels)", 2.0, 1, "x", "");
     double ratio = exact && exact->peer.available
                        ? hfr_bench_run_paired_ratio(&exact->cl, &exact->peer, hfr_bench_kernels_ms) : 0.0;
@@ -117,6 +167,7 @@ int hfr_bench_targets_check(const HfrBenchPlan *plan, const HfrBenchResult *resu
     int n = 0;
     per_pixel_targets(plan, results, count, out, &n);
     process_targets(proc, out, &n);
+    exact_embree_target(by_key(plan, results, count, "exact"), &out[n++]);
     /* The targets are stated for 1920x1080; a quick run measures them at its tiny sizes. */
     for (int i = 0; plan->quick && i < n; i++) {
         char note[sizeof out[i].note];

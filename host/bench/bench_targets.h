@@ -15,7 +15,7 @@ typedef struct HfrBenchTarget {
     char unit[8];
     int available;      /* 0: not measured (note says why) */
     int pass;
-    char note[160];
+    char note[320];
 } HfrBenchTarget;
 
 /* The peak anonymous memory a render may reach: its textures, their derived maps (the

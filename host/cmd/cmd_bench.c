@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench/bench_baselines.h"
 #include "bench/bench_report.h"
 #include "base/clock.h"
 #include "cmd/commands.h"
@@ -116,7 +117,9 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
                            const int *index, int n, HfrBenchResult *results, HfrError *err)
 {
     static HfrScene scenes[HFR_BENCH_MAX_GROUP], peer_scenes[HFR_BENCH_MAX_GROUP]; /* large: off the stack */
+    static HfrBenchBaselineRun baselines[HFR_BENCH_MAX_GROUP];
     HfrBenchJob jobs[HFR_BENCH_MAX_GROUP];
+    int opened = 0;
     for (int k = 0; k < n; k++) {
         const HfrBenchCase *c = &plan->cases[index[k]];
         const HfrBenchCase *peer = c->peer[0] ? hfr_bench_cases_find(plan, c->peer) : NULL;
@@ -129,11 +132,22 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
             (peer && load_case_scene(a, peer, &peer_scenes[k], err) != HFR_OK))
             return err->status;
         HfrBenchJob j = {&scenes[k], peer ? &peer_scenes[k] : NULL, &r->cl,
-                         c->native ? &r->native : NULL, &r->peer, a->memory_cap};
+                         c->native ? &r->native : NULL, &r->peer, a->memory_cap, NULL, NULL};
         jobs[k] = j;
     }
     int runs = hfr_bench_cases_runs(plan, &plan->cases[index[0]]); /* alike in a group */
-    if (hfr_bench_run_rotation(ctx, jobs, n, runs, err) != HFR_OK)
+    for (int k = 0; k < n && err->status == HFR_OK; k++) /* timed run for run beside the case */
+        if (plan->cases[index[k]].baselines &&
+            hfr_bench_baselines_begin(ctx, jobs[k].scene, plan->cases[index[k]].baselines, runs,
+                                      a->memory_cap, &results[index[k]], &baselines[opened], err) == HFR_OK) {
+            jobs[k].extra = hfr_bench_baselines_sample;
+            jobs[k].extra_state = &baselines[opened++];
+        }
+    if (err->status == HFR_OK)
+        hfr_bench_run_rotation(ctx, jobs, n, runs, err);
+    for (int k = 0; k < opened; k++)
+        hfr_bench_baselines_end(&baselines[k]);
+    if (err->status != HFR_OK)
         return err->status;
     for (int k = 0; k < n; k++)
         print_case(a, &results[index[k]]);

@@ -75,6 +75,10 @@ HfrStatus hfr_native_isa_select(const char *name, const HfrNativeLoops **loops, 
                 *loops = variants[i];
         return HFR_OK;
     }
+    if (strcmp(name, "portable") == 0) { /* the first copy, whatever its level is called */
+        *loops = variants[0];
+        return HFR_OK;
+    }
     char names[128];
     list_names(names, sizeof names);
     for (int i = 0; i < VARIANT_COUNT; i++)

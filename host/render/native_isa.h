@@ -11,7 +11,8 @@
 int hfr_native_isa_variants(const HfrNativeLoops *const **variants);
 /* 1 when this CPU (and its OS) can run the copy. */
 int hfr_native_isa_supported(const HfrNativeLoops *loops);
-/* The copy named (an HfrNativeLoops.isa), or with "auto" the newest this CPU runs; NULL or ""
+/* The copy named (an HfrNativeLoops.isa; "portable": the first), or with "auto" the newest
+ * this CPU runs; NULL or ""
  * reads $HFR_NATIVE_ISA, else auto. A name not in this build, or one this CPU cannot run, is
  * HFR_ERR_INPUT naming it and the choices. */
 HfrStatus hfr_native_isa_select(const char *name, const HfrNativeLoops **loops, HfrError *err);

@@ -8,7 +8,11 @@
 
 #ifndef HFR_NATIVE_ISA /* the portable copy */
 #define HFR_NATIVE_ISA x86_64
+#if defined(__x86_64__)
 #define HFR_NATIVE_ISA_NAME "x86-64"
+#else
+#define HFR_NATIVE_ISA_NAME "portable" /* the compiler's default target, whatever the CPU */
+#endif
 #endif
 #define HFR_NATIVE_CAT_(a, b) a##b
 #define HFR_NATIVE_CAT(a, b) HFR_NATIVE_CAT_(a, b)

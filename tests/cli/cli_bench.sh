@@ -91,8 +91,29 @@ ratios = sorted(setup_march(n) / setup_march(o)
                 for n, o in zip(pom[0]["native"]["samples"], pom[0]["opencl"]["samples"]))
 want = statistics.median(ratios)
 assert abs(pom[0]["speedup"]["march"] - want) <= 1e-9 * want, (pom[0]["speedup"], want)
+# the pom target is against the fastest baseline: the least of the speed-ups over the portable
+# native build, the native build for this CPU and the naive OpenCL kernel, each timed run for run
+b = pom[0]["baselines"]
+assert set(b) == {"naive_opencl", "native_host"}, b
+speedups = [want]
+for key in ("naive_opencl", "native_host"):
+    assert b[key]["available"] and len(b[key]["samples"]) == len(pom[0]["opencl"]["samples"]), key
+    r = statistics.median(setup_march(s) / setup_march(o)
+                          for s, o in zip(b[key]["samples"], pom[0]["opencl"]["samples"]))
+    assert abs(b[key]["speedup"] - r) <= 1e-9 * r, (key, b[key]["speedup"], r)
+    speedups.append(r)
+assert b["native_host"]["isa"], b["native_host"]
 got = [t for t in d["targets"] if t["name"].startswith("pom 32+secant: OpenCL speed-up")][0]["value"]
-assert abs(got - want) <= 1e-9 * want, (got, want)
+assert abs(got - min(speedups)) <= 1e-9 * min(speedups), (got, speedups)
+# exact against Embree: measured where this build has it, else "not measured" saying why
+emb = exact["baselines"]["embree"]
+t = [t for t in d["targets"] if t["name"].startswith("exact: OpenCL speed-up over Embree")][0]
+if emb["available"]:
+    need(emb, ["build_ms", "triangles", "instances", "packet", "hits", "mrays_per_s"], "embree")
+    r = statistics.median(s["march_ms"] / setup_march(o) for s, o in zip(emb["samples"], exact["opencl"]["samples"]))
+    assert abs(t["value"] - r) <= 1e-9 * r and t["result"] in ("PASS", "MISS"), (t, r)
+else:
+    assert t["result"] == "not measured" and "not available" in t["note"], t
 for s in d["scaling"]:
     need(s, ["name", "x", "y", "points", "fitted"], "scaling")
     if s["fitted"]:
@@ -111,7 +132,7 @@ sxy = sum((x - mx) * (y - my) for x, y in want)
 sxx, syy = (sum((p[i] - m) ** 2 for p in want) for i, m in ((0, mx), (1, my)))
 assert abs(fit["r2"] - sxy * sxy / (sxx * syy)) <= 1e-9, (fit["r2"], sxy * sxy / (sxx * syy))
 assert abs(fit["slope"] - sxy / sxx) <= 1e-9 * abs(sxy / sxx), fit
-assert len(d["targets"]) == 6
+assert len(d["targets"]) == 7
 for t in d["targets"]:
     need(t, ["name", "goal", "value", "unit", "result", "note"], "target")
     assert t["result"] in ("PASS", "MISS", "not measured"), t
@@ -148,7 +169,7 @@ assert t["result"] == ("PASS" if t["value"] <= want / 1e6 else "MISS"), t
 PY
 
 check "the markdown has the cases, scaling, targets and environment"
-for heading in "## Cases" "## Scaling" "## Targets" "## Whole process" "## Environment"; do
+for heading in "## Cases" "## Baselines" "## Scaling" "## Targets" "## Whole process" "## Environment"; do
     grep -qF "$heading" "$SCRATCH/r.md" || fail "r.md has no '$heading'"
 done
 grep -qE '\| (PASS|MISS|not measured) \|' "$SCRATCH/r.md" || fail "r.md has no target verdicts"

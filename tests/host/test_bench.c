@@ -271,7 +271,7 @@ static void test_scaling_and_targets(void)
     CHECK_NEAR(hfr_bench_memory_bound_bytes(&proc), 221.5328e6, 1.0);
     HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
     int count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
-    CHECK(count == 6);
+    CHECK(count == 7);
     CHECK(t[0].available && t[0].pass && fabs(t[0].value - 4.0) < 1e-9); /* paired runs' median */
     CHECK(t[1].available && !t[1].pass && fabs(t[1].value - 3.0) < 1e-9); /* exact 3x pom */
     for (int i = 0; i < p.count; i++) /* without pom's alternating frames: not measured */
@@ -341,6 +341,61 @@ static void test_markdown_path(void)
     CHECK(strcmp(out, "a.b/results.md") == 0);
 }
 
+/* The pom target is against the fastest baseline: the least of its paired speed-ups over the
+ * portable native build, the native build for this CPU and the naive kernel; exact's is
+ * Embree's trace time over exact's, run for run. */
+static void test_baseline_targets(void)
+{
+    static HfrBenchPlan p;
+    static HfrBenchResult results[HFR_BENCH_MAX_CASES];
+    hfr_bench_cases_make(1, &p);
+    memset(results, 0, sizeof results);
+    for (int i = 0; i < p.count; i++)
+        results[i].c = p.cases[i];
+    HfrBenchResult *pom = NULL, *exact = NULL;
+    for (int i = 0; i < p.count; i++) {
+        pom = strcmp(p.cases[i].key, "pom32") == 0 ? &results[i] : pom;
+        exact = strcmp(p.cases[i].key, "exact") == 0 ? &results[i] : exact;
+    }
+    CHECK(pom && exact && pom->c.baselines && exact->c.baselines);
+    if (!pom || !exact)
+        return;
+    give_native_runs(pom); /* portable native: ratios 5, 3, 4 -> 4 */
+    pom->cl.available = pom->native.available = 1;
+    const double naive_ms[] = {20.0, 50.0, 30.0}, host_ms[] = {40.0, 70.0, 30.0}; /* 2, 2.5, 3; 4, 3.5, 3 */
+    HfrBenchMeasure *naive = &pom->baseline[HFR_BENCH_BASELINE_NAIVE_CL];
+    HfrBenchMeasure *host = &pom->baseline[HFR_BENCH_BASELINE_NATIVE_HOST];
+    naive->available = host->available = 1;
+    naive->runs = host->runs = 3;
+    for (int i = 0; i < 3; i++) {
+        naive->samples[i].march_ms = naive_ms[i];
+        host->samples[i].march_ms = host_ms[i];
+    }
+    HfrBenchMeasure *emb = &exact->baseline[HFR_BENCH_BASELINE_EMBREE];
+    exact->cl.available = exact->cl.runs = emb->runs = 3;
+    emb->available = 1;
+    for (int i = 0; i < 3; i++) {
+        exact->cl.samples[i].march_ms = 10.0;
+        emb->samples[i].march_ms = 15.0 + 10.0 * i; /* 1.5, 2.5, 3.5 -> 2.5 */
+    }
+    HfrBenchProcess proc;
+    memset(&proc, 0, sizeof proc);
+    HfrBenchTarget t[HFR_BENCH_MAX_TARGETS];
+    int n = hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(n == 7);
+    CHECK(t[0].available && !t[0].pass && fabs(t[0].value - 2.5) < 1e-9); /* the naive kernel's */
+    CHECK_STR_CONTAINS(t[0].note, "fastest: naive OpenCL pom");
+    CHECK(t[6].available && t[6].pass && fabs(t[6].value - 2.5) < 1e-9);
+    naive->available = 0; /* then the native build for this CPU is the fastest: 3.5 */
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(t[0].available && t[0].pass && fabs(t[0].value - 3.5) < 1e-9);
+    emb->available = 0;
+    snprintf(emb->note, sizeof emb->note, "not available: hfr was built without Embree 3");
+    hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    CHECK(!t[6].available && !t[6].pass);
+    CHECK_STR_CONTAINS(t[6].note, "built without Embree");
+}
+
 int main(void)
 {
     test_fit_exact_line();
@@ -354,5 +409,6 @@ int main(void)
     test_scaling_and_targets();
     test_scaling_cancels_round_effects();
     test_markdown_path();
+    test_baseline_targets();
     return test_report("test_bench");
 }

@@ -33,7 +33,7 @@ static HfrStatus load(const char *path, const char *map, const char *address, in
 static float *embree_depths(const HfrScene *s, long *hits, HfrBenchEmbree *info)
 {
     HfrError err = {0};
-    double ms;
+    double ms = 0.0;
     float *depth = malloc(sizeof(float) * (size_t)s->camera.width * (size_t)s->camera.height);
     if (!depth || hfr_bench_embree_open(s, info, &err) != HFR_OK ||
         hfr_bench_embree_trace(info, &ms, hits, depth, &err) != HFR_OK) {
@@ -41,8 +41,8 @@ static float *embree_depths(const HfrScene *s, long *hits, HfrBenchEmbree *info)
         free(depth);
         depth = NULL;
     }
-    fprintf(stderr, "embree: %.0f triangles x %d instances, %d-ray packets, build %.1f ms\n",
-            info->triangles, info->instances, info->packet, info->build_ms);
+    fprintf(stderr, "embree: %.0f triangles x %d instances, %d-ray packets, build %.1f ms, trace %.1f ms\n",
+            info->triangles, info->instances, info->packet, info->build_ms, ms);
     hfr_bench_embree_close(info);
     return depth;
 }

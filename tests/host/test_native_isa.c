@@ -45,7 +45,7 @@ static void test_bits(const char *scene)
     int count = hfr_native_isa_variants(&variants);
     for (size_t t = 0; t < sizeof techniques / sizeof techniques[0]; t++) {
         HfrFrame portable;
-        if (!render(scene, techniques[t], "x86-64", &portable)) {
+        if (!render(scene, techniques[t], "portable", &portable)) {
             CHECK(0);
             continue;
         }
@@ -72,7 +72,7 @@ static void test_select(void)
     int count = hfr_native_isa_variants(&variants);
     HfrError err = {0};
     CHECK(count >= 1 && strcmp(variants[0]->isa, "x86-64") == 0);
-    CHECK(hfr_native_isa_select("x86-64", &loops, &err) == HFR_OK && loops == variants[0]);
+    CHECK(hfr_native_isa_select("portable", &loops, &err) == HFR_OK && loops == variants[0]);
     /* auto: the newest this CPU runs */
     int newest = 0;
     for (int v = 0; v < count; v++)
@@ -82,7 +82,7 @@ static void test_select(void)
     CHECK(hfr_native_isa_select("avx9", &loops, &err) == HFR_ERR_INPUT);
     CHECK_STR_CONTAINS(err.message, "native ISA=avx9: not an instruction set of this build");
     hfr_error_clear(&err);
-    setenv("HFR_NATIVE_ISA", "x86-64", 1);
+    setenv("HFR_NATIVE_ISA", "portable", 1);
     CHECK(hfr_native_isa_select(NULL, &loops, &err) == HFR_OK && loops == variants[0]);
     setenv("HFR_NATIVE_ISA", "bogus", 1);
     CHECK(hfr_native_isa_select(NULL, &loops, &err) == HFR_ERR_INPUT);
