@@ -40,22 +40,70 @@ static void scene_name(char *out, size_t size, const char *name, const HfrBenchP
     snprintf(out, size, "%.80s [%.24s]", name, plan->scenes[scene].name);
 }
 
+/* pom 32 against each baseline timed beside it: the portable native build, the native build for
+ * this CPU, the naive OpenCL kernel (bench_baselines.h); the target is the least of the
+ * speed-ups, i.e. against the fastest baseline. */
 static void pom_speedup_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                                int scene, HfrBenchTarget *t)
 {
     const HfrBenchResult *pom = by_key(plan, results, count, "pom32", scene);
     char name[112];
-    scene_name(name, sizeof name, "pom 32+secant: OpenCL speed-up over native C (ray set-up + march)", plan, scene);
-    /* ray set-up + march on both sides: the CPU's packet march computes the base-quad hits
-     * itself (its primary_ms is 0), the native renderer runs them as two loops */
-    target(t, name, 4.0, 0, "x", "");
-    double speedup = pom && pom->native.available
-                         ? hfr_bench_run_paired_ratio(&pom->native, &pom->cl, hfr_bench_setup_march_ms) : 0.0;
-    measure(t, speedup > 0.0, speedup, 4.0, 0);
-    if (speedup > 0.0)
-        snprintf(t->note, sizeof t->note, "median of the runs' ratios of native primary + march loops "
-                 "ms to OpenCL primary + march kernels ms, frames alternating (medians %.1f and %.1f ms)",
-                 hfr_bench_setup_march_ms(&pom->native.median), hfr_bench_setup_march_ms(&pom->cl.median));
+    scene_name(name, sizeof name, "pom 32+secant: OpenCL speed-up over the fastest baseline (ray set-up + march)",
+               plan, scene);
+    target(t, name, 3.0, 0, "x", "");
+    const HfrBenchMeasure *base[3] = {NULL, NULL, NULL};
+    const char *names[3] = {"native C portable", "native C ", "naive OpenCL pom"};
+    char host_name[32];
+    if (pom) {
+        base[0] = &pom->native;
+        base[1] = &pom->baseline[HFR_BENCH_BASELINE_NATIVE_HOST];
+        base[2] = &pom->baseline[HFR_BENCH_BASELINE_NAIVE_CL];
+        snprintf(host_name, sizeof host_name, "native C %.16s", pom->baseline_info.isa);
+        names[1] = host_name;
+    }
+    double least = 0.0;
+    int fastest = -1, len = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!base[k] || !base[k]->available)
+            continue;
+        double r = hfr_bench_run_paired_ratio(base[k], &pom->cl, hfr_bench_setup_march_ms);
+        if (r > 0.0 && (fastest < 0 || r < least))
+            least = r, fastest = k;
+        len += snprintf(t->note + len, sizeof t->note - (size_t)len, "%s%s %.2fx (%.1f ms)", len ? ", " : "",
+                        names[k], r, hfr_bench_setup_march_ms(&base[k]->median));
+        if (len >= (int)sizeof t->note)
+            break;
+    }
+    measure(t, fastest >= 0, least, 3.0, 0);
+    if (fastest >= 0) {
+        char each[sizeof t->note];
+        snprintf(each, sizeof each, "%s", t->note);
+        snprintf(t->note, sizeof t->note, "fastest: %s; medians of the runs' ratios to OpenCL's %.1f ms, "
+                 "frames alternating: %.200s", names[fastest], hfr_bench_setup_march_ms(&pom->cl.median), each);
+    }
+}
+
+/* exact against Embree's trace of the same primary rays through the triangulated map, timed
+ * beside it; Embree's BVH build is not counted (it is in the note). */
+static void exact_embree_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
+                                int scene, HfrBenchTarget *t)
+{
+    const HfrBenchResult *exact = by_key(plan, results, count, "exact", scene);
+    char name[112];
+    scene_name(name, sizeof name, "exact: OpenCL speed-up over Embree 3's trace (ray set-up + march)", plan, scene);
+    target(t, name, 2.0, 0, "x", "");
+    const HfrBenchMeasure *e = exact ? &exact->baseline[HFR_BENCH_BASELINE_EMBREE] : NULL;
+    double ratio = e && e->available ? hfr_bench_run_paired_ratio(e, &exact->cl, hfr_bench_setup_march_ms) : 0.0;
+    measure(t, ratio > 0.0, ratio, 2.0, 0);
+    if (ratio > 0.0) {
+        const HfrBenchBaselineInfo *i = &exact->baseline_info;
+        snprintf(t->note, sizeof t->note, "median of the runs' ratios, Embree's trace %.1f ms (%d-ray packets, "
+                 "%.2f M triangles x %d instances; BVH build %.0f ms, not counted) to exact's %.1f ms",
+                 e->median.march_ms, i->packet, i->triangles / 1e6, i->instances, i->build_ms,
+                 hfr_bench_setup_march_ms(&exact->cl.median));
+    } else {
+        snprintf(t->note, sizeof t->note, "%s", e ? e->note : "exact not measured");
+    }
 }
 
 static void exact_pom_target(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
@@ -128,14 +176,17 @@ static void per_pixel_targets(const HfrBenchPlan *plan, const HfrBenchResult *re
         snprintf(t->note, sizeof t->note, "the measured builds did not all come from the cache");
 }
 
-/* The reference scene's shade target, then every divergence scene's three. */
+/* The reference scene's exact-vs-Embree and shade targets, then every divergence scene's
+ * four. */
 static void scene_targets(const HfrBenchPlan *plan, const HfrBenchResult *results, int count,
                           HfrBenchTarget *out, int *n)
 {
+    exact_embree_target(plan, results, count, 0, &out[(*n)++]);
     shade_target(plan, results, count, 0, &out[(*n)++]);
-    for (int s = 1; s < plan->scene_count && *n + 3 <= HFR_BENCH_MAX_TARGETS; s++) {
+    for (int s = 1; s < plan->scene_count && *n + 4 <= HFR_BENCH_MAX_TARGETS; s++) {
         pom_speedup_target(plan, results, count, s, &out[(*n)++]);
         exact_pom_target(plan, results, count, s, &out[(*n)++]);
+        exact_embree_target(plan, results, count, s, &out[(*n)++]);
         shade_target(plan, results, count, s, &out[(*n)++]);
     }
 }
