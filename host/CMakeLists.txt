@@ -15,6 +15,7 @@ add_library(hfr_base STATIC
   base/checked_file.c
   base/proc_memory.c
   base/host_memory.c
+  base/cli_options.c
   io/exr_io.c
   scene/scene.c
   scene/scene_override.c
@@ -93,6 +94,7 @@ add_library(hfr_core_base STATIC
   gen/gen_device.c
   gen/gen_output.c
   cmd/cli_args.c
+  cmd/cli_commands.c
   cmd/cmd_render.c
   cmd/cmd_devices.c
   cmd/cmd_grid.c

@@ -274,6 +274,60 @@ HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err)
     return HFR_OK;
 }
 
+/* The folder holding path: "." for a bare name, "/" for a file at the root. */
+static void parent_of(const char *path, char *dir, size_t size)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        snprintf(dir, size, ".");
+    else
+        snprintf(dir, size, "%.*s", (int)(slash - path) + (slash == path), path);
+}
+
+/* named: the output the message is about (the folder itself, or a file in it). */
+static HfrStatus check_creatable(const char *dir, const char *named, HfrError *err)
+{
+    char at[4096];
+    snprintf(at, sizeof at, "%s", dir);
+    struct stat st;
+    /* up to the nearest thing that exists: the folders below it are the ones to make */
+    while (stat(at, &st) != 0 && (errno == ENOENT || errno == ENOTDIR) && strcmp(at, ".") != 0 &&
+           strcmp(at, "/") != 0) {
+        char up[4096];
+        parent_of(at, up, sizeof up);
+        snprintf(at, sizeof at, "%s", up);
+    }
+    if (stat(at, &st) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: output folder %s: %s", named, at, strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_IO, "%s: output folder %s is not a folder", named, at);
+    if (access(at, W_OK) != 0)
+        return hfr_error_set(err, HFR_ERR_IO, "%s: output folder %s is not writable", named, at);
+    return HFR_OK;
+}
+
+HfrStatus hfr_file_check_dir_creatable(const char *dir, HfrError *err)
+{
+    return check_creatable(dir, dir, err);
+}
+
+HfrStatus hfr_file_check_output_dir(const char *path, HfrError *err)
+{
+    char dir[4096];
+    parent_of(path, dir, sizeof dir);
+    return check_creatable(dir, path, err);
+}
+
+HfrStatus hfr_file_make_output_dir(const char *path, HfrError *err)
+{
+    char dir[4096];
+    parent_of(path, dir, sizeof dir);
+    if (hfr_file_is_dir(dir) || hfr_file_make_dirs(dir))
+        return HFR_OK;
+    return hfr_error_set(err, HFR_ERR_IO, "%s: cannot create the output folder %s: %s", path, dir,
+                         strerror(errno));
+}
+
 int hfr_file_is_dir(const char *path)
 {
     struct stat st;

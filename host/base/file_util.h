@@ -27,6 +27,13 @@ HfrStatus hfr_file_write_atomic(const char *path, const void *data, size_t size,
 char *hfr_path_relative_to(const char *base_file, const char *rel);
 /* Fails with a clear message when the folder that would hold path is missing or not writable. */
 HfrStatus hfr_file_check_writable_dir(const char *path, HfrError *err);
+/* The same for an output whose missing folders hfr makes: the nearest folder above path that
+ * exists must be a writable folder (checked before any work; nothing is made yet). */
+HfrStatus hfr_file_check_output_dir(const char *path, HfrError *err);
+/* Makes the missing folders above path (mode 0755), just before the output is written. */
+HfrStatus hfr_file_make_output_dir(const char *path, HfrError *err);
+/* hfr_file_check_output_dir for a folder that is itself the output (gen -o DIR). */
+HfrStatus hfr_file_check_dir_creatable(const char *dir, HfrError *err);
 int hfr_file_exists(const char *path);
 /* 1 when both paths exist and name the same file (same device and inode: links, `..` and
  * hard links included), so an output can be refused when it would replace an input. */

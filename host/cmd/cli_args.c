@@ -1,3 +1,5 @@
+/* hfr render's option table and the scene options it shares with grid: what each option
+ * sets in HfrRenderArgs. The shorthands (--width, --steps, ...) become scene overrides. */
 #include "cmd/cli_args.h"
 
 #include <stdio.h>
@@ -6,17 +8,50 @@
 
 #include "render/frame_budget.h"
 
-static int takes_value(const char *opt)
-{
-    static const char *const with_value[] = {"-o", "--exr", "--device", "--set", "--technique",
-                                             "--width", "--height", "--steps", "--refine",
-                                             "--tess-level", "--tess-pixels", "--tess-memory",
-                                             "--memory-cap", "--tile"};
-    for (size_t i = 0; i < sizeof with_value / sizeof with_value[0]; i++)
-        if (strcmp(opt, with_value[i]) == 0)
-            return 1;
-    return 0;
-}
+#define DEVICE_HELP "cpu, gpu, accelerator, host (the native C renderer), an index or a name"
+
+const HfrCliOption hfr_cli_scene_options[HFR_CLI_SCENE_OPTIONS] = {
+    {"width", 0, "W", "image width in pixels (camera.width)", "the scene's", HFR_OPT_WIDTH},
+    {"height", 0, "H", "image height in pixels (camera.height)", "the scene's", HFR_OPT_HEIGHT},
+    {"steps", 0, "N|MIN:MAX", "march steps of a searching technique (technique.steps)",
+     "the technique's preset", HFR_OPT_STEPS},
+    {"refine", 0, "none|secant:N|binary:N", "refinement after the march (technique.refine)",
+     "the technique's preset", HFR_OPT_REFINE},
+    {"tess-level", 0, "N", "tessellation: uniform dicing level (technique.tess_level)", "the scene's",
+     HFR_OPT_TESS_LEVEL},
+    {"tess-pixels", 0, "P", "tessellation: adaptive dicing, pixels per micro-edge; 0 = uniform "
+     "(technique.tess_pixels)", "the scene's", HFR_OPT_TESS_PIXELS},
+    {"tess-memory", 0, "MiB", "tessellation: memory for micro-triangles at once "
+     "(technique.tess_memory)", "the scene's", HFR_OPT_TESS_MEMORY},
+    {"set", 0, "KEY.PATH=VALUE", "override a scene field, VALUE as JSON (repeatable)", NULL,
+     HFR_OPT_SET},
+    {"device", 0, "D", DEVICE_HELP, "$HFR_DEVICE, else the first CPU device", HFR_OPT_DEVICE},
+    {"memory-cap", 0, "MiB", "refuse a frame needing more host or device memory",
+     "the host's and device's budgets", HFR_OPT_MEMORY_CAP},
+    {"no-cache", 0, NULL, "neither read nor write the kernel and derived-map caches", NULL,
+     HFR_OPT_NO_CACHE},
+    {"quiet", 'q', NULL, "no warnings, no progress", NULL, HFR_OPT_QUIET},
+};
+
+static const HfrCliOption render_options[] = {
+    {"output", 'o', "FILE", "the image: .png (8-bit sRGB), .exr (every AOV), .jpg, .tif; "
+     "missing folders are made", "SCENE's name .png and .exr here", HFR_OPT_OUTPUT},
+    {"exr", 0, "FILE", "also the EXR with every AOV and the metadata", NULL, HFR_OPT_EXR},
+    {"bits", 0, "8|16", "bits per channel of a .png or .tif -o", "8", HFR_OPT_BITS},
+    {"technique", 0, "NAME", "the technique (technique.name)", "the scene's", HFR_OPT_TECHNIQUE},
+    {"tile", 0, "N", "launch N x N pixel tiles", "256 on a GPU, row strips on a CPU", HFR_OPT_TILE},
+    {"progress", 0, NULL, "show the progress bar even when stderr is not a terminal", NULL,
+     HFR_OPT_PROGRESS},
+    {"verbose", 'v', NULL, "print the device, the plan, kernel times and memory", NULL,
+     HFR_OPT_VERBOSE},
+};
+
+const HfrCliCommand hfr_cli_render = {
+    "render", "SCENE",
+    "Renders SCENE (a scene JSON, docs/scene-format.md) and prints the paths it wrote.",
+    {HFR_CLI_GROUP(render_options), {hfr_cli_scene_options, HFR_CLI_SCENE_OPTIONS}},
+    2,
+};
 
 static HfrStatus add_set(HfrRenderArgs *a, const char *assignment, HfrError *err)
 {
@@ -48,89 +83,73 @@ static HfrStatus add_steps(HfrRenderArgs *a, const char *value, HfrError *err)
     return add_derived(a, 3, "technique.steps", json, 0, err);
 }
 
-static HfrStatus option_with_value(HfrRenderArgs *a, const char *opt, const char *value,
-                                   HfrError *err)
+static HfrStatus parse_tile(HfrRenderArgs *a, const char *value, HfrError *err)
 {
-    if (strcmp(opt, "-o") == 0)
-        a->png = value;
-    else if (strcmp(opt, "--exr") == 0)
-        a->exr = value;
-    else if (strcmp(opt, "--device") == 0)
-        a->device = value;
-    else if (strcmp(opt, "--set") == 0)
-        return add_set(a, value, err);
-    else if (strcmp(opt, "--technique") == 0)
-        return add_derived(a, 0, "technique.name", value, 1, err);
-    else if (strcmp(opt, "--steps") == 0)
-        return add_steps(a, value, err);
-    else if (strcmp(opt, "--refine") == 0)
-        return add_derived(a, 4, "technique.refine", value, 1, err);
-    else if (strcmp(opt, "--memory-cap") == 0)
-        return hfr_frame_budget_parse_cap(value, &a->memory_cap, err);
-    else if (strcmp(opt, "--tile") == 0) {
-        char *end = NULL;
-        long side = strtol(value, &end, 10);
-        if (end == value || *end != '\0' || side < 1 || side > 65536)
-            return hfr_error_set(err, HFR_ERR_INPUT, "--tile %s: expected pixels in [1, 65536]", value);
-        a->tile = (int)side;
-    } else if (strcmp(opt, "--tess-level") == 0)
-        return add_derived(a, 5, "technique.tess_level", value, 0, err);
-    else if (strcmp(opt, "--tess-pixels") == 0)
-        return add_derived(a, 6, "technique.tess_pixels", value, 0, err);
-    else if (strcmp(opt, "--tess-memory") == 0)
-        return add_derived(a, 7, "technique.tess_memory", value, 0, err);
-    else if (strcmp(opt, "--width") == 0)
-        return add_derived(a, 1, "camera.width", value, 0, err);
-    else if (strcmp(opt, "--height") == 0)
-        return add_derived(a, 2, "camera.height", value, 0, err);
+    char *end = NULL;
+    long side = strtol(value, &end, 10);
+    if (end == value || *end != '\0' || side < 1 || side > 65536)
+        return hfr_error_set(err, HFR_ERR_INPUT, "--tile %s: expected pixels in [1, 65536]", value);
+    a->tile = (int)side;
     return HFR_OK;
 }
 
-static HfrStatus flag(HfrRenderArgs *a, const char *opt, HfrError *err)
+static HfrStatus parse_bits(HfrRenderArgs *a, const char *value, HfrError *err)
 {
-    if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0)
-        a->quiet = 1;
-    else if (strcmp(opt, "--verbose") == 0 || strcmp(opt, "-v") == 0)
-        a->verbose = 1;
-    else if (strcmp(opt, "--no-cache") == 0)
-        a->no_cache = 1;
-    else if (strcmp(opt, "--progress") == 0)
-        a->progress = 1;
-    else if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0)
-        a->help = 1;
-    else
-        return hfr_error_set(err, HFR_ERR_INPUT, "render: unknown option %s (see hfr render --help)", opt);
+    if (strcmp(value, "8") != 0 && strcmp(value, "16") != 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "--bits %s: expected 8 or 16", value);
+    a->bits = atoi(value);
     return HFR_OK;
+}
+
+/* The shared options that are scene overrides. */
+static HfrStatus scene_option(HfrRenderArgs *a, int id, const char *v, HfrError *err)
+{
+    switch (id) {
+    case HFR_OPT_WIDTH: return add_derived(a, 1, "camera.width", v, 0, err);
+    case HFR_OPT_HEIGHT: return add_derived(a, 2, "camera.height", v, 0, err);
+    case HFR_OPT_STEPS: return add_steps(a, v, err);
+    case HFR_OPT_REFINE: return add_derived(a, 4, "technique.refine", v, 1, err);
+    case HFR_OPT_TESS_LEVEL: return add_derived(a, 5, "technique.tess_level", v, 0, err);
+    case HFR_OPT_TESS_PIXELS: return add_derived(a, 6, "technique.tess_pixels", v, 0, err);
+    case HFR_OPT_TESS_MEMORY: return add_derived(a, 7, "technique.tess_memory", v, 0, err);
+    case HFR_OPT_TECHNIQUE: return add_derived(a, 0, "technique.name", v, 1, err);
+    default: return add_set(a, v, err); /* HFR_OPT_SET */
+    }
+}
+
+HfrStatus hfr_cli_args_render_option(void *user, int id, const char *v, HfrError *err)
+{
+    HfrRenderArgs *a = user;
+    switch (id) {
+    case HFR_CLI_OPERAND:
+        if (a->scene)
+            return hfr_error_set(err, HFR_ERR_INPUT, "render: unexpected argument %s", v);
+        a->scene = v;
+        return HFR_OK;
+    case HFR_OPT_OUTPUT: a->png = v; return HFR_OK;
+    case HFR_OPT_EXR: a->exr = v; return HFR_OK;
+    case HFR_OPT_DEVICE: a->device = v; return HFR_OK;
+    case HFR_OPT_BITS: return parse_bits(a, v, err);
+    case HFR_OPT_TILE: return parse_tile(a, v, err);
+    case HFR_OPT_MEMORY_CAP: return hfr_frame_budget_parse_cap(v, &a->memory_cap, err);
+    case HFR_OPT_NO_CACHE: a->no_cache = 1; return HFR_OK;
+    case HFR_OPT_QUIET: a->quiet = 1; return HFR_OK;
+    case HFR_OPT_VERBOSE: a->verbose = 1; return HFR_OK;
+    case HFR_OPT_PROGRESS: a->progress = 1; return HFR_OK;
+    default: return scene_option(a, id, v, err);
+    }
 }
 
 HfrStatus hfr_cli_args_render(int argc, char **argv, HfrRenderArgs *a, HfrError *err)
 {
     memset(a, 0, sizeof *a);
-    for (int i = 0; i < argc && err->status == HFR_OK; i++) {
-        const char *arg = argv[i];
-        if (takes_value(arg)) {
-            if (i + 1 >= argc)
-                return hfr_error_set(err, HFR_ERR_INPUT, "render: %s needs a value", arg);
-            /* `--width -o x`: the next word is an option, not the value it lacks (a negative
-             * number, "-5", goes on to the field's own check) */
-            const char *v = argv[i + 1];
-            if (v[0] == '-' && (v[1] == '-' || (v[1] >= 'a' && v[1] <= 'z') || (v[1] >= 'A' && v[1] <= 'Z')))
-                return hfr_error_set(err, HFR_ERR_INPUT, "render: %s needs a value, got the option %s",
-                                     arg, v);
-            option_with_value(a, arg, argv[++i], err);
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            flag(a, arg, err);
-        } else if (!a->scene) {
-            a->scene = arg;
-        } else {
-            return hfr_error_set(err, HFR_ERR_INPUT, "render: unexpected argument %s", arg);
-        }
-    }
-    if (err->status == HFR_OK && !a->scene && !a->help)
-        hfr_error_set(err, HFR_ERR_INPUT, "render: no scene file given (usage: hfr render SCENE [options])");
+    if (hfr_cli_parse(&hfr_cli_render, argc, argv, hfr_cli_args_render_option, a, &a->help, err))
+        return err->status;
+    if (!a->scene && !a->help)
+        return hfr_error_set(err, HFR_ERR_INPUT, "render: no scene file given (usage: hfr render SCENE [options])");
     if (a->quiet && a->verbose)
         a->verbose = 0;
-    return err->status;
+    return HFR_OK;
 }
 
 char *hfr_cli_args_join(int argc, char **argv)

@@ -10,18 +10,35 @@
 
 #include "bench/bench_report.h"
 #include "base/clock.h"
+#include "base/cli_options.h"
 #include "cmd/commands.h"
 #include "base/file_util.h"
 #include "render/frame_budget.h"
 #include "render/render.h"
 
-static const char *usage =
-    "usage: hfr bench [--quick] [-o results.json] [--scene SCENE] [--runs N] [--device D]\n"
-    "                 [--memory-cap MiB] [--quiet]\n"
-    "  times every technique over a sweep of sizes, steps and dicing rates (bench/README.md);\n"
-    "  prints a markdown summary, writes results.json and results.md beside it\n"
-    "  --quick   tiny sizes, one technique a family, 2 runs: a smoke test, not a measurement\n"
-    "  SCENE     default assets/scenes/default.json\n";
+enum { OPT_QUICK = 1, OPT_OUTPUT, OPT_SCENE, OPT_RUNS, OPT_DEVICE, OPT_MEMORY_CAP, OPT_QUIET };
+
+static const HfrCliOption bench_options[] = {
+    {"quick", 0, NULL, "tiny sizes, one technique a family, 2 runs: a smoke test, not a "
+     "measurement", NULL, OPT_QUICK},
+    {"output", 'o', "FILE.json", "the results; results.md is written beside it; missing folders "
+     "are made", "results.json", OPT_OUTPUT},
+    {"scene", 0, "SCENE", "the scene every case renders", "assets/scenes/default.json", OPT_SCENE},
+    {"runs", 0, "N", "timed runs a case", "the plan's", OPT_RUNS},
+    {"device", 0, "D", "cpu, gpu, accelerator, an index or a name",
+     "$HFR_DEVICE, else the first CPU device", OPT_DEVICE},
+    {"memory-cap", 0, "MiB", "the memory cap of every frame and child render",
+     "the host's and device's budgets", OPT_MEMORY_CAP},
+    {"quiet", 'q', NULL, "no per-case lines on stderr", NULL, OPT_QUIET},
+};
+
+const HfrCliCommand hfr_cli_bench = {
+    "bench", "",
+    "Times every technique over a sweep of sizes, steps and dicing rates (bench/README.md);\n"
+    "prints a markdown summary, writes results.json and results.md beside it.",
+    {HFR_CLI_GROUP(bench_options)},
+    1,
+};
 
 typedef struct BenchArgs {
     int quick, quiet, help, runs;
@@ -30,53 +47,30 @@ typedef struct BenchArgs {
     char scene_buf[4096];
 } BenchArgs;
 
-/* The flags without a value; 1 when o is one of them (and sets it). */
-static int take_flag(const char *o, BenchArgs *a)
+static HfrStatus bench_option(void *user, int id, const char *v, HfrError *err)
 {
-    const struct { const char *name; int *flag; } flags[] = {
-        {"--quick", &a->quick}, {"--quiet", &a->quiet}, {"-q", &a->quiet},
-        {"--help", &a->help},   {"-h", &a->help}};
-    for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
-        if (strcmp(o, flags[i].name) == 0)
-            return *flags[i].flag = 1;
-    return 0;
-}
-
-static HfrStatus take_value(const char *o, const char *v, BenchArgs *a, HfrError *err)
-{
-    if (strcmp(o, "-o") == 0)
-        a->out = v;
-    else if (strcmp(o, "--scene") == 0)
-        a->scene = v;
-    else if (strcmp(o, "--device") == 0)
-        a->device = v;
-    else if (strcmp(o, "--memory-cap") == 0)
-        return hfr_frame_budget_parse_cap(a->memory_cap_text = v, &a->memory_cap, err);
-    else if ((a->runs = atoi(v)) < 1 || a->runs > HFR_BENCH_MAX_RUNS)
-        return hfr_error_set(err, HFR_ERR_INPUT, "bench: --runs %s: must be in [1, %d]", v, HFR_BENCH_MAX_RUNS);
+    BenchArgs *a = user;
+    switch (id) {
+    case HFR_CLI_OPERAND:
+        return hfr_error_set(err, HFR_ERR_INPUT, "bench: unexpected argument %s (see hfr bench --help)", v);
+    case OPT_QUICK: a->quick = 1; break;
+    case OPT_QUIET: a->quiet = 1; break;
+    case OPT_OUTPUT: a->out = v; break;
+    case OPT_SCENE: a->scene = v; break;
+    case OPT_DEVICE: a->device = v; break;
+    case OPT_MEMORY_CAP: return hfr_frame_budget_parse_cap(a->memory_cap_text = v, &a->memory_cap, err);
+    default:
+        if ((a->runs = atoi(v)) < 1 || a->runs > HFR_BENCH_MAX_RUNS)
+            return hfr_error_set(err, HFR_ERR_INPUT, "bench: --runs %s: must be in [1, %d]", v, HFR_BENCH_MAX_RUNS);
+    }
     return HFR_OK;
 }
 
 static HfrStatus parse(int argc, char **argv, BenchArgs *a, HfrError *err)
 {
-    static const char *const valued[] = {"-o", "--scene", "--runs", "--device", "--memory-cap"};
     memset(a, 0, sizeof *a);
     a->out = "results.json";
-    for (int i = 0; i < argc; i++) {
-        if (take_flag(argv[i], a))
-            continue;
-        int known = 0;
-        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++)
-            known |= strcmp(argv[i], valued[k]) == 0;
-        if (!known)
-            return hfr_error_set(err, HFR_ERR_INPUT, "bench: unknown option %s (see hfr bench --help)", argv[i]);
-        if (i + 1 >= argc)
-            return hfr_error_set(err, HFR_ERR_INPUT, "bench: %s needs a value", argv[i]);
-        if (take_value(argv[i], argv[i + 1], a, err) != HFR_OK)
-            return err->status;
-        i++;
-    }
-    return HFR_OK;
+    return hfr_cli_parse(&hfr_cli_bench, argc, argv, bench_option, a, &a->help, err);
 }
 
 /* The reference scene from the current folder (the repository root), else from the source
@@ -243,7 +237,8 @@ static HfrStatus write_report(const BenchArgs *a, HfrBenchReport *rep, HfrError 
     char *json = hfr_bench_report_json(rep), *md = hfr_bench_report_markdown(rep);
     if (!json || !md)
         hfr_error_set(err, HFR_ERR_INTERNAL, "bench: out of host memory for the report");
-    else if (hfr_bench_report_write(a->out, json, md, err) == HFR_OK) {
+    else if (hfr_file_make_output_dir(a->out, err) == HFR_OK &&
+             hfr_bench_report_write(a->out, json, md, err) == HFR_OK) {
         fputs(md, stdout);
         if (!a->quiet) {
             char md_path[4096];
@@ -290,14 +285,14 @@ HfrStatus hfr_cmd_bench(int argc, char **argv, HfrError *err)
     if (parse(argc, argv, &a, err) != HFR_OK)
         return err->status;
     if (a.help) {
-        fputs(usage, stdout);
+        hfr_cli_print_help(&hfr_cli_bench, stdout);
         return HFR_OK;
     }
     if (!a.scene)
         a.scene = default_scene(&a);
     if (!hfr_file_has_extension(a.out, ".json"))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the results file must end in .json", a.out);
-    if (hfr_file_check_writable_dir(a.out, err) != HFR_OK)
+    if (hfr_file_check_output_dir(a.out, err) != HFR_OK)
         return err->status;
     char md[4096];
     hfr_bench_report_markdown_path(a.out, md, sizeof md);

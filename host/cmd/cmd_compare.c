@@ -23,14 +23,6 @@
 #include "io/image_io.h"
 #include "render/render.h"
 
-static const char *usage =
-    "usage: hfr compare SCENE... -o RESULTS_DIR [--techniques LIST] [--steps LIST]\n"
-    "                   [--refine LIST] [--tess-level LIST] [--tess-pixels LIST]\n"
-    "                   [--angles LIST] [--maps LIST] [--width W --height H]\n"
-    "                   [--images] [--device D] [--set key.path=value]... [--no-cache]\n"
-    "                   [--memory-cap MiB] [--quiet|--verbose]\n"
-    "  LISTs are comma-separated; see docs/compare.md\n";
-
 #define OWN_SETS 14 /* the overrides compare adds to the user's */
 
 /* A scene with one of its height maps: the views differ from it only in the camera angle. */
@@ -510,7 +502,7 @@ HfrStatus hfr_cmd_compare(int argc, char **argv, HfrError *err)
     if (hfr_compare_args_parse(argc, argv, &args, err) != HFR_OK)
         return err->status;
     if (args.help) {
-        fputs(usage, stdout);
+        hfr_cli_print_help(&hfr_cli_compare, stdout);
         return HFR_OK;
     }
     memset(&run, 0, sizeof run);

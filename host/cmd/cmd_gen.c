@@ -2,6 +2,7 @@
  * albedo and normal maps from the generate kernels. Everything is validated before the
  * device is opened, so a bad argument leaves no file behind. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +11,8 @@
 #include "cl/cl_runtime.h"
 #include "base/path_print.h"
 #include "base/clock.h"
+#include "base/file_util.h"
+#include "base/cli_options.h"
 #include "cmd/commands.h"
 #include "gen/gen_device.h"
 #include "gen/gen_output.h"
@@ -17,12 +20,32 @@
 
 #define MAX_SETS 64
 
-static const char *usage =
-    "usage: hfr gen PATTERN|all [--size N] [--seed S] [--set name=value]... -o DIR\n"
-    "               [--device D] [--no-cache] [--verbose]\n"
-    "       hfr gen --list     patterns, their parameters and defaults\n"
-    "writes DIR/<pattern>_height.png (16-bit), _height.exr (float), _albedo.png (sRGB) and\n"
-    "_normal.png; the same arguments give the same bytes. See docs/gen.md.\n";
+#define TEXT(x) #x
+#define DEFAULT_SIZE_OF(x) TEXT(x)
+#define DEFAULT_SIZE DEFAULT_SIZE_OF(HFR_GEN_DEFAULT_SIZE)
+
+enum { OPT_OUTPUT = 1, OPT_SIZE, OPT_SEED, OPT_SET, OPT_DEVICE, OPT_LIST, OPT_VERBOSE, OPT_NO_CACHE };
+
+static const HfrCliOption gen_options[] = {
+    {"output", 'o', "DIR", "the folder to write into; missing folders are made (required)", NULL,
+     OPT_OUTPUT},
+    {"size", 0, "N", "texels a side", DEFAULT_SIZE, OPT_SIZE},
+    {"seed", 0, "S", "the noise seed, in [0, 4294967295]", "1", OPT_SEED},
+    {"set", 0, "NAME=VALUE", "a pattern parameter (repeatable; hfr gen --list)", NULL, OPT_SET},
+    {"device", 0, "D", "cpu, gpu, accelerator, an index or a name",
+     "$HFR_DEVICE, else the first CPU device", OPT_DEVICE},
+    {"list", 0, NULL, "list the patterns, their parameters and defaults", NULL, OPT_LIST},
+    {"no-cache", 0, NULL, "neither read nor write the kernel cache", NULL, OPT_NO_CACHE},
+    {"verbose", 'v', NULL, "print the device, the build and each pattern's time", NULL, OPT_VERBOSE},
+};
+
+const HfrCliCommand hfr_cli_gen = {
+    "gen", "PATTERN|all",
+    "Writes DIR/<pattern>_height.png (16-bit), _height.exr (float), _albedo.png (sRGB) and\n"
+    "_normal.png; the same arguments give the same bytes. See docs/gen.md.",
+    {HFR_CLI_GROUP(gen_options)},
+    1,
+};
 
 typedef struct GenArgs {
     const char *pattern, *out_dir, *device;
@@ -43,18 +66,10 @@ static int parse_int(const char *text, long long lo, long long hi, long long *ou
     return 1;
 }
 
-static HfrStatus option_value(int argc, char **argv, int *k, const char **value, HfrError *err)
-{
-    if (*k + 1 >= argc)
-        return hfr_error_set(err, HFR_ERR_INPUT, "gen: %s needs a value\n%s", argv[*k], usage);
-    *value = argv[++*k];
-    return HFR_OK;
-}
-
-static HfrStatus parse_numbers(const char *opt, const char *value, GenArgs *a, HfrError *err)
+static HfrStatus parse_numbers(int id, const char *value, GenArgs *a, HfrError *err)
 {
     long long v;
-    if (strcmp(opt, "--size") == 0) {
+    if (id == OPT_SIZE) {
         if (!parse_int(value, HFR_GEN_MIN_SIZE, HFR_GEN_MAX_SIZE, &v))
             return hfr_error_set(err, HFR_ERR_INPUT, "gen: --size %s: must be an integer in [%d, %d]",
                                  value, HFR_GEN_MIN_SIZE, HFR_GEN_MAX_SIZE);
@@ -67,43 +82,26 @@ static HfrStatus parse_numbers(const char *opt, const char *value, GenArgs *a, H
     return HFR_OK;
 }
 
-/* Options that take a value. */
-static HfrStatus parse_valued(int argc, char **argv, int *k, GenArgs *a, HfrError *err)
+static HfrStatus gen_option(void *user, int id, const char *v, HfrError *err)
 {
-    const char *opt = argv[*k], *value = NULL;
-    if (option_value(argc, argv, k, &value, err) != HFR_OK)
-        return err->status;
-    if (strcmp(opt, "--size") == 0 || strcmp(opt, "--seed") == 0)
-        return parse_numbers(opt, value, a, err);
-    if (strcmp(opt, "-o") == 0)
-        a->out_dir = value;
-    else if (strcmp(opt, "--device") == 0)
-        a->device = value;
-    else if (a->set_count == MAX_SETS)
-        return hfr_error_set(err, HFR_ERR_INPUT, "gen: more than %d --set options", MAX_SETS);
-    else
-        a->sets[a->set_count++] = value;
-    return HFR_OK;
-}
-
-static int takes_value(const char *opt)
-{
-    return strcmp(opt, "--size") == 0 || strcmp(opt, "--seed") == 0 || strcmp(opt, "-o") == 0 ||
-           strcmp(opt, "--device") == 0 || strcmp(opt, "--set") == 0;
-}
-
-static HfrStatus parse_flag(const char *opt, GenArgs *a, HfrError *err)
-{
-    if (strcmp(opt, "--list") == 0)
-        a->list = 1;
-    else if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0)
-        a->help = 1;
-    else if (strcmp(opt, "--verbose") == 0)
-        a->verbose = 1;
-    else if (strcmp(opt, "--no-cache") == 0)
-        a->no_cache = 1;
-    else
-        return hfr_error_set(err, HFR_ERR_INPUT, "gen: unknown option %s\n%s", opt, usage);
+    GenArgs *a = user;
+    switch (id) {
+    case HFR_CLI_OPERAND:
+        if (a->pattern)
+            return hfr_error_set(err, HFR_ERR_INPUT, "gen: one PATTERN only (got %s and %s; use all)", a->pattern, v);
+        a->pattern = v;
+        break;
+    case OPT_SIZE: case OPT_SEED: return parse_numbers(id, v, a, err);
+    case OPT_OUTPUT: a->out_dir = v; break;
+    case OPT_DEVICE: a->device = v; break;
+    case OPT_LIST: a->list = 1; break;
+    case OPT_VERBOSE: a->verbose = 1; break;
+    case OPT_NO_CACHE: a->no_cache = 1; break;
+    default:
+        if (a->set_count == MAX_SETS)
+            return hfr_error_set(err, HFR_ERR_INPUT, "gen: more than %d --set options", MAX_SETS);
+        a->sets[a->set_count++] = v;
+    }
     return HFR_OK;
 }
 
@@ -112,18 +110,11 @@ static HfrStatus parse_args(int argc, char **argv, GenArgs *a, HfrError *err)
     memset(a, 0, sizeof *a);
     a->size = HFR_GEN_DEFAULT_SIZE;
     a->seed = HFR_GEN_DEFAULT_SEED;
-    for (int k = 0; k < argc && err->status == HFR_OK; k++) {
-        if (takes_value(argv[k]))
-            parse_valued(argc, argv, &k, a, err);
-        else if (argv[k][0] == '-')
-            parse_flag(argv[k], a, err);
-        else if (a->pattern)
-            hfr_error_set(err, HFR_ERR_INPUT, "gen: one PATTERN only (got %s and %s; use all)", a->pattern, argv[k]);
-        else
-            a->pattern = argv[k];
-    }
-    if (err->status == HFR_OK && !a->help && !a->list && (!a->pattern || !a->out_dir))
-        hfr_error_set(err, HFR_ERR_INPUT, "gen: %s\n%s", a->pattern ? "-o DIR is required" : "PATTERN is required", usage);
+    if (hfr_cli_parse(&hfr_cli_gen, argc, argv, gen_option, a, &a->help, err) != HFR_OK)
+        return err->status;
+    if (!a->help && !a->list && (!a->pattern || !a->out_dir))
+        hfr_error_set(err, HFR_ERR_INPUT, "gen: %s (see hfr gen --help)",
+                      a->pattern ? "-o DIR is required" : "PATTERN is required");
     return err->status;
 }
 
@@ -155,8 +146,12 @@ static HfrStatus generate(const GenArgs *a, const HfrGenParams *params, int coun
     if (hfr_cl_runtime_open(a->device, &ctx, err) != HFR_OK)
         return err->status;
     HfrGenDevice dev;
+    /* the folder is made once the device works: a failed start leaves nothing behind */
     if (hfr_gen_device_open(&ctx, !a->no_cache, &dev, err) == HFR_OK) {
-        if (a->verbose)
+        if (!hfr_file_make_dirs(a->out_dir))
+            hfr_error_set(err, HFR_ERR_IO, "gen: -o %s: cannot create the folder: %s", a->out_dir,
+                          strerror(errno));
+        if (a->verbose && err->status == HFR_OK)
             fprintf(stderr, "gen: device %s (%s); kernel build %.3f s (%s)\n", ctx.device.name,
                     ctx.device.platform_name, dev.build_seconds,
                     dev.build_from_cache ? "from cache" : "compiled");
@@ -175,7 +170,7 @@ HfrStatus hfr_cmd_gen(int argc, char **argv, HfrError *err)
         return err->status;
     if (a.help || a.list) {
         if (a.help)
-            fputs(usage, stdout);
+            hfr_cli_print_help(&hfr_cli_gen, stdout);
         else
             hfr_gen_patterns_list(stdout);
         return HFR_OK;

@@ -14,11 +14,23 @@
 
 #define MAX_CELLS 16
 
-static const char *usage =
-    "usage: hfr grid SCENE -o grid.png [--techniques a,b,...] [--columns N]\n"
-    "                [--width W --height H] [--device D] [--set key.path=value]...\n"
-    "                [--memory-cap MiB] [--quiet]\n"
-    "  every technique by default; W x H is the size of one cell\n";
+enum { OPT_TECHNIQUES = HFR_OPT_RENDER_END, OPT_COLUMNS };
+
+static const HfrCliOption grid_options[] = {
+    {"output", 'o', "FILE", "the grid image: .png, .jpg or .tif; missing folders are made "
+     "(required)", NULL, HFR_OPT_OUTPUT},
+    {"techniques", 0, "A,B,...", "the cells' techniques, in order",
+     "every technique but tessellation", OPT_TECHNIQUES},
+    {"columns", 0, "N", "cells a row, in [1, 16]", "4", OPT_COLUMNS},
+};
+
+const HfrCliCommand hfr_cli_grid = {
+    "grid", "SCENE",
+    "Renders SCENE once a technique and writes the frames side by side, each labelled with its\n"
+    "technique and what sets its cost; --width and --height are one cell's size.",
+    {HFR_CLI_GROUP(grid_options), {hfr_cli_scene_options, HFR_CLI_SCENE_OPTIONS}},
+    2,
+};
 
 typedef struct GridArgs {
     HfrRenderArgs render;
@@ -27,7 +39,6 @@ typedef struct GridArgs {
     int count, columns;
 } GridArgs;
 
-/* Takes --techniques and --columns out of argv; the rest are render's options. */
 /* Every technique of the table but the rasterized one, slow at cell sizes: named when wanted. */
 static void default_techniques(char *out, size_t size)
 {
@@ -38,33 +49,37 @@ static void default_techniques(char *out, size_t size)
             n += (size_t)snprintf(out + n, size - n, "%s%s", n ? "," : "", hfr_scene_technique_name(id));
 }
 
-static HfrStatus parse(int argc, char **argv, GridArgs *g, char **rest, int *rest_count, HfrError *err)
+static HfrStatus grid_option(void *user, int id, const char *v, HfrError *err)
 {
+    GridArgs *g = user;
+    if (id == HFR_CLI_OPERAND && g->render.scene)
+        return hfr_error_set(err, HFR_ERR_INPUT, "grid: unexpected argument %s", v);
+    if (id == OPT_TECHNIQUES)
+        snprintf(g->techniques, sizeof g->techniques, "%s", v);
+    else if (id == OPT_COLUMNS && ((g->columns = atoi(v)) < 1 || g->columns > MAX_CELLS))
+        return hfr_error_set(err, HFR_ERR_INPUT, "grid: --columns %s: must be in [1, %d]", v, MAX_CELLS);
+    else if (id != OPT_COLUMNS)
+        return hfr_cli_args_render_option(&g->render, id, v, err);
+    return HFR_OK;
+}
+
+static HfrStatus parse(int argc, char **argv, GridArgs *g, HfrError *err)
+{
+    memset(&g->render, 0, sizeof g->render);
     default_techniques(g->techniques, sizeof g->techniques);
     g->columns = 4;
-    *rest_count = 0;
-    for (int i = 0; i < argc; i++) {
-        int is_list = strcmp(argv[i], "--techniques") == 0, is_cols = strcmp(argv[i], "--columns") == 0;
-        if (!is_list && !is_cols) {
-            if (strcmp(argv[i], "--exr") == 0)
-                return hfr_error_set(err, HFR_ERR_INPUT, "grid: --exr is not an option of grid (it writes one PNG)");
-            rest[(*rest_count)++] = argv[i];
-            continue;
-        }
-        if (i + 1 >= argc)
-            return hfr_error_set(err, HFR_ERR_INPUT, "grid: %s needs a value", argv[i]);
-        if (is_list)
-            snprintf(g->techniques, sizeof g->techniques, "%s", argv[++i]);
-        else if ((g->columns = atoi(argv[++i])) < 1 || g->columns > MAX_CELLS)
-            return hfr_error_set(err, HFR_ERR_INPUT, "grid: --columns %s: must be in [1, %d]", argv[i], MAX_CELLS);
-    }
+    if (hfr_cli_parse(&hfr_cli_grid, argc, argv, grid_option, g, &g->render.help, err) != HFR_OK ||
+        g->render.help)
+        return err->status;
+    if (!g->render.scene)
+        return hfr_error_set(err, HFR_ERR_INPUT, "grid: no scene file given (usage: hfr grid SCENE -o grid.png)");
     g->count = 0;
     for (char *tok = strtok(g->techniques, ","); tok; tok = strtok(NULL, ","))
         if (g->count < MAX_CELLS)
             g->names[g->count++] = tok;
         else
             return hfr_error_set(err, HFR_ERR_INPUT, "grid: at most %d techniques", MAX_CELLS);
-    return hfr_cli_args_render(*rest_count, rest, &g->render, err);
+    return HFR_OK;
 }
 
 /* Loads the scene with the user's overrides plus the cell's technique. */
@@ -160,15 +175,13 @@ static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, Hf
 HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
 {
     static GridArgs g;
-    char **rest = calloc((size_t)argc + 1, sizeof *rest);
-    int rest_count = 0;
-    if (!rest)
-        return hfr_error_set(err, HFR_ERR_INPUT, "grid: out of host memory for its arguments");
-    if (parse(argc, argv, &g, rest, &rest_count, err) == HFR_OK && g.render.help)
-        fputs(usage, stdout);
+    if (parse(argc, argv, &g, err) == HFR_OK && g.render.help)
+        hfr_cli_print_help(&hfr_cli_grid, stdout);
     else if (err->status == HFR_OK && !g.render.png)
         hfr_error_set(err, HFR_ERR_INPUT, "grid: -o grid.png is required");
-    else if (err->status == HFR_OK && hfr_file_check_writable_dir(g.render.png, err) == HFR_OK) {
+    else if (err->status == HFR_OK && !hfr_image_writes_format(g.render.png))
+        hfr_error_set(err, HFR_ERR_INPUT, "%s: the grid must end in .png, .jpg or .tif", g.render.png);
+    else if (err->status == HFR_OK && hfr_file_check_output_dir(g.render.png, err) == HFR_OK) {
         HfrClContext ctx;
         HfrImage grid = {0, 0, 0, NULL};
         if (hfr_cl_runtime_open(g.render.device, &ctx, err) == HFR_OK) {
@@ -176,10 +189,10 @@ HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
                 render_cell(&ctx, &g, i, &grid, err);
             hfr_cl_runtime_close(&ctx);
         }
-        if (err->status == HFR_OK && hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
+        if (err->status == HFR_OK && hfr_file_make_output_dir(g.render.png, err) == HFR_OK &&
+            hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
             hfr_path_print(stdout, g.render.png);
         hfr_image_free(&grid);
     }
-    free(rest);
     return err->status;
 }

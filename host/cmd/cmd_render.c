@@ -7,18 +7,13 @@
 #include "cmd/commands.h"
 #include "base/path_print.h"
 #include "base/file_util.h"
+#include "io/image_io.h"
 #include "render/native_render.h"
 #include "base/proc_memory.h"
 #include "render/render.h"
 #include "render/render_output.h"
 #include "render/texture_cache.h"
 #include "scene/scene.h"
-
-static const char *usage =
-    "usage: hfr render SCENE [-o out.png] [--exr out.exr] [--technique NAME]\n"
-    "                  [--steps N|MIN:MAX] [--refine none|secant:N|binary:N]\n"
-    "                  [--width W --height H] [--device D|host] [--set key.path=value]...\n"
-    "                  [--memory-cap MiB] [--tile N] [--no-cache] [--progress] [--quiet|--verbose]\n";
 
 /* Output paths: the command line wins over the scene; with neither, the scene's name with
  * .png and .exr in the current folder. */
@@ -135,22 +130,39 @@ static void keep_large_blocks_mapped(void)
 }
 
 /* Output paths are checked before any work: the right extension, not a folder, a folder that
- * exists and is writable, and not the same file twice. */
-static HfrStatus check_output(const char *path, const char *ext, const char *what, HfrError *err)
+ * exists or can be made, and not the same file twice. */
+static HfrStatus check_output(const char *path, int image, const char *what, HfrError *err)
 {
     if (!path)
         return HFR_OK;
     if (hfr_file_is_dir(path))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output is a directory", path, what);
-    if (!hfr_file_has_extension(path, ext))
-        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output must end in %s", path, what, ext);
-    return hfr_file_check_writable_dir(path, err);
+    if (image ? !hfr_image_writes_format(path) : !hfr_file_has_extension(path, ".exr"))
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s output must end in %s", path, what,
+                             image ? ".png, .exr, .jpg or .tif" : ".exr");
+    return hfr_file_check_output_dir(path, err);
 }
 
-static HfrStatus check_outputs(const char *png, const char *exr, HfrError *err)
+/* -o names its format by its extension: an .exr -o is the EXR (--exr's file). */
+static HfrStatus route_exr(const char **image, const char **exr, HfrError *err)
 {
-    if (check_output(png, ".png", "PNG", err) || check_output(exr, ".exr", "EXR", err))
+    if (!*image || !hfr_file_has_extension(*image, ".exr"))
+        return HFR_OK;
+    if (*exr)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: -o and --exr %s both name an EXR: give one",
+                             *image, *exr);
+    *exr = *image;
+    *image = NULL;
+    return HFR_OK;
+}
+
+static HfrStatus check_outputs(const char *png, const char *exr, int bits, HfrError *err)
+{
+    if (check_output(png, 1, "image", err) || check_output(exr, 0, "EXR", err))
         return err->status;
+    if (bits && (!png || hfr_file_has_extension(png, ".jpg") || hfr_file_has_extension(png, ".jpeg")))
+        return hfr_error_set(err, HFR_ERR_INPUT, "--bits %d: applies to a .png or .tif -o, not %s",
+                             bits, png ? png : "an EXR");
     return HFR_OK;
 }
 
@@ -184,11 +196,14 @@ static void name_final_file(HfrError *err, const char *tmp, const char *final_pa
 
 /* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written from
  * the colour alone. */
-static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame,
+static HfrStatus write_outputs(const char *png, const char *exr, int bits, HfrFrame *frame,
                                const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
 {
     char png_tmp[4096] = "", exr_tmp[4096] = "";
     int tracked = 0;
+    /* the folders are made only now, once the frame exists */
+    if ((png && hfr_file_make_output_dir(png, err)) || (exr && hfr_file_make_output_dir(exr, err)))
+        return err->status;
     if (exr && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
         hfr_file_track_temp(exr_tmp), tracked++;
         hfr_render_output_exr(exr_tmp, frame, scene, meta, err);
@@ -196,7 +211,7 @@ static HfrStatus write_outputs(const char *png, const char *exr, HfrFrame *frame
     hfr_render_frame_drop_hits(frame);
     if (png && err->status == HFR_OK && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
         hfr_file_track_temp(png_tmp), tracked++;
-        hfr_render_output_png(png_tmp, frame, err);
+        hfr_render_output_image(png_tmp, frame, bits ? bits : 8, err);
     }
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
         png_tmp[0] = '\0';
@@ -223,7 +238,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     if (hfr_cli_args_render(argc, argv, &args, err) != HFR_OK)
         return err->status;
     if (args.help) {
-        fputs(usage, stdout);
+        hfr_cli_print_help(&hfr_cli_render, stdout);
         return HFR_OK;
     }
     keep_large_blocks_mapped();
@@ -234,7 +249,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     const char *png, *exr;
     char png_buf[1024], exr_buf[1024];
     choose_outputs(&args, &scene, &png, &exr, png_buf, exr_buf, sizeof png_buf);
-    if (check_outputs(png, exr, err) != HFR_OK)
+    if (route_exr(&png, &exr, err) || check_outputs(png, exr, args.bits, err) != HFR_OK)
         return err->status;
     if (png && exr && (strcmp(png, exr) == 0 || hfr_file_same(png, exr)))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the PNG and the EXR name the same file", png);
@@ -258,7 +273,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
         if (args.verbose)
             print_verbose(&scene, &ctx.device, &frame);
         HfrOutputMeta meta = {command_line, &ctx.device};
-        write_outputs(png, exr, &frame, &scene, &meta, err);
+        write_outputs(png, exr, args.bits, &frame, &scene, &meta, err);
         hfr_render_frame_free(&frame);
     }
     hfr_cl_runtime_close(&ctx);

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/cli_options.h"
 #include "cmd/commands.h"
 #include "base/path_print.h"
 #include "base/file_util.h"
@@ -11,36 +12,46 @@
 #include "study/report_results.h"
 #include "study/report_text.h"
 
-static const char *usage =
-    "usage: hfr report RESULTS_DIR [-o report.html] [--quiet]\n"
-    "  one self-contained HTML page from RESULTS_DIR/results.csv (hfr compare), with the PNGs of\n"
-    "  RESULTS_DIR/plots/ (bench/accuracy/plot.py), grids/ and images/ embedded;\n"
-    "  -o defaults to RESULTS_DIR/report.html\n";
+enum { OPT_OUTPUT = 1, OPT_QUIET };
+
+static const HfrCliOption report_options[] = {
+    {"output", 'o', "FILE", "the HTML page to write; missing folders are made",
+     "RESULTS_DIR/report.html", OPT_OUTPUT},
+    {"quiet", 'q', NULL, "no notes on stderr (absent plots, a torn last row)", NULL, OPT_QUIET},
+};
+
+const HfrCliCommand hfr_cli_report = {
+    "report", "RESULTS_DIR",
+    "Writes one self-contained HTML page from RESULTS_DIR/results.csv (hfr compare), with the\n"
+    "PNGs of RESULTS_DIR/plots/ (bench/accuracy/plot.py), grids/ and images/ embedded.",
+    {HFR_CLI_GROUP(report_options)},
+    1,
+};
 
 typedef struct ReportArgs {
     const char *dir, *out;
     int quiet, help;
 } ReportArgs;
 
+static HfrStatus report_option(void *user, int id, const char *v, HfrError *err)
+{
+    ReportArgs *a = user;
+    if (id == OPT_OUTPUT)
+        a->out = v;
+    else if (id == OPT_QUIET)
+        a->quiet = 1;
+    else if (a->dir)
+        return hfr_error_set(err, HFR_ERR_INPUT, "report: one RESULTS_DIR only (got %s and %s)", a->dir, v);
+    else
+        a->dir = v;
+    return HFR_OK;
+}
+
 static HfrStatus parse(int argc, char **argv, ReportArgs *a, HfrError *err)
 {
     memset(a, 0, sizeof *a);
-    for (int i = 0; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
-            a->help = 1;
-        else if (strcmp(argv[i], "--quiet") == 0 || strcmp(argv[i], "-q") == 0)
-            a->quiet = 1;
-        else if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
-            if (i + 1 >= argc)
-                return hfr_error_set(err, HFR_ERR_INPUT, "report: %s needs a value", argv[i]);
-            a->out = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1])
-            return hfr_error_set(err, HFR_ERR_INPUT, "report: unknown option %s (see hfr report --help)", argv[i]);
-        else if (a->dir)
-            return hfr_error_set(err, HFR_ERR_INPUT, "report: one RESULTS_DIR only (got %s and %s)", a->dir, argv[i]);
-        else
-            a->dir = argv[i];
-    }
+    if (hfr_cli_parse(&hfr_cli_report, argc, argv, report_option, a, &a->help, err) != HFR_OK)
+        return err->status;
     if (!a->dir && !a->help)
         return hfr_error_set(err, HFR_ERR_INPUT, "report: RESULTS_DIR is required (see hfr report --help)");
     return HFR_OK;
@@ -63,7 +74,7 @@ static HfrStatus check_paths(const ReportArgs *a, char *csv, size_t csv_size, ch
     if (hfr_file_same(out, csv))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: the output is the results it reports (%s): an "
                              "output never replaces an input", out, csv);
-    return hfr_file_check_writable_dir(out, err);
+    return hfr_file_check_output_dir(out, err);
 }
 
 static HfrStatus write_report(const ReportArgs *a, const char *csv, const char *out, HfrError *err)
@@ -77,7 +88,7 @@ static HfrStatus write_report(const ReportArgs *a, const char *csv, const char *
     if (results.row_count == 0)
         hfr_error_set(err, HFR_ERR_INPUT, "%s: no result rows (did hfr compare finish a configuration?)", csv);
     else if (hfr_report_html_build(a->dir, &results, &page, &notes, err) == HFR_OK &&
-             hfr_file_write_atomic(out, page.data, page.len, err) == HFR_OK) {
+             hfr_file_make_output_dir(out, err) == HFR_OK && hfr_file_write_atomic(out, page.data, page.len, err) == HFR_OK) {
         if (results.torn_dropped && !a->quiet)
             fprintf(stderr, "hfr report: note: ignored the torn last line of %s\n", csv);
         for (int i = 0; i < notes.count && !a->quiet; i++)
@@ -96,7 +107,7 @@ HfrStatus hfr_cmd_report(int argc, char **argv, HfrError *err)
     if (parse(argc, argv, &a, err) != HFR_OK)
         return err->status;
     if (a.help) {
-        fputs(usage, stdout);
+        hfr_cli_print_help(&hfr_cli_report, stdout);
         return HFR_OK;
     }
     if (check_paths(&a, csv, sizeof csv, out, sizeof out, err) != HFR_OK)

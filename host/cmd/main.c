@@ -10,6 +10,8 @@
 #include "cmd/cli_args.h"
 #include "cmd/commands.h"
 #include "base/file_util.h"
+#include "cl/cl_runtime.h"
+#include "io/image_io.h"
 #include "version.h"
 
 /* OpenImageIO 2.4 leaks a libpng read error's message (31 bytes a truncated PNG: docs/hardening.md,
@@ -35,8 +37,9 @@ static const char *usage =
     "  gen PATTERN    generate procedural height, albedo and normal maps (hfr gen --list)\n"
     "  report DIR     the results of hfr compare as one offline HTML page (hfr report --help)\n"
     "  bench          time every technique, scaling fits and speed targets (hfr bench --help)\n"
-    "  devices        list OpenCL platforms and devices\n"
-    "  --version      print the version\n";
+    "  devices        list OpenCL platforms and devices (hfr devices --help)\n"
+    "  help COMMAND   the command's options, what they do and their defaults\n"
+    "  --version      print the version, the OpenCL platforms and the image libraries\n";
 
 /* An interrupted run removes its temp file, so no partial output survives. */
 static void on_signal(int sig)
@@ -51,6 +54,41 @@ static void check_stdout(HfrError *err)
 {
     if ((fflush(stdout) != 0 || ferror(stdout)) && err->status == HFR_OK)
         hfr_error_set(err, HFR_ERR_IO, "standard output: could not be written (%s)", strerror(errno));
+}
+
+/* `hfr help CMD` is `hfr CMD --help`. */
+static void help_command(int argc, char **argv, HfrError *err)
+{
+    const HfrCliCommand *c = argc == 1 ? hfr_cli_find_command(argv[0]) : NULL;
+    if (argc == 0)
+        fputs(usage, stdout);
+    else if (c)
+        hfr_cli_print_help(c, stdout);
+    else
+        hfr_error_set(err, HFR_ERR_INPUT, "help: %s: no such command (see hfr --help)",
+                      argc > 1 ? "one COMMAND only" : argv[0]);
+}
+
+/* The version, and what it runs on: each OpenCL platform (none loading is said, not an
+ * error) and the image libraries loaded. */
+static void print_version(void)
+{
+    char oiio[32], exr[64];
+    hfr_image_io_oiio_version(oiio, sizeof oiio);
+    hfr_image_io_exr_version(exr, sizeof exr);
+    printf("hfr %s\n", HFR_VERSION);
+    HfrClDevice *devices = NULL;
+    int count = 0;
+    HfrError ignored;
+    hfr_error_clear(&ignored);
+    if (hfr_cl_runtime_list(&devices, &count, &ignored) != HFR_OK || count == 0)
+        printf("OpenCL: no platform loaded (%s)\n", ignored.status ? ignored.message : "no devices");
+    for (int i = 0; i < count; i++)
+        if (i == 0 || strcmp(devices[i].platform_name, devices[i - 1].platform_name) != 0)
+            printf("OpenCL: %s, driver %s (%s)\n", devices[i].platform_name,
+                   devices[i].driver_version, devices[i].version);
+    free(devices);
+    printf("OpenImageIO %s\nOpenEXR %s\n", oiio, exr);
 }
 
 int main(int argc, char **argv)
@@ -85,8 +123,10 @@ int main(int argc, char **argv)
         hfr_cmd_bench(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "devices") == 0)
         hfr_cmd_devices(argc - 2, argv + 2, &err);
+    else if (strcmp(cmd, "help") == 0)
+        help_command(argc - 2, argv + 2, &err);
     else if (strcmp(cmd, "--version") == 0)
-        printf("hfr %s\n", HFR_VERSION);
+        print_version();
     else if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
         fputs(usage, stdout);
     else

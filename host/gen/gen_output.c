@@ -7,16 +7,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/file_util.h"
 #include "io/image_io.h"
 
 HfrStatus hfr_gen_output_check_dir(const char *dir, HfrError *err)
 {
     struct stat st;
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
-        return hfr_error_set(err, HFR_ERR_IO, "gen: -o %s: output folder does not exist", dir);
-    if (access(dir, W_OK) != 0)
-        return hfr_error_set(err, HFR_ERR_IO, "gen: -o %s: output folder is not writable", dir);
-    return HFR_OK;
+    if (stat(dir, &st) == 0 && !S_ISDIR(st.st_mode))
+        return hfr_error_set(err, HFR_ERR_IO, "gen: -o %s: is not a folder", dir);
+    return hfr_file_check_dir_creatable(dir, err); /* a missing folder is made when written */
 }
 
 /* RGB out of RGBA: the PNGs carry no alpha (it is always 1). */

@@ -583,3 +583,11 @@ void hfr_exr_free(HfrExrImage *img)
     free(img->attr_values);
     memset(img, 0, sizeof *img);
 }
+
+void hfr_image_io_exr_version(char *out, size_t size)
+{
+    int maj = 0, min = 0, patch = 0;
+    const char *extra = NULL;
+    exr_get_library_version(&maj, &min, &patch, &extra);
+    snprintf(out, size, "%d.%d.%d%s", maj, min, patch, extra ? extra : "");
+}

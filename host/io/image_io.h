@@ -4,6 +4,8 @@
 #ifndef HFR_IMAGE_IO_H
 #define HFR_IMAGE_IO_H
 
+#include <stddef.h>
+
 #include "base/error.h"
 
 #ifdef __cplusplus
@@ -49,7 +51,9 @@ typedef struct HfrImageInfo {
 HfrStatus hfr_image_probe(const char *path, HfrImageInfo *info, HfrError *err);
 
 /* Writes a PNG (8 or 16 bits) through a temp file and rename. With srgb the linear values are
- * encoded with the sRGB transfer first (OIIO does not apply it when quantising). */
+ * encoded with the sRGB transfer first (OIIO does not apply it when quantising). The writers
+ * take the format from the path's extension: .png, and also .jpg/.jpeg (8 bits only) and
+ * .tif/.tiff (hfr_image_writes_format), all through the same checked file. */
 HfrStatus hfr_image_write_png(const char *path, const HfrImage *img, int bits, int srgb,
                               HfrError *err);
 /* The same, writing only the first `channels` of each pixel (the RGB of an RGBA frame, without
@@ -67,6 +71,12 @@ HfrStatus hfr_image_write_png_rows(const char *path, int width, int height, int 
 /* 1 when path is a regular file that ends in a PNG's IEND chunk (a finished write), for a
  * resumed run to tell a whole image from one an older hfr left cut short by a full disk. */
 int hfr_image_png_complete(const char *path);
+
+/* 1 when the writers above write path's format (its extension, case ignored). */
+int hfr_image_writes_format(const char *path);
+/* The OpenImageIO and OpenEXR libraries loaded, for hfr --version: "2.4.7". */
+void hfr_image_io_oiio_version(char *out, size_t size);
+void hfr_image_io_exr_version(char *out, size_t size);
 
 /* Draws text into the image (top-left corner at x, y; size in pixels), in the given colour,
  * with DejaVu Sans or the font file $HFR_FONT names. For labelled grids. */

@@ -23,6 +23,7 @@ extern "C" {
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <exception>
 #include <limits>
@@ -329,10 +330,35 @@ class CheckedOutput : public OIIO::Filesystem::IOProxy {
         return hfr_checked_file_pwrite(file_, buf, size, offset);
     }
     size_t size() const override { return (size_t)file_->end; }
+    /* libtiff reads back what it wrote (its directory) before it closes the file */
+    size_t pread(void *buf, size_t size, int64_t offset) override
+    {
+        if (offset < 0 || offset >= file_->end)
+            return 0;
+        size_t n = std::min(size, (size_t)(file_->end - offset));
+        return hfr_checked_file_pread(file_, buf, n, offset) ? n : 0;
+    }
+    size_t read(void *buf, size_t size) override
+    {
+        size_t got = pread(buf, size, m_pos);
+        m_pos += (int64_t)got;
+        return got;
+    }
 
   private:
     HfrCheckedFile *file_;
 };
+
+bool is_png(const char *path) { return hfr_file_has_extension(path, ".png") != 0; }
+
+const char *format_name(const char *path)
+{
+    if (hfr_file_has_extension(path, ".jpg") || hfr_file_has_extension(path, ".jpeg"))
+        return "JPEG";
+    if (hfr_file_has_extension(path, ".tif") || hfr_file_has_extension(path, ".tiff"))
+        return "TIFF";
+    return "PNG";
+}
 
 HfrStatus write_file(const char *path, const char *tmp, HfrCheckedFile *file, int width, int height,
                      int channels, int bits, int srgb, HfrImageFillRows fill, void *user, HfrError *err)
@@ -341,12 +367,16 @@ HfrStatus write_file(const char *path, const char *tmp, HfrCheckedFile *file, in
     OIIO::ImageSpec spec(width, height, channels, type);
     /* Our values are straight alpha: stop OIIO from un-premultiplying them on the way out. */
     spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (srgb)
+    /* For a TIFF, OIIO records sRGB in an EXIF directory, which libtiff links in by reading the
+     * file back through the proxy: the header then pointed at the EXIF directory and the TIFF
+     * did not open. The codes are sRGB all the same; the tag is left out. */
+    if (srgb && std::strcmp(format_name(path), "TIFF") != 0)
         spec.attribute("oiio:ColorSpace", "sRGB");
     auto out = OIIO::ImageOutput::create(tmp);
     if (!out || !out->supports("ioproxy"))
-        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO has no PNG writer (%s)",
-                             path, one_line(OIIO::geterror()).c_str());
+        return hfr_error_set(err, HFR_ERR_INTERNAL, "%s: OpenImageIO has no %s writer that "
+                             "writes through hfr's checked file (%s)", path, format_name(path),
+                             one_line(OIIO::geterror()).c_str());
     CheckedOutput proxy(tmp, file);
     bool ok = out->set_ioproxy(&proxy) && out->open(tmp, spec);
     if (ok)
@@ -356,9 +386,10 @@ HfrStatus write_file(const char *path, const char *tmp, HfrCheckedFile *file, in
     if (file->error) /* the OS error says more than OIIO's message */
         return hfr_checked_file_finish(file, path, err);
     if (!ok)
-        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write PNG (%s)", path,
+        return hfr_error_set(err, HFR_ERR_IO, "%s: cannot write %s (%s)", path, format_name(path),
                              one_line(out->geterror()).c_str());
-    return hfr_image_png_check_end(file, path, err);
+    /* a PNG's last chunk is the proof it was finished; the other formats rely on OIIO's close */
+    return is_png(path) ? hfr_image_png_check_end(file, path, err) : HFR_OK;
 }
 
 HfrStatus write_png_rows(const char *path, int width, int height, int channels, int bits, int srgb,
@@ -366,6 +397,8 @@ HfrStatus write_png_rows(const char *path, int width, int height, int channels, 
 {
     if (hfr_image_png_check(path, width, height, channels, bits, err) != HFR_OK)
         return err->status;
+    if (bits != 8 && std::strcmp(format_name(path), "JPEG") == 0)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: JPEG is 8 bits a channel, not %d", path, bits);
     if (hfr_file_check_writable_dir(path, err) != HFR_OK)
         return err->status;
     char tmp[4096];
@@ -446,4 +479,10 @@ extern "C" HfrStatus hfr_image_draw_text(HfrImage *img, int x, int y, int size, 
                                          const float rgb[3], HfrError *err)
 {
     return guarded("label", err, [&] { return draw_text(img, x, y, size, text, rgb, err); });
+}
+
+extern "C" void hfr_image_io_oiio_version(char *out, size_t size)
+{
+    int v = OIIO::openimageio_version(); /* the library loaded, not the headers built against */
+    std::snprintf(out, size, "%d.%d.%d", v / 10000, v / 100 % 100, v % 100);
 }

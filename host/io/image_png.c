@@ -94,3 +94,12 @@ void hfr_image_free(HfrImage *img)
     free(img->pixels);
     memset(img, 0, sizeof *img);
 }
+
+int hfr_image_writes_format(const char *path)
+{
+    static const char *const ext[] = {".png", ".jpg", ".jpeg", ".tif", ".tiff"};
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+        if (hfr_file_has_extension(path, ext[i]))
+            return 1;
+    return 0;
+}

@@ -17,6 +17,12 @@ HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrErro
     return hfr_image_write_png_channels(path, &rgba, 3, 8, 1, err);
 }
 
+HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits, HfrError *err)
+{
+    HfrImage rgba = {frame->width, frame->height, 4, frame->rgba};
+    return hfr_image_write_png_channels(path, &rgba, 3, bits, 1, err);
+}
+
 enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_ITERATIONS, CH_COUNT };
 static const char *const channel_names[CH_COUNT] = {"R", "G", "B", "A", "Z", "uv.U", "uv.V",
                                                     "height.Y", "fetches.Y", "iterations.Y"};

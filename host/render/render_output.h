@@ -12,6 +12,8 @@ typedef struct HfrOutputMeta {
 } HfrOutputMeta;
 
 HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err);
+/* The same preview in the format path's extension names (.png, .jpg, .tif), 8 or 16 bits. */
+HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits, HfrError *err);
 /* Channels R G B A Z uv.U uv.V height.Y fetches.Y; Z is +inf where the ray misses. */
 HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const HfrScene *scene,
                                 const HfrOutputMeta *meta, HfrError *err);

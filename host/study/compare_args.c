@@ -15,8 +15,10 @@
 #define HFR_COMPARE_ASSET_DIR "assets"
 #endif
 
-static const char *default_techniques = "parallax,parallax-limited,steep,pom,relief";
-static const char *default_steps = "8,16,32,64";
+#define DEFAULT_TECHNIQUES "parallax,parallax-limited,steep,pom,relief"
+#define DEFAULT_STEPS "8,16,32,64"
+static const char *default_techniques = DEFAULT_TECHNIQUES;
+static const char *default_steps = DEFAULT_STEPS;
 
 /* Splits a comma-separated list into items (in place); empty items are errors, so "8,,16"
  * or a trailing comma is caught rather than silently dropped. */
@@ -237,55 +239,88 @@ static HfrStatus add_set(HfrCompareArgs *a, const char *value, HfrError *err)
     return HFR_OK;
 }
 
-/* Returns 1 when opt takes a value (and handles it), 0 otherwise. */
-static int option_with_value(HfrCompareArgs *a, const char *opt, const char *v, HfrError *err)
+enum {
+    OPT_OUTPUT = 1, OPT_TECHNIQUES, OPT_STEPS, OPT_REFINE, OPT_TESS_LEVEL, OPT_TESS_PIXELS,
+    OPT_ANGLES, OPT_MAPS, OPT_WIDTH, OPT_HEIGHT, OPT_DEVICE, OPT_SET, OPT_MEMORY_CAP, OPT_IMAGES,
+    OPT_QUIET, OPT_VERBOSE, OPT_NO_CACHE
+};
+
+static const HfrCliOption compare_options[] = {
+    {"output", 'o', "RESULTS_DIR", "the results folder (made when missing; an existing one is "
+     "resumed)", NULL, OPT_OUTPUT},
+    {"techniques", 0, "LIST", "the techniques to measure", DEFAULT_TECHNIQUES, OPT_TECHNIQUES},
+    {"steps", 0, "LIST", "march steps, N or MIN:MAX items", DEFAULT_STEPS, OPT_STEPS},
+    {"refine", 0, "LIST", "refinements: none, secant:N, binary:N", "the presets' own", OPT_REFINE},
+    {"tess-level", 0, "LIST", "tessellation: uniform dicing levels", "the scene's", OPT_TESS_LEVEL},
+    {"tess-pixels", 0, "LIST", "tessellation: adaptive dicing, pixels per micro-edge",
+     "the scene's", OPT_TESS_PIXELS},
+    {"angles", 0, "LIST", "camera elevations in degrees, in (0, 90]", "the scene camera's",
+     OPT_ANGLES},
+    {"maps", 0, "LIST", "height maps: files, or shipped pattern names", "the scene's own",
+     OPT_MAPS},
+    {"width", 0, "W", "frame width in pixels", "320", OPT_WIDTH},
+    {"height", 0, "H", "frame height in pixels", "240", OPT_HEIGHT},
+    {"device", 0, "D", "cpu, gpu, accelerator, an index or a name",
+     "$HFR_DEVICE, else the first CPU device", OPT_DEVICE},
+    {"set", 0, "KEY.PATH=VALUE", "override a scene field, VALUE as JSON (repeatable)", NULL, OPT_SET},
+    {"memory-cap", 0, "MiB", "refuse a frame needing more host or device memory",
+     "the host's and device's budgets", OPT_MEMORY_CAP},
+    {"images", 0, NULL, "also write each configuration's image and error heat map", NULL, OPT_IMAGES},
+    {"no-cache", 0, NULL, "neither read nor write the kernel and derived-map caches", NULL,
+     OPT_NO_CACHE},
+    {"quiet", 'q', NULL, "no progress", NULL, OPT_QUIET},
+    {"verbose", 'v', NULL, "print the device and the sweep's size", NULL, OPT_VERBOSE},
+};
+
+const HfrCliCommand hfr_cli_compare = {
+    "compare", "SCENE...",
+    "Measures every configuration of the sweep against the exact reference, one results row\n"
+    "each (RESULTS_DIR/results.csv and .jsonl). LISTs are comma-separated; see docs/compare.md.",
+    {HFR_CLI_GROUP(compare_options)},
+    1,
+};
+
+static HfrStatus add_scene(HfrCompareArgs *a, const char *v, HfrError *err)
 {
-    if (strcmp(opt, "-o") == 0)
-        a->out_dir = v;
-    else if (strcmp(opt, "--techniques") == 0)
-        hfr_compare_args_techniques(v, a->techniques, &a->technique_count, err);
-    else if (strcmp(opt, "--steps") == 0)
-        hfr_compare_args_steps(v, a->steps, &a->steps_count, err);
-    else if (strcmp(opt, "--refine") == 0)
-        hfr_compare_args_refine(v, a->refine, &a->refine_count, err);
-    else if (strcmp(opt, "--tess-level") == 0)
-        hfr_compare_args_tess_levels(v, a->tess_levels, &a->tess_level_count, err);
-    else if (strcmp(opt, "--tess-pixels") == 0)
-        hfr_compare_args_tess_pixels(v, a->tess_pixels, &a->tess_pixels_count, err);
-    else if (strcmp(opt, "--angles") == 0)
-        hfr_compare_args_angles(v, a->angles, &a->angle_count, err);
-    else if (strcmp(opt, "--maps") == 0)
-        parse_maps(v, a, err);
-    else if (strcmp(opt, "--width") == 0)
-        parse_size(opt, v, &a->width, err);
-    else if (strcmp(opt, "--height") == 0)
-        parse_size(opt, v, &a->height, err);
-    else if (strcmp(opt, "--device") == 0)
-        a->device = v;
-    else if (strcmp(opt, "--set") == 0)
-        add_set(a, v, err);
-    else if (strcmp(opt, "--memory-cap") == 0)
-        hfr_frame_budget_parse_cap(v, &a->memory_cap, err);
-    else
-        return 0;
-    return 1;
+    if (a->scene_count >= HFR_COMPARE_MAX_SCENES)
+        return hfr_error_set(err, HFR_ERR_INPUT, "compare: at most %d scenes", HFR_COMPARE_MAX_SCENES);
+    a->scenes[a->scene_count++] = v;
+    return HFR_OK;
 }
 
-static HfrStatus flag(HfrCompareArgs *a, const char *opt, HfrError *err)
+static HfrStatus flag(HfrCompareArgs *a, int id)
 {
-    if (strcmp(opt, "--images") == 0)
+    if (id == OPT_IMAGES)
         a->images = 1;
-    else if (strcmp(opt, "--quiet") == 0 || strcmp(opt, "-q") == 0)
+    else if (id == OPT_QUIET)
         a->quiet = 1;
-    else if (strcmp(opt, "--verbose") == 0 || strcmp(opt, "-v") == 0)
+    else if (id == OPT_VERBOSE)
         a->verbose = 1;
-    else if (strcmp(opt, "--no-cache") == 0)
-        a->no_cache = 1;
-    else if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0)
-        a->help = 1;
     else
-        return hfr_error_set(err, HFR_ERR_INPUT, "compare: unknown option %s (see hfr compare --help)", opt);
+        a->no_cache = 1;
     return HFR_OK;
+}
+
+static HfrStatus compare_option(void *user, int id, const char *v, HfrError *err)
+{
+    HfrCompareArgs *a = user;
+    switch (id) {
+    case HFR_CLI_OPERAND: return add_scene(a, v, err);
+    case OPT_OUTPUT: a->out_dir = v; return HFR_OK;
+    case OPT_TECHNIQUES: return hfr_compare_args_techniques(v, a->techniques, &a->technique_count, err);
+    case OPT_STEPS: return hfr_compare_args_steps(v, a->steps, &a->steps_count, err);
+    case OPT_REFINE: return hfr_compare_args_refine(v, a->refine, &a->refine_count, err);
+    case OPT_TESS_LEVEL: return hfr_compare_args_tess_levels(v, a->tess_levels, &a->tess_level_count, err);
+    case OPT_TESS_PIXELS: return hfr_compare_args_tess_pixels(v, a->tess_pixels, &a->tess_pixels_count, err);
+    case OPT_ANGLES: return hfr_compare_args_angles(v, a->angles, &a->angle_count, err);
+    case OPT_MAPS: return parse_maps(v, a, err);
+    case OPT_WIDTH: return parse_size("--width", v, &a->width, err);
+    case OPT_HEIGHT: return parse_size("--height", v, &a->height, err);
+    case OPT_DEVICE: a->device = v; return HFR_OK;
+    case OPT_SET: return add_set(a, v, err);
+    case OPT_MEMORY_CAP: return hfr_frame_budget_parse_cap(v, &a->memory_cap, err);
+    default: return flag(a, id);
+    }
 }
 
 static int lists_tessellation(const HfrCompareArgs *a)
@@ -313,35 +348,11 @@ static HfrStatus apply_defaults(HfrCompareArgs *a, HfrError *err)
     return err->status;
 }
 
-static int takes_value(const char *arg)
-{
-    static const char *const opts[] = {"-o", "--techniques", "--steps", "--refine", "--tess-level",
-                                       "--tess-pixels", "--angles", "--maps", "--width", "--height",
-                                       "--device", "--set", "--memory-cap"};
-    for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++)
-        if (strcmp(arg, opts[i]) == 0)
-            return 1;
-    return 0;
-}
-
 HfrStatus hfr_compare_args_parse(int argc, char **argv, HfrCompareArgs *a, HfrError *err)
 {
     memset(a, 0, sizeof *a);
-    for (int i = 0; i < argc && err->status == HFR_OK; i++) {
-        const char *arg = argv[i];
-        if (takes_value(arg)) {
-            if (i + 1 >= argc)
-                return hfr_error_set(err, HFR_ERR_INPUT, "compare: %s needs a value", arg);
-            option_with_value(a, arg, argv[++i], err);
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            flag(a, arg, err);
-        } else if (a->scene_count < HFR_COMPARE_MAX_SCENES) {
-            a->scenes[a->scene_count++] = arg;
-        } else {
-            return hfr_error_set(err, HFR_ERR_INPUT, "compare: at most %d scenes", HFR_COMPARE_MAX_SCENES);
-        }
-    }
-    if (err->status != HFR_OK || a->help)
+    if (hfr_cli_parse(&hfr_cli_compare, argc, argv, compare_option, a, &a->help, err) != HFR_OK ||
+        a->help)
         return err->status;
     if (!a->scene_count)
         return hfr_error_set(err, HFR_ERR_INPUT, "compare: no scene file given (usage: hfr compare SCENE... -o RESULTS_DIR)");

@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include "base/cli_options.h"
 #include "scene/scene_override.h"
 #include "base/error.h"
 #include "scene/scene.h"
@@ -66,6 +67,9 @@ typedef struct HfrCompareArgs {
     unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: the default budgets */
     int images, quiet, verbose, no_cache, help;
 } HfrCompareArgs;
+
+/* The command's option table: its parser and its --help. */
+extern const HfrCliCommand hfr_cli_compare;
 
 HfrStatus hfr_compare_args_parse(int argc, char **argv, HfrCompareArgs *a, HfrError *err);
 

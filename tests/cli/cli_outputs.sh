@@ -8,19 +8,18 @@ cli_init "$@"
 SCENE=$(default_scene)
 SMALL=(--width 64 --height 48)
 
-check "output folder that does not exist -> non-zero exit, one line naming it, nothing written"
-run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/missing/out.png" --exr "$SCRATCH/ok.exr"
+check "output folders that do not exist are made (issue 19); a file in the way -> one line, nothing written"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/missing/a/out.png" --exr "$SCRATCH/missing/b/out.exr"
+expect_rc 0
+[ -s "$SCRATCH/missing/a/out.png" ] && [ -s "$SCRATCH/missing/b/out.exr" ] || fail "outputs in made folders missing"
+rm -rf "$SCRATCH/missing"
+touch "$SCRATCH/afile"
+run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/afile/out.png" --exr "$SCRATCH/ok.exr"
 expect_rc_nonzero
 expect_stdout_empty
-expect_one_line_stderr "$SCRATCH/missing"
-expect_no_file "$SCRATCH/missing"
+expect_one_line_stderr "$SCRATCH/afile" "is not a folder"
 expect_no_file "$SCRATCH/ok.exr"
-run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/ok.png" --exr "$SCRATCH/missing/out.exr"
-expect_rc_nonzero
-expect_stdout_empty
-expect_one_line_stderr "$SCRATCH/missing"
-expect_no_file "$SCRATCH/ok.png"
-expect_no_file "$SCRATCH/missing"
+rm -f "$SCRATCH/afile"
 expect_no_temps "$SCRATCH"
 
 check "read-only output folder -> non-zero exit, one line naming it, nothing written"

@@ -114,9 +114,9 @@ expect_one_line_stderr "no result rows"
 expect_no_file bad.html
 
 check "an unwritable output: exit 3, one line"
-run "$HFR" report "$FIXTURE" -o no/such/folder/report.html
+run "$HFR" report "$FIXTURE" -o "$FIXTURE/results.csv/report.html"
 expect_rc 3
-expect_one_line_stderr "no/such/folder" "does not exist"
+expect_one_line_stderr "results.csv" "is not a folder"
 run "$HFR" report "$FIXTURE" -o empty
 expect_rc 3
 expect_one_line_stderr "is a folder"

@@ -46,9 +46,11 @@ expect_error 2 "rows must be an integer in [2, 256]" bricks --set rows=0.5 -o ba
 expect_error 2 "rows=7 must be even" all --set rows=7 -o bad
 expect_error 2 "gen: unknown pattern stripes" stripes -o bad
 expect_error 2 "gen: --size 3: must be an integer" flat --size 3 -o bad
-expect_error 3 "output folder does not exist" flat -o missing/dir
+touch afile
+expect_error 3 "is not a folder" flat -o afile/dir
 [ -z "$(ls -A bad)" ] || fail "files written despite errors: $(ls -A bad)"
-[ -e missing ] && fail "a missing output folder was created"
+[ -e afile/dir ] && fail "a folder was made under a file"
+rm -f afile
 
 # --list names every pattern with its parameters
 "$HFR" gen --list >list.txt || fail "--list exited $?"
