@@ -131,6 +131,29 @@ static int default_device(const HfrClDevice *devices, int count)
     return 0;
 }
 
+/* --device cpu|gpu|accelerator: the first device of that type. -1 when selector names no
+ * type; 0 when chosen; 1 when no device has it (an error: a device is missing, exit 4). */
+static int select_by_type(const HfrClDevice *devices, int count, const char *selector,
+                          const char *source, int *chosen, HfrError *err)
+{
+    static const struct { const char *name; cl_device_type type; } types[] = {
+        {"cpu", CL_DEVICE_TYPE_CPU}, {"gpu", CL_DEVICE_TYPE_GPU},
+        {"accelerator", CL_DEVICE_TYPE_ACCELERATOR}};
+    for (size_t t = 0; t < sizeof types / sizeof types[0]; t++) {
+        if (strcasecmp(selector, types[t].name) != 0)
+            continue;
+        for (int i = 0; i < count; i++)
+            if (devices[i].type & types[t].type) {
+                *chosen = i;
+                return 0;
+            }
+        hfr_error_set(err, HFR_ERR_OPENCL, "%s %s: no %s device among the %d OpenCL device(s) "
+                      "(see hfr devices)", source, selector, hfr_cl_runtime_type_name(types[t].type), count);
+        return 1;
+    }
+    return -1;
+}
+
 HfrStatus hfr_cl_runtime_select(const HfrClDevice *devices, int count, const char *selector,
                                 int *chosen, HfrError *err)
 {
@@ -143,6 +166,9 @@ HfrStatus hfr_cl_runtime_select(const HfrClDevice *devices, int count, const cha
         *chosen = default_device(devices, count);
         return HFR_OK;
     }
+    int typed = select_by_type(devices, count, selector, source, chosen, err);
+    if (typed >= 0)
+        return typed ? err->status : HFR_OK;
     if (is_index(selector)) {
         int i = atoi(selector);
         if (i < count) {

@@ -43,7 +43,8 @@ typedef struct HfrClContext {
 
 /* Lists every device of every platform; *devices is malloc'd. */
 HfrStatus hfr_cl_runtime_list(HfrClDevice **devices, int *count, HfrError *err);
-/* Chooses a device: selector is an index ("1") or a case-insensitive substring of the
+/* Chooses a device: selector is a type (cpu, gpu, accelerator: the first of it; none is an
+ * HFR_ERR_OPENCL error), an index ("1") or a case-insensitive substring of the
  * platform or device name; NULL uses $HFR_DEVICE, and without it the first CPU device,
  * else the first device. */
 HfrStatus hfr_cl_runtime_select(const HfrClDevice *devices, int count, const char *selector,
