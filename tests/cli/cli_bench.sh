@@ -163,8 +163,11 @@ expect_one_line_stderr "must end in .json"
 run "$HFR" bench --bogus
 expect_rc 2
 expect_one_line_stderr "unknown option --bogus"
-run "$HFR" bench --quick -o "$SCRATCH/missing/r.json"
-expect_rc_nonzero
+touch "$SCRATCH/afile" # a missing folder is made (issue 19); a file in the way is refused first
+run "$HFR" bench --quick -o "$SCRATCH/afile/r.json"
+expect_rc 3
+expect_one_line_stderr "afile is not a folder"
+rm -f "$SCRATCH/afile"
 expect_no_file "$SCRATCH/bad.json"
 expect_no_file "$SCRATCH/bad.md"
 check "results that would replace the bench's scene: exit 2, one line, the scene untouched"
