@@ -49,6 +49,7 @@ add_library(hfr_core_base STATIC
   cl/program_cache.c
   cl/kernel_assembly.c
   cl/kernel_variant.c
+  cl/simd_width.c
   render/render_params.c
   render/derived_map_cache.c
   render/derived_maps.c
@@ -57,6 +58,7 @@ add_library(hfr_core_base STATIC
   render/frame_budget.c
   render/texture_cache.c
   render/frame.c
+  render/lane_counts.c
   render/render.c
   render/render_output.c
   render/stage_primary.c

@@ -1,59 +1,105 @@
-/* The march for CPU devices: each work-item marches a block of HFR_SIMD_COLUMNS x
- * HFR_SIMD_ROWS pixels in vector lanes (packet/hfr_march_packet.h), since PoCL runs the
+/* The march for CPU devices: each work-item marches HFR_SIMD_ITEM_BLOCKS blocks of
+ * HFR_SIMD_COLUMNS x HFR_SIMD_ROWS pixels in vector lanes (packet/hfr_march_packet.h; one block,
+ * or with lane refill a queue of blocks for the linear searches, packet/hfr_march_refill.h),
+ * since PoCL runs the
  * per-pixel kernel (march.cl) one pixel at a time. It also does the primary stage's work: it
  * computes the quad's base frames itself (hfr_simd_primary_frame, the records hfr_primary
  * writes) and writes every pixel of the launch, so hfr_primary does not run before it
  * (host/render/render.c). Same arguments as hfr_march, with the quad in place of the base-frame buffer,
  * plus the pixels [x_begin, x_end) x [y_begin, y_end) of the launch: work-item (i, j) takes the
- * block at (x_begin + i * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS), lane k its pixel
- * (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS).
+ * blocks from (x_begin + i * HFR_SIMD_ITEM_BLOCKS * HFR_SIMD_COLUMNS, y_begin + j * HFR_SIMD_ROWS)
+ * along the row, lane k the pixel (k % HFR_SIMD_COLUMNS, k / HFR_SIMD_COLUMNS) of each.
+ * Built with -DHFR_COUNT_LANES, it takes one more argument, the lane counters
+ * (HFR_LANE_COUNT_SLOTS triples of uints: issued and useful lane-iterations of the march loops,
+ * packet set-ups of the searches and the exact walk), and adds its work-item's counts into one.
  * The hits equal hfr_march's (tests/opencl/test_march_simd.c). Built with
  * -DHFR_PACKET_FALLBACK_ID=<id>, technique id runs through the per-lane fallback instead of its
  * packet code (the test of the fallback). */
-#include "packet/hfr_march_packet.h"
+#include "packet/hfr_march_refill.h"
 
-__kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
-                             HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
-                             __global HfrHit *hits, __global const float *height_map,
-                             __global const float *pyramid, int x_begin, int x_end, int y_begin,
-                             int y_end)
+#ifdef HFR_COUNT_LANES
+#define HFR_LANE_COUNT_PARAM , __global uint *lane_counts
+#else
+#define HFR_LANE_COUNT_PARAM
+#endif
+
+/* One block through its technique's path: every id, no default, as hfr_technique_march's; a
+ * per-pixel technique without packet code yet gets a case calling packet_fallback. */
+static void march_block(const SimdScene *s, const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
+                        const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits,
+                        SimdTally *tally)
 {
-    SimdBlock b = {x_begin + (int)get_global_id(0) * HFR_SIMD_COLUMNS,
-                   y_begin + (int)get_global_id(1) * HFR_SIMD_ROWS, min(x_end, cam.width),
-                   min(y_end, cam.height)};
-    if (b.x0 >= b.x_end || b.y0 >= b.y_end)
-        return;
-    SimdScene s = {&cam, &surf, &mat, &tech};
-    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, mat.address, mat.convention};
 #ifdef HFR_PACKET_FALLBACK_ID
-    if (tech.id == HFR_PACKET_FALLBACK_ID) {
-        HfrPixelMaps m = {height_map, 0, 0, pyramid};
-        packet_fallback(&s, &m, &pyramid_params, &b, hits);
+    if (s->tech->id == HFR_PACKET_FALLBACK_ID) {
+        HfrPixelMaps m = {hf->texels, 0, 0, pyramid};
+        packet_fallback(s, &m, pp, b, hits);
         return;
     }
 #endif
-    /* every id, no default, as hfr_technique_march's; a per-pixel technique without packet code
-     * yet gets a case calling packet_fallback */
-    switch ((HfrTechniqueId)tech.id) {
+    switch ((HfrTechniqueId)s->tech->id) {
     case HFR_TECHNIQUE_EXACT:
-        packet_exact(&s, &hf, pyramid, &pyramid_params, &b, hits);
+        packet_exact(s, hf, pyramid, pp, b, hits, tally);
         return;
     case HFR_TECHNIQUE_PARALLAX:
     case HFR_TECHNIQUE_PARALLAX_LIMITED:
-        packet_parallax(&s, &hf, &b, hits);
+        packet_parallax(s, hf, b, hits);
         return;
     case HFR_TECHNIQUE_STEEP:
     case HFR_TECHNIQUE_POM:
     case HFR_TECHNIQUE_RELIEF:
-        packet_search(&s, &hf, &b, hits);
+        packet_search(s, hf, b, hits, tally);
         return;
     case HFR_TECHNIQUE_FLAT: /* no relief: the base point is the hit */
     case HFR_TECHNIQUE_NORMAL:
-        packet_base(&s, &b, hits);
+        packet_base(s, b, hits);
         return;
     case HFR_TECHNIQUE_TESSELLATION: /* rasterized */
     case HFR_TECHNIQUE_COUNT:
         break;
     }
-    packet_store_no_path(&b, cam.width, hits);
+    packet_store_no_path(b, s->cam->width, hits);
+}
+
+/* Whether the technique's searches run with lane refill (packet_search_queue). */
+static int march_refills(const HfrTechniqueParams *t)
+{
+#ifdef HFR_PACKET_FALLBACK_ID
+    if (t->id == HFR_PACKET_FALLBACK_ID)
+        return 0;
+#endif
+    return HFR_SIMD_REFILL && (t->id == HFR_TECHNIQUE_STEEP || t->id == HFR_TECHNIQUE_POM ||
+                               t->id == HFR_TECHNIQUE_RELIEF);
+}
+
+__kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
+                             HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
+                             __global HfrHit *hits, __global const float *height_map,
+                             __global const float *pyramid, int x_begin, int x_end, int y_begin,
+                             int y_end HFR_LANE_COUNT_PARAM)
+{
+    SimdStrip st = {x_begin + (int)get_global_id(0) * (HFR_SIMD_ITEM_BLOCKS * HFR_SIMD_COLUMNS),
+                    y_begin + (int)get_global_id(1) * HFR_SIMD_ROWS, min(x_end, cam.width),
+                    min(y_end, cam.height)};
+    if (st.x0 >= st.x_end || st.y0 >= st.y_end)
+        return;
+    SimdScene s = {&cam, &surf, &mat, &tech};
+    HfrHeightField hf = {height_map, mat.height_width, mat.height_height, mat.address, mat.convention};
+    SimdTally tally = {0u, 0u, 0u};
+    if (march_refills(&tech)) {
+        packet_search_queue(&s, &hf, &st, hits, &tally);
+    } else {
+        for (int k = 0; k < HFR_SIMD_ITEM_BLOCKS; k++) {
+            SimdBlock b = {st.x0 + k * HFR_SIMD_COLUMNS, st.y0, st.x_end, st.y_end};
+            if (b.x0 < b.x_end)
+                march_block(&s, &hf, pyramid, &pyramid_params, &b, hits, &tally);
+        }
+    }
+#ifdef HFR_COUNT_LANES
+    size_t slot = (get_global_id(1) * get_global_size(0) + get_global_id(0)) % HFR_LANE_COUNT_SLOTS;
+    if (tally.setups) {
+        atomic_add(&lane_counts[3 * slot], tally.issued);
+        atomic_add(&lane_counts[3 * slot + 1], tally.useful);
+        atomic_add(&lane_counts[3 * slot + 2], tally.setups);
+    }
+#endif
 }

@@ -40,6 +40,12 @@ static void describe_device(cl_platform_id platform, cl_device_id dev, int index
     clGetDeviceInfo(dev, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof d->compute_units, &d->compute_units, NULL);
     clGetDeviceInfo(dev, CL_DEVICE_GLOBAL_MEM_SIZE, sizeof d->global_mem, &d->global_mem, NULL);
     clGetDeviceInfo(dev, CL_DEVICE_MAX_MEM_ALLOC_SIZE, sizeof d->max_alloc, &d->max_alloc, NULL);
+    if (clGetDeviceInfo(dev, CL_DEVICE_NATIVE_VECTOR_WIDTH_FLOAT, sizeof d->float_width_native,
+                        &d->float_width_native, NULL) != CL_SUCCESS)
+        d->float_width_native = 0;
+    if (clGetDeviceInfo(dev, CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT, sizeof d->float_width_preferred,
+                        &d->float_width_preferred, NULL) != CL_SUCCESS)
+        d->float_width_preferred = 0;
 }
 
 static HfrStatus append_platform_devices(cl_platform_id platform, HfrClDevice **list, int *count,

@@ -20,6 +20,9 @@ typedef struct HfrClDevice {
     cl_uint compute_units;
     cl_ulong global_mem;
     cl_ulong max_alloc;
+    /* CL_DEVICE_NATIVE_ / PREFERRED_VECTOR_WIDTH_FLOAT: the packet kernels' lane count
+     * (simd_width.h); 0 where the driver will not say */
+    cl_uint float_width_native, float_width_preferred;
 } HfrClDevice;
 
 /* Programs built in this context, kept for the next frame (host/cl/cl_build.c). */

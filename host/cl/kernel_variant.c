@@ -58,13 +58,16 @@ static size_t work_group_limit(cl_command_queue queue, cl_kernel kernel)
 }
 
 HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kernel, const char *name,
-                                         cl_uint bounds_arg, const size_t origin[2],
-                                         const size_t size[2], cl_event *event, HfrError *err)
+                                         const HfrSimdLaunch *shape, cl_uint bounds_arg,
+                                         const size_t origin[2], const size_t size[2],
+                                         cl_event *event, HfrError *err)
 {
     cl_int bounds[4] = {(cl_int)origin[0], (cl_int)(origin[0] + size[0]), (cl_int)origin[1],
                         (cl_int)(origin[1] + size[1])};
-    size_t blocks[2] = {(size[0] + HFR_SIMD_COLUMNS - 1) / HFR_SIMD_COLUMNS,
-                        (size[1] + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS};
+    size_t columns = (size_t)(shape->lanes > 0 ? shape->lanes : HFR_SIMD_LANES) / HFR_SIMD_ROWS;
+    size_t item = shape->item_blocks > 0 ? (size_t)shape->item_blocks : 1u;
+    size_t span = columns * item; /* pixels of a row a work-item takes */
+    size_t items[2] = {(size[0] + span - 1) / span, (size[1] + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS};
     size_t limit = work_group_limit(queue, kernel);
     size_t zero[2] = {0, 0};
     for (cl_uint i = 0; i < 4; i++)
@@ -76,10 +79,13 @@ HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kerne
      * mid-run held the frame up; runs of 8-block work-groups are a few rows (median march
      * 15.5 -> 13.6 ms, bench/simd_notes.md). (PoCL, left to choose for a 1920x1080 launch,
      * picked work-groups whose private state overflowed its threads' stacks.) The padding
-     * work-items of the last group in a row find their block past x_end and return. */
-    size_t group = HFR_SIMD_GROUP_BLOCKS < limit ? HFR_SIMD_GROUP_BLOCKS : limit;
-    size_t local[2] = {blocks[0] < group ? blocks[0] : group, 1};
-    size_t global[2] = {(blocks[0] + local[0] - 1) / local[0] * local[0], blocks[1]};
+     * work-items of the last group in a row find their block past x_end and return. A
+     * work-item of several blocks (the march's queue) makes a group of fewer work-items, the
+     * same pixels. */
+    size_t group = HFR_SIMD_GROUP_BLOCKS / item > 0 ? HFR_SIMD_GROUP_BLOCKS / item : 1u;
+    group = group < limit ? group : limit;
+    size_t local[2] = {items[0] < group ? items[0] : group, 1};
+    size_t global[2] = {(items[0] + local[0] - 1) / local[0] * local[0], items[1]};
     cl_int rc = clEnqueueNDRangeKernel(queue, kernel, 2, zero, global, local, 0, NULL, event);
     if (rc != CL_SUCCESS) {
         char what[96];

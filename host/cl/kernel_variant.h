@@ -21,11 +21,19 @@ HfrStatus hfr_kernel_variant_create(cl_program program, HfrKernelVariant variant
                                     cl_kernel *kernel, HfrError *err);
 /* The variant a kernel is (from its function name). */
 HfrKernelVariant hfr_kernel_variant_of(cl_kernel kernel);
-/* Enqueues a packet kernel over the tile [origin, origin + size): one work-item per block of
- * HFR_SIMD_COLUMNS x HFR_SIMD_ROWS pixels, the tile's bounds set as its four int arguments
- * from `bounds_arg` on. */
+/* The packet kernels' shape: lanes per packet (as built, -DHFR_SIMD_LANES; 0: the header's
+ * default, what a program built without the option has) and blocks per work-item (the march's
+ * queue, HFR_SIMD_QUEUE_BLOCKS; the shade's 1). */
+typedef struct HfrSimdLaunch {
+    int lanes, item_blocks;
+} HfrSimdLaunch;
+
+/* Enqueues a packet kernel over the tile [origin, origin + size): one work-item per
+ * shape->item_blocks blocks of lanes / HFR_SIMD_ROWS x HFR_SIMD_ROWS pixels in a row, the
+ * tile's bounds set as its four int arguments from `bounds_arg` on. */
 HfrStatus hfr_kernel_variant_launch_simd(cl_command_queue queue, cl_kernel kernel, const char *name,
-                                         cl_uint bounds_arg, const size_t origin[2],
-                                         const size_t size[2], cl_event *event, HfrError *err);
+                                         const HfrSimdLaunch *shape, cl_uint bounds_arg,
+                                         const size_t origin[2], const size_t size[2],
+                                         cl_event *event, HfrError *err);
 
 #endif

@@ -82,6 +82,14 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
     }
     fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
             f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
+    if (f->simd_lanes) /* the packet kernels' build (cl/simd_width.h) */
+        fprintf(stderr, "packets: %d lanes, lane refill %s", f->simd_lanes, f->simd_refill ? "on" : "off");
+    if (f->simd_lanes && f->lanes_counted)
+        fprintf(stderr, "; march lane utilisation %.4f (%llu useful of %llu issued lane-iterations, "
+                "%llu packet set-ups)", f->lane_issued ? (double)f->lane_useful / (double)f->lane_issued : 0.0,
+                f->lane_useful, f->lane_issued, f->lane_setups);
+    if (f->simd_lanes)
+        fputc('\n', stderr);
     if (hfr_technique_has(s->technique.id, HFR_TRAIT_RASTERIZED))
         fprintf(stderr,
                 "tessellation: %d patches (%d culled), %llu vertices, %llu micro-triangles, %.1f MiB "

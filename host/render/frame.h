@@ -28,6 +28,11 @@ typedef struct HfrRenderOptions {
     /* set by hfr_render_frame for the tessellation path: the device bytes the budget leaves
      * the micro-geometry (0: technique.tess_memory alone bounds it) */
     unsigned long long tess_room;
+    /* the packet kernels' build (cl/simd_width.h), for the bench: lanes 8 or 16 (0:
+     * $HFR_SIMD_LANES, else the device's width); refill 1: the searches with lane refill, 2:
+     * without (0: $HFR_SIMD_REFILL, else without); count_lanes 1: count the march's lanes (0:
+     * $HFR_COUNT_LANES, else not) */
+    int simd_lanes, simd_refill, count_lanes;
 } HfrRenderOptions;
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
@@ -55,6 +60,10 @@ typedef struct HfrFrame {
     unsigned long long budget_host, budget_device;
     HfrDerivedReport derived[HFR_DERIVED_MAP_COUNT]; /* how each derived map was got */
     HfrTessStats tess;
+    /* the packet kernels' build (0 lanes: the plain kernels) and, where the march counted its
+     * lanes, its issued and useful lane-iterations and packet set-ups (lane_counts.h; 0 otherwise) */
+    int simd_lanes, simd_refill, lanes_counted;
+    unsigned long long lane_issued, lane_useful, lane_setups;
 } HfrFrame;
 
 void hfr_render_frame_free(HfrFrame *frame);

@@ -13,8 +13,10 @@
 #include "cl/cl_launch.h"
 #include "base/frame_pool.h"
 #include "cl/kernel_variant.h"
+#include "cl/simd_width.h"
 #include "base/progress.h"
 #include "render/frame_budget.h"
+#include "render/lane_counts.h"
 #include "render/render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
 #include "render/stages.h"
@@ -26,6 +28,7 @@ typedef struct FrameDevice {
     cl_program program;
     cl_kernel primary, march, shade;
     int simd; /* the packet kernels: the base frames are fused into them, no primary pass */
+    int count_lanes; /* the packet march counts its lanes into buffers.lane_counts */
     HfrFrameBuffers buffers;
     int textures_kept; /* buffers.height .. normal came from the context (texture_cache.h) */
 } FrameDevice;
@@ -111,8 +114,21 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, Fr
     int simd = d->simd = variant == HFR_KERNEL_VARIANT_SIMD;
     const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
                            simd ? "shade_simd.cl" : "shade.cl"};
+    char options[128] = "";
+    if (simd) { /* the packets sized to the device; the options are in the cache key */
+        HfrSimdBuild sb = {opt->simd_lanes, opt->simd_refill == 1 ? 1 : opt->simd_refill == 2 ? 0 : -1,
+                           opt->count_lanes ? 1 : -1};
+        if (hfr_simd_width_choose(&ctx->device, &sb, err))
+            return err->status;
+        hfr_simd_width_options(&sb, options, sizeof options);
+        d->buffers.simd_lanes = frame->simd_lanes = sb.lanes;
+        d->buffers.simd_item_blocks = sb.refill ? HFR_SIMD_QUEUE_BLOCKS : 1;
+        frame->simd_refill = sb.refill;
+        frame->lanes_counted = d->count_lanes = sb.count;
+    }
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 3, NULL, !opt->no_cache, &d->program, &info, err))
+    if (hfr_cl_build_program(ctx, files, 3, simd ? options : NULL, !opt->no_cache, &d->program,
+                             &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
@@ -130,7 +146,8 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
     frame->base_frames = !d->simd;
     if ((!d->textures_kept && upload_images(ctx->context, tex, &d->buffers, err)) ||
         upload_derived(ctx->context, tex, &d->buffers, err) ||
-        frame_buffers(ctx->context, pixels, frame->base_frames, frame, &d->buffers, err))
+        frame_buffers(ctx->context, pixels, frame->base_frames, frame, &d->buffers, err) ||
+        (d->count_lanes && hfr_lane_counts_create(ctx->context, &d->buffers.lane_counts, err)))
         return err->status;
     return HFR_OK;
 }
@@ -138,7 +155,8 @@ static HfrStatus device_setup(HfrClContext *ctx, HfrTextures *tex, size_t pixels
 static void device_release(FrameDevice *d)
 {
     cl_mem *mems[] = {&d->buffers.frames, &d->buffers.hits, &d->buffers.rgba, &d->buffers.height,
-                      &d->buffers.albedo, &d->buffers.normal, &d->buffers.pyramid};
+                      &d->buffers.albedo, &d->buffers.normal, &d->buffers.pyramid,
+                      &d->buffers.lane_counts};
     for (size_t i = 0; i < sizeof mems / sizeof mems[0]; i++)
         if (*mems[i])
             clReleaseMemObject(*mems[i]);
@@ -255,10 +273,14 @@ static HfrStatus sync_to_host(HfrClContext *ctx, cl_mem buffer, size_t bytes, co
     return HFR_OK;
 }
 
-static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrError *err)
+static HfrStatus read_back(HfrClContext *ctx, const FrameDevice *d, size_t pixels, HfrFrame *frame,
+                           HfrError *err)
 {
     if (sync_to_host(ctx, d->buffers.hits, pixels * sizeof(HfrHit), "hit buffer", err) ||
-        sync_to_host(ctx, d->buffers.rgba, pixels * 4 * sizeof(float), "colour buffer", err))
+        sync_to_host(ctx, d->buffers.rgba, pixels * 4 * sizeof(float), "colour buffer", err) ||
+        (d->buffers.lane_counts &&
+         hfr_lane_counts_read(ctx->queue, d->buffers.lane_counts, &frame->lane_issued,
+                              &frame->lane_useful, &frame->lane_setups, err)))
         return err->status;
     return HFR_OK;
 }
@@ -317,7 +339,7 @@ static HfrStatus render_on_device(HfrClContext *ctx, const HfrScene *scene,
     if ((!is_tessellation(params) ||
          hfr_tess_render_hits(ctx, scene, params, &d->buffers, opt, frame, err) == HFR_OK) &&
         render_tiles(ctx, d, params, opt, frame, err) == HFR_OK)
-        read_back(ctx, d, pixels, err);
+        read_back(ctx, d, pixels, frame, err);
     hfr_proc_memory_sample_anon(); /* textures, derived maps and the frame's buffers, all held */
     return err->status;
 }

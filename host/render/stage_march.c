@@ -2,6 +2,7 @@
 #include "cl/cl_launch.h"
 #include "cl/kernel_variant.h"
 #include "render/stages.h"
+#include "shared/hfr_march_simd_lanes.h"
 
 HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const HfrRenderParams *p, const HfrFrameBuffers *b,
@@ -22,7 +23,11 @@ HfrStatus hfr_stage_march_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err))
         return err->status;
+    if (simd && b->lane_counts && /* after the four bounds the launch sets */
+        hfr_cl_launch_arg(kernel, name, i + 4, sizeof(cl_mem), &b->lane_counts, err))
+        return err->status;
+    HfrSimdLaunch shape = {b->simd_lanes, b->simd_item_blocks};
     if (simd)
-        return hfr_kernel_variant_launch_simd(queue, kernel, name, i, origin, size, event, err);
+        return hfr_kernel_variant_launch_simd(queue, kernel, name, &shape, i, origin, size, event, err);
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

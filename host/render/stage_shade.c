@@ -26,7 +26,8 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err) ||
         hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->rgba, err))
         return err->status;
+    HfrSimdLaunch shape = {b->simd_lanes, 1}; /* a block a work-item */
     if (simd)
-        return hfr_kernel_variant_launch_simd(queue, kernel, name, i, origin, size, event, err);
+        return hfr_kernel_variant_launch_simd(queue, kernel, name, &shape, i, origin, size, event, err);
     return hfr_cl_launch_2d(queue, kernel, name, origin, size, event, err);
 }

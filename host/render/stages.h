@@ -12,6 +12,12 @@ typedef struct HfrFrameBuffers {
     cl_mem hits, rgba;
     cl_mem height, albedo, normal;
     cl_mem pyramid; /* the height map's max-mipmap (exact) */
+    /* the packet kernels' build: their lanes (-DHFR_SIMD_LANES; 0: the header's default, a
+     * program built without the option), and the march's lane counters where it was built with
+     * -DHFR_COUNT_LANES (HFR_LANE_COUNT_SLOTS pairs of uints; NULL otherwise) */
+    int simd_lanes;
+    int simd_item_blocks; /* blocks per work-item of the packet march (HFR_SIMD_ITEM_BLOCKS); 0: 1 */
+    cl_mem lane_counts;
 } HfrFrameBuffers;
 
 /* Base frames into b->frames; the packet kernels need none (they compute the quad's). */

@@ -198,6 +198,7 @@ typedef struct HfrSimdExact {
     hfr_vf d;
     hfr_vi found; /* -1: d is the first intersection */
     hfr_vi fetches, visits;
+    HFR_SIMD_COUNT_FIELD /* the walk's lane counts (HFR_COUNT_LANES builds only) */
 } HfrSimdExact;
 
 /* A packet's walk: each lane's cell, level, pyramid offset (pp->offset[level], kept up to date
@@ -314,6 +315,7 @@ HFR_SIMD_INLINE void hfr_simd_exact_iterate(const HfrHeightField *hf, const HFR_
                                             const HfrSimdExactAxis *ax, const HfrSimdExactAxis *ay,
                                             int top, HfrSimdExactWalk *k)
 {
+    HFR_SIMD_COUNT(k->res.lanes, k->live);
     k->res.visits -= k->live; /* live is -1 per walking lane */
     k->res.fetches -= k->live;
     HfrSimdExactVisit v = hfr_simd_exact_visit(hf, pyramid, ax, ay, k);
@@ -359,6 +361,7 @@ HFR_SIMD_INLINE HfrSimdExact hfr_simd_exact_intersect(const HfrHeightField *hf,
     k.d = (hfr_vf)0.0f;
     k.res.d = (hfr_vf)0.0f;
     k.res.found = k.res.fetches = k.res.visits = (hfr_vi)0;
+    HFR_SIMD_COUNT_ZERO(k.res.lanes);
     /* every iteration adds a visit to each live lane, which stops at the limit: bounded */
     while (hfr_simd_any(k.live))
         hfr_simd_exact_iterate(hf, pyramid, &ax, &ay, top, &k);

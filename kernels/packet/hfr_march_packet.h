@@ -34,6 +34,21 @@ typedef struct SimdBlock {
     int x0, y0, x_end, y_end;
 } SimdBlock;
 
+/* A work-item's lane counts over its packets (HFR_COUNT_LANES builds add to it; otherwise it
+ * stays 0 and the kernel never writes it out). */
+typedef struct SimdTally {
+    uint issued, useful; /* lane-iterations of the march loops (HfrSimdLaneCount) */
+    uint setups;         /* packets of rays computed: blocks loaded, or refills */
+} SimdTally;
+
+#ifdef HFR_COUNT_LANES
+#define SIMD_TALLY_ADD(t, c) ((t)->issued += (c).issued, (t)->useful += (c).useful)
+#define SIMD_TALLY_SETUP(t) ((t)->setups += 1u)
+#else
+#define SIMD_TALLY_ADD(t, c) ((void)(t))
+#define SIMD_TALLY_SETUP(t) ((void)(t))
+#endif
+
 /* The miss record hfr_primary_hit writes. */
 static HfrHit simd_miss(void)
 {
@@ -115,7 +130,7 @@ static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimd
 
 /* steep, pom, relief: the search in lanes. */
 static void packet_search(const SimdScene *s, const HfrHeightField *hf, const SimdBlock *b,
-                          __global HfrHit *hits)
+                          __global HfrHit *hits, SimdTally *tally)
 {
     const HfrTechniqueParams *t = s->tech;
     SimdPacket p;
@@ -126,16 +141,21 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
     hfr_vf d = hfr_simd_refine(hf, &p.rays.r, &search, t->refine_kind, t->refine_steps, p.active);
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d, s->mat, t);
     packet_store(&p, &h, &search, hits);
+    SIMD_TALLY_ADD(tally, search.lanes);
+    SIMD_TALLY_SETUP(tally);
 }
 
 /* exact: the max-mipmap walk as a per-lane state machine (hfr_exact_simd.h). */
 static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
-                         const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits)
+                         const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits,
+                         SimdTally *tally)
 {
     SimdPacket p;
     if (!packet_load(s, b, &p, hits, 1))
         return;
     HfrSimdExact e = hfr_simd_exact_intersect(hf, pyramid, pp, &p.rays.r, p.active);
+    SIMD_TALLY_ADD(tally, e.lanes);
+    SIMD_TALLY_SETUP(tally);
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, e.d, s->mat, s->tech);
     h.hit &= e.found; /* hfr_technique_hit: no hit where the walk found none */
     h.depth = select((hfr_vf)INFINITY, h.depth, h.hit);

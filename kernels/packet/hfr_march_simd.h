@@ -51,6 +51,36 @@ typedef int8 hfr_vi;
 #error "HFR_SIMD_LANES must be 8 or 16"
 #endif
 
+/* Lanes whose sign bit is set: their bytes' bits counted (8 a lane). */
+HFR_SIMD_INLINE int hfr_simd_count(hfr_vi m)
+{
+#if HFR_SIMD_LANES == 16
+    ulong2 signs = as_ulong2(convert_char16(m >> 31));
+    return (int)(popcount(signs.s0) + popcount(signs.s1)) >> 3;
+#else
+    return (int)popcount(as_ulong(convert_char8(m >> 31))) >> 3;
+#endif
+}
+
+/* Lane utilisation of the march loops (built with -DHFR_COUNT_LANES; otherwise nothing is
+ * counted and nothing is compiled in): every iteration of a packet's loop that fetches (a
+ * linear-search sample, a refinement estimate that is sampled, an exact-walk visit) issues
+ * HFR_SIMD_LANES lane-iterations, of which the lanes in `mask` (those whose pixel needs the
+ * iteration) are useful: for the searches, the useful ones are the frame's height fetches. */
+#ifdef HFR_COUNT_LANES
+typedef struct HfrSimdLaneCount {
+    uint issued, useful;
+} HfrSimdLaneCount;
+#define HFR_SIMD_COUNT_FIELD HfrSimdLaneCount lanes;
+#define HFR_SIMD_COUNT_ZERO(c) ((c).issued = (c).useful = 0u)
+#define HFR_SIMD_COUNT(c, mask) \
+    ((c).issued += (uint)HFR_SIMD_LANES, (c).useful += (uint)hfr_simd_count(mask))
+#else
+#define HFR_SIMD_COUNT_FIELD
+#define HFR_SIMD_COUNT_ZERO(c) ((void)0)
+#define HFR_SIMD_COUNT(c, mask) ((void)0)
+#endif
+
 /* A packet of relief rays (hfr_relief.h), one per lane. */
 typedef struct HfrSimdRay {
     hfr_vf u0, v0, du, dv, cos_view;
@@ -60,6 +90,7 @@ typedef struct HfrSimdRay {
 typedef struct HfrSimdSearch {
     hfr_vf d_above, gap_above, d_below, gap_below;
     hfr_vi fetches, steps;
+    HFR_SIMD_COUNT_FIELD /* the loops' lane counts (HFR_COUNT_LANES builds only) */
 } HfrSimdSearch;
 
 /* any(m): whether some lane's sign bit is set. The lanes' signs are narrowed to bytes (one
@@ -196,6 +227,8 @@ HFR_SIMD_INLINE HfrSimdSearch hfr_simd_linear(const HfrHeightField *hf, const Hf
     s.d_above = s.d_below = (hfr_vf)0.0f;
     s.gap_above = s.gap_below = hfr_simd_gap(hf, r, s.d_above, active, &s.fetches);
     s.steps -= active;
+    HFR_SIMD_COUNT_ZERO(s.lanes);
+    HFR_SIMD_COUNT(s.lanes, active);
     hfr_vi searching = active & ~(s.gap_above >= 0.0f); /* else: entered at a peak */
     hfr_vf step = 1.0f / hfr_vf_from_i(n);
     /* i <= the cap: n is clamped to it, so this never ends a search early; it bounds the loop
@@ -205,6 +238,7 @@ HFR_SIMD_INLINE HfrSimdSearch hfr_simd_linear(const HfrHeightField *hf, const Hf
         hfr_vf d = select((hfr_vf)(float)i * step, (hfr_vf)1.0f, last);
         hfr_vf gap = hfr_simd_gap(hf, r, d, searching, &s.fetches);
         s.steps -= searching;
+        HFR_SIMD_COUNT(s.lanes, searching);
         hfr_vi below = searching & (gap >= 0.0f), above = searching & ~below;
         s.d_below = select(s.d_below, d, below);
         s.gap_below = select(s.gap_below, gap, below);
@@ -244,6 +278,7 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_refine(const HfrHeightField *hf, const HfrSimdRa
         s->steps -= refining;
         if (k == n - 1)
             break;
+        HFR_SIMD_COUNT(s->lanes, refining); /* an iteration that fetches */
         hfr_vf gap = hfr_simd_gap(hf, r, d, refining, &s->fetches);
         refining &= gap != 0.0f;
         hfr_vi below = refining & (gap > 0.0f), above = refining & ~below;
