@@ -32,11 +32,12 @@
  * takes one block. */
 #define HFR_SIMD_QUEUE_BLOCKS 8
 #define HFR_SIMD_ITEM_BLOCKS (HFR_SIMD_REFILL ? HFR_SIMD_QUEUE_BLOCKS : 1)
-/* Refill when at least this many lanes are idle (or none searches): each refill computes a
- * packet's rays, so refilling for every finished lane would cost more set-ups than it saves
- * samples (bench/simd_notes.md, "Lane refill"). */
+/* Refill when at least this many lanes are idle (or none has work): each refill computes a
+ * packet's rays, so refilling for every finished lane costs more set-ups than it saves samples
+ * (bench/simd_notes.md, "Lane refill": a quarter of the lanes, 0.91-0.94 busy, took the same
+ * CPU time as half, 0.85-0.88). */
 #ifndef HFR_SIMD_REFILL_LANES
-#define HFR_SIMD_REFILL_LANES (HFR_SIMD_LANES / 2)
+#define HFR_SIMD_REFILL_LANES (HFR_SIMD_LANES / 4)
 #endif
 /* Slots of the lane counters of a -DHFR_COUNT_LANES build: a work-item adds its counts into slot
  * (its linear id mod this), three uints each (issued and useful lane-iterations, packet
