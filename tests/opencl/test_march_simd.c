@@ -15,6 +15,7 @@
 #include "render/render_params.h"
 #include "simd_test_scene.h"
 #include "render/stages.h"
+#include "shared/hfr_march_simd_lanes.h"
 #include "test_util.h"
 
 typedef struct Case {
@@ -33,6 +34,10 @@ static const Case cases[] = {
     {129, 37, 32, 48, 17, 19, HFR_ADDRESS_CLAMP_MODE, HFR_CONVENTION_DEPTH, 1, 1.6f, 0.9f},
     {89, 57, 128, 32, 29, 57, HFR_ADDRESS_WRAP_MODE, HFR_CONVENTION_HEIGHT, 1, 0.7f, 1.7f}, /* powers of two, not square */
 };
+
+/* The packet march's build under test: its lanes and blocks per work-item (what render.c sets in
+ * HfrFrameBuffers for the program it built); 0: the header's defaults (no options). */
+static int packet_lanes, packet_item_blocks;
 
 typedef struct Maps {
     int w, h;
@@ -99,6 +104,8 @@ static void compare(ClFixture *fx, cl_kernel primary, cl_kernel plain, cl_kernel
     hfr_render_params_make(&s, &tex, &p);
     HfrFrameBuffers b;
     memset(&b, 0, sizeof b);
+    b.simd_lanes = packet_lanes;
+    b.simd_item_blocks = packet_item_blocks;
     size_t n = (size_t)(c->width * c->height);
     b.frames = cl_fixture_buffer(fx, sizeof(HfrBaseFrame) * n, NULL);
     b.hits = cl_fixture_buffer(fx, sizeof(HfrHit) * n, NULL);
@@ -199,6 +206,36 @@ static void check_choice(void)
     unsetenv("HFR_KERNEL_VARIANT");
 }
 
+/* The packets sized to the device and lane refill (host/cl/simd_width.c): the 8-lane build, and
+ * both widths with refill (a work-item's queue of HFR_SIMD_QUEUE_BLOCKS blocks, each lane taking
+ * the queue's next pixel), give hfr_march's hits bit for bit on every case and technique. */
+static void check_builds(ClFixture *fx)
+{
+    static const struct { int lanes, refill; } builds[] = {{8, 0}, {16, 1}, {8, 1}};
+    const int ids[] = {HFR_TECHNIQUE_PARALLAX, HFR_TECHNIQUE_STEEP, HFR_TECHNIQUE_POM,
+                       HFR_TECHNIQUE_RELIEF, HFR_TECHNIQUE_EXACT, HFR_TECHNIQUE_NORMAL};
+    for (size_t i = 0; i < sizeof builds / sizeof builds[0]; i++) {
+        char options[96];
+        snprintf(options, sizeof options, "-DHFR_SIMD_LANES=%d -DHFR_SIMD_REFILL=%d", builds[i].lanes,
+                 builds[i].refill);
+        MarchKernels k;
+        kernels_build(fx, options, &k);
+        packet_lanes = builds[i].lanes;
+        packet_item_blocks = builds[i].refill ? HFR_SIMD_QUEUE_BLOCKS : 1;
+        for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+            Maps m;
+            make_maps(&m, cases[c].tex_w, cases[c].tex_h, cases[c].address, cases[c].convention);
+            fprintf(stderr, "%s: ", options);
+            for (int t = 0; t < (int)(sizeof ids / sizeof ids[0]); t++)
+                compare(fx, k.primary, k.plain, k.simd, &cases[c], &m, ids[t]);
+            hfr_height_pyramid_free(&m.pyramid);
+            free(m.height);
+        }
+        kernels_release(&k);
+    }
+    packet_lanes = packet_item_blocks = 0;
+}
+
 int main(void)
 {
     check_choice();
@@ -227,6 +264,7 @@ int main(void)
     const int forced[] = {HFR_TECHNIQUE_POM, HFR_TECHNIQUE_EXACT};
     for (int i = 0; i < 2; i++)
         check_fallback(&fx, forced[i]);
+    check_builds(&fx);
     cl_fixture_close(&fx);
     return test_report("test_march_simd");
 }

@@ -148,6 +148,17 @@ static void test_key_text(const ClFixture *fx)
     CHECK(strcmp(k1.file, k2.file) != 0);
 }
 
+/* The packet kernels' lane count is a build option (cl/simd_width.h): an 8-lane and a 16-lane
+ * build of the same source must be different cache entries. */
+static void test_lane_options(const ClFixture *fx)
+{
+    HfrProgramCacheKey k8, k16;
+    hfr_program_cache_key(&fx->ctx.device, "-cl-std=CL1.2 -DHFR_SIMD_LANES=8 -DHFR_SIMD_REFILL=1", "source A", &k8);
+    hfr_program_cache_key(&fx->ctx.device, "-cl-std=CL1.2 -DHFR_SIMD_LANES=16 -DHFR_SIMD_REFILL=1", "source A", &k16);
+    CHECK(strcmp(k8.file, k16.file) != 0);
+    CHECK_STR_CONTAINS(k8.text, "-DHFR_SIMD_LANES=8");
+}
+
 int main(void)
 {
     const char *tmp = getenv("HFR_TEST_TMP");
@@ -165,6 +176,7 @@ int main(void)
     test_hits_and_keys(&fx);
     test_corrupt_entry(&fx);
     test_build_log(&fx);
+    test_lane_options(&fx);
     cl_fixture_close(&fx);
     char cmd[3000];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", kernel_dir, cache_dir);
