@@ -84,6 +84,8 @@ add_library(hfr_core_base STATIC
   study/report_html.c
   bench/bench_cases.c
   bench/bench_run.c
+  bench/bench_lanes.c
+  bench/bench_lanes_report.c
   bench/bench_fit.c
   bench/bench_memory.c
   bench/bench_markdown.c

@@ -101,7 +101,8 @@ void hfr_bench_env_collect(const HfrClContext *ctx, HfrBenchEnv *env)
     snprintf(env->build_type, sizeof env->build_type, "%s", HFR_BENCH_BUILD_TYPE);
     snprintf(env->compiler, sizeof env->compiler, "%s", HFR_BENCH_COMPILER);
     snprintf(env->c_flags, sizeof env->c_flags, "%s", HFR_BENCH_C_FLAGS);
-    /* What hfr_cl_build_program passes for every program (render adds no options of its own). */
+    /* What hfr_cl_build_program passes for every program; a CPU render adds the packet kernels'
+     * -DHFR_SIMD_LANES/-DHFR_SIMD_REFILL (cl/simd_width.h; the JSON's `lanes` names each build). */
     snprintf(env->kernel_options, sizeof env->kernel_options, "-cl-std=CL1.2");
     git_state(env);
 }

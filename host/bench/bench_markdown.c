@@ -188,6 +188,11 @@ char *hfr_bench_report_markdown(const HfrBenchReport *r)
     scaling_table(&t, r);
     targets_table(&t, r);
     process_section(&t, r);
+    char *lanes = hfr_bench_lanes_markdown(&r->lanes);
+    t.failed |= lanes == NULL;
+    if (lanes)
+        put(&t, "%s", lanes);
+    free(lanes);
     env_section(&t, r);
     if (t.failed) {
         free(t.data);

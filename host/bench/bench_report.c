@@ -224,6 +224,7 @@ char *hfr_bench_report_json(const HfrBenchReport *r)
     for (int i = 0; i < r->target_count; i++)
         cJSON_AddItemToArray(targets, target_json(&r->targets[i]));
     cJSON_AddItemToObject(root, "process", process_json(&r->process));
+    cJSON_AddItemToObject(root, "lanes", (cJSON *)hfr_bench_lanes_json(&r->lanes));
     char *text = cJSON_Print(root);
     cJSON_Delete(root);
     return text;

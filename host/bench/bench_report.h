@@ -5,6 +5,7 @@
 
 #include "bench/bench_cases.h"
 #include "bench/bench_env.h"
+#include "bench/bench_lanes.h"
 #include "bench/bench_memory.h"
 #include "bench/bench_run.h"
 #include "bench/bench_scaling.h"
@@ -23,6 +24,7 @@ typedef struct HfrBenchReport {
     HfrBenchTarget targets[HFR_BENCH_MAX_TARGETS];
     int target_count;
     double total_seconds;
+    HfrBenchLanes lanes; /* the packet builds (bench_lanes.h) */
 } HfrBenchReport;
 
 /* Both malloc'd; NULL when out of memory. The markdown is in bench_markdown.c. */

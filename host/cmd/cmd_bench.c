@@ -269,8 +269,11 @@ static HfrStatus run_bench(const BenchArgs *a, HfrBenchPlan *plan, HfrError *err
         hfr_error_set(err, HFR_ERR_INTERNAL, "bench: out of host memory");
     else
         hfr_bench_env_collect(&ctx, &rep.env);
-    if (results)
-        run_plan(&ctx, a, plan, results, err);
+    if (results && run_plan(&ctx, a, plan, results, err) == HFR_OK) {
+        if (!a->quiet)
+            fprintf(stderr, "bench: packet builds, 16 and 8 lanes, with and without lane refill\n");
+        hfr_bench_lanes_run(&ctx, a->scene, plan->quick, plan->runs, a->memory_cap, &rep.lanes, err);
+    }
     hfr_cl_runtime_close(&ctx);
     if (err->status == HFR_OK && process_in_temp_dir(a, plan, &rep.process, err) == HFR_OK) {
         rep.plan = plan;

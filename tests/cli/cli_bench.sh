@@ -176,4 +176,22 @@ cmp -s "$SCENE" "$SCRATCH/own.json" || fail "the scene was changed"
 run "$HFR" bench --help
 expect_rc 0
 grep -qF "usage: hfr bench" "$OUT_FILE" || fail "no usage on stdout"
+check "the packet section: 16 and 8 lanes, refill on and off, identical hits, lane counts"
+python3 - "$SCRATCH/r.json" <<'PY' || fail "results.json's lanes section is not what bench/README.md describes"
+import json, sys
+l = json.load(open(sys.argv[1]))["lanes"]
+assert l["device_lanes"] in (8, 16) and l["width"] == 128 and l["height"] == 72, l
+assert [c["scene"] for c in l["cases"]] == ["default", "deep"], [c["scene"] for c in l["cases"]]
+for c in l["cases"]:
+    assert c["hits_identical"] is True, c["scene"]
+    builds = [(b["lanes"], b["refill"]) for b in c["builds"]]
+    assert builds == [(16, True), (16, False), (8, True), (8, False)], builds
+    for b in c["builds"]:
+        assert 0 < b["useful_lane_iterations"] <= b["issued_lane_iterations"], b
+        assert b["issued_lane_iterations"] % b["lanes"] == 0, b  # whole packet iterations
+        assert len(b["march_ms"]) == 2 and b["march_ms_median"] > 0, b
+    # the same hits, so the same fetches: the useful lane-iterations are the frame's fetches
+    assert len({b["useful_lane_iterations"] for b in c["builds"]}) == 1, c["builds"]
+PY
+grep -qF "## Packets: lanes and lane refill" "$SCRATCH/r.md" || fail "r.md has no packet section"
 pass
