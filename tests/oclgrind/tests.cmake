@@ -76,12 +76,12 @@ hfr_add_oclgrind_test(oclgrind_compare_pom --no-uninitialized -- compare FIXTURE
   --techniques pom --steps 4 --width 12 --height 9 --no-cache --quiet -o results)
 # Packets sized to the device (host/cl/simd_width.c): Oclgrind reports float vectors of width 1,
 # so the packet tests above run the 8-lane build; these run the 16-lane one with the march's
-# lane counters (atomics into HFR_LANE_COUNT_SLOTS slots), and the searches without lane refill.
+# lane counters (atomics into HFR_LANE_COUNT_SLOTS slots), and the searches with lane refill.
 foreach(t pom exact)
   hfr_add_oclgrind_test(oclgrind_packet_${t}_16_lanes --packet -- render ${_og_scene} --technique ${t})
   set_tests_properties(oclgrind_packet_${t}_16_lanes PROPERTIES
     ENVIRONMENT "HFR_SIMD_LANES=16;HFR_COUNT_LANES=1")
 endforeach()
-hfr_add_oclgrind_test(oclgrind_packet_relief_no_refill --packet -- render ${_og_scene} --technique relief)
-set_tests_properties(oclgrind_packet_relief_no_refill PROPERTIES
-  ENVIRONMENT "HFR_SIMD_REFILL=0;HFR_COUNT_LANES=1")
+hfr_add_oclgrind_test(oclgrind_packet_relief_refill --packet -- render ${_og_scene} --technique relief)
+set_tests_properties(oclgrind_packet_relief_refill PROPERTIES
+  ENVIRONMENT "HFR_SIMD_REFILL=1;HFR_COUNT_LANES=1")
