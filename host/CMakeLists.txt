@@ -53,6 +53,7 @@ add_library(hfr_core_base STATIC
   cl/program_cache.c
   cl/kernel_assembly.c
   cl/kernel_variant.c
+  cl/simd_width.c
   render/render_params.c
   render/derived_map_cache.c
   render/derived_maps.c
@@ -61,6 +62,7 @@ add_library(hfr_core_base STATIC
   render/frame_budget.c
   render/texture_cache.c
   render/frame.c
+  render/lane_counts.c
   render/render.c
   render/render_output.c
   render/stage_primary.c
@@ -89,6 +91,8 @@ add_library(hfr_core_base STATIC
   study/report_html.c
   bench/bench_cases.c
   bench/bench_run.c
+  bench/bench_lanes.c
+  bench/bench_lanes_report.c
   bench/bench_fit.c
   bench/bench_memory.c
   bench/bench_markdown.c

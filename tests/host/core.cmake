@@ -11,3 +11,4 @@ hfr_add_c_test(test_derived_maps host hfr_core host/test_derived_maps.c)
 # The native loops compiled for x86-64-v3/v4 give the portable copy's bits (render/native_isa.h).
 hfr_add_c_test(test_native_isa host hfr_core host/test_native_isa.c)
 hfr_add_c_test(test_cli_options host hfr_core host/test_cli_options.c)
+hfr_add_c_test(test_simd_width host hfr_core host/test_simd_width.c)

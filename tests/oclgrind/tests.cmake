@@ -82,3 +82,14 @@ add_test(NAME oclgrind_baseline_pom_naive
           -- FIXTURE/scene.json 12 9)
 set_tests_properties(oclgrind_baseline_pom_naive PROPERTIES LABELS oclgrind TIMEOUT 300
   ENVIRONMENT "HFR_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+# Packets sized to the device (host/cl/simd_width.c): Oclgrind reports float vectors of width 1,
+# so the packet tests above run the 8-lane build; these run the 16-lane one with the march's
+# lane counters (atomics into HFR_LANE_COUNT_SLOTS slots), and the searches with lane refill.
+foreach(t pom exact)
+  hfr_add_oclgrind_test(oclgrind_packet_${t}_16_lanes --packet -- render ${_og_scene} --technique ${t})
+  set_tests_properties(oclgrind_packet_${t}_16_lanes PROPERTIES
+    ENVIRONMENT "HFR_SIMD_LANES=16;HFR_COUNT_LANES=1")
+endforeach()
+hfr_add_oclgrind_test(oclgrind_packet_relief_refill --packet -- render ${_og_scene} --technique relief)
+set_tests_properties(oclgrind_packet_relief_refill PROPERTIES
+  ENVIRONMENT "HFR_SIMD_REFILL=1;HFR_COUNT_LANES=1")
