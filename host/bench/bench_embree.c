@@ -186,7 +186,9 @@ HfrStatus hfr_bench_embree_open(const HfrScene *scene, HfrBenchEmbree *e, HfrErr
                          float *depth)                                                          \
     {                                                                                           \
         struct RTCRayHit##N rh;                                                                 \
-        int valid[N];                                                                           \
+        /* Embree reads the mask with aligned vector loads: N ints on a 4N-byte boundary (an  \
+         * ASan stack's layout left it unaligned: SEGV inside rtcIntersect16) */               \
+        _Alignas(4 * N) int valid[N];                                                           \
         for (int k = 0; k < N; k++) {                                                           \
             int x = bx + k % BW, y = by + k / BW;                                               \
             hfr_float4 d = hfr_primary_direction(cam, x, y);                                    \

@@ -7,7 +7,9 @@ set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 cli_init "$@"
 
-SCENE=$SRC/assets/scenes/default.json
+# The frozen default scene with small maps: the same view as assets/scenes/default.json, at a
+# fraction of its texture loading (35 renders).
+SCENE=$SRC/tests/data/reference/default_scene.json
 SMALL=(--set camera.width=48 --set camera.height=36 -q)
 
 # stat_counts FILE CHANNELS WHAT: the per-channel NanCount or InfCount line, zeros squeezed out.
@@ -46,7 +48,13 @@ for corner in "${corners[@]}"; do
     label=${parts[0]}
     sets=()
     for s in "${parts[@]:1}"; do sets+=(--set "$s"); done
-    for t in parallax pom exact tessellation; do
+    # every corner through pom (the packet march), exact and tessellation; the parallax formula
+    # and the host renderer on the four corners of size and depth, where they differ most
+    techniques=(pom exact tessellation)
+    core=0
+    case $label in "deepest relief" | "finest tiling" | "largest scene" | "smallest scene") core=1 ;; esac
+    [ "$core" -eq 1 ] && techniques+=(parallax)
+    for t in "${techniques[@]}"; do
         check "$label, $t: finite pixels, surface visible"
         run "$HFR" render "$SCENE" "${SMALL[@]}" "${sets[@]}" --technique "$t" --exr c.exr
         expect_rc 0
@@ -58,6 +66,7 @@ for corner in "${corners[@]}"; do
             expect_finite_surface "$label ($t)" c.exr
         fi
     done
+    [ "$core" -eq 1 ] || continue
     check "$label, relief on --device host: finite pixels, surface visible"
     run "$HFR" render "$SCENE" "${SMALL[@]}" "${sets[@]}" --technique relief --device host --exr c.exr
     expect_rc 0

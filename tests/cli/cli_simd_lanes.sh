@@ -33,7 +33,7 @@ same_pixels()
     done
 }
 
-SCENE=$(shipped_scene)
+SCENE=$SRC/tests/data/reference/default_scene.json # the default view with small maps: quicker to load
 for t in flat normal parallax parallax-limited steep pom relief exact; do
     check "$t: 8 and 16 lanes, refill on and off, equal the plain kernels bit for bit"
     same_pixels "$t" "$SCENE" --technique "$t"
