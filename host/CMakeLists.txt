@@ -11,6 +11,7 @@ add_library(hfr_base STATIC
   base/error.c
   base/clock.c
   base/file_util.c
+  base/text_buffer.c
   base/path_print.c
   base/checked_file.c
   base/proc_memory.c

@@ -6,6 +6,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "base/text_buffer.h"
 #include "bench/bench_lanes.h"
 
 static cJSON *build_json(const HfrBenchLaneBuild *b)
@@ -57,43 +58,10 @@ void *hfr_bench_lanes_json(const HfrBenchLanes *l)
     return o;
 }
 
-typedef struct Text {
-    char *data;
-    size_t len, cap;
-    int failed;
-} Text;
-
-static void put(Text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
-static void put(Text *t, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
-    va_end(ap);
-    if (t->failed || n < 0) {
-        t->failed = 1;
-        return;
-    }
-    if (t->len + (size_t)n + 1 > t->cap) {
-        size_t cap = 2 * t->cap + (size_t)n + 1024;
-        char *grown = realloc(t->data, cap);
-        if (!grown) {
-            t->failed = 1;
-            return;
-        }
-        t->data = grown, t->cap = cap;
-    }
-    va_start(ap, fmt);
-    vsnprintf(t->data + t->len, t->cap - t->len, fmt, ap);
-    va_end(ap);
-    t->len += (size_t)n;
-}
-
-static void case_row(Text *t, const HfrBenchLaneCase *c)
+static void case_row(HfrText *t, const HfrBenchLaneCase *c)
 {
     const HfrBenchLaneBuild *b = c->builds;
-    put(t, "| %s%s%s%s | %s | %.3f → %.3f | %.3f → %.3f | %.2f / %.2f | %.2f / %.2f | %.2f× | %.2f× | %.2f× | %s |\n",
+    hfr_text_put(t, "| %s%s%s%s | %s | %.3f → %.3f | %.3f → %.3f | %.2f / %.2f | %.2f / %.2f | %.2f× | %.2f× | %.2f× | %s |\n",
         c->scene, c->override[0] ? " (" : "", c->override, c->override[0] ? ")" : "", c->technique,
         hfr_bench_lanes_utilisation(&b[1]), hfr_bench_lanes_utilisation(&b[0]),
         hfr_bench_lanes_utilisation(&b[3]), hfr_bench_lanes_utilisation(&b[2]),
@@ -104,27 +72,23 @@ static void case_row(Text *t, const HfrBenchLaneCase *c)
 
 char *hfr_bench_lanes_markdown(const HfrBenchLanes *l)
 {
-    Text t = {NULL, 0, 0, 0};
-    put(&t, "\n## Packets: lanes and lane refill, %dx%d\n\n", l->width, l->height);
+    HfrText t = {NULL, 0, 0, 0};
+    hfr_text_put(&t, "\n## Packets: lanes and lane refill, %dx%d\n\n", l->width, l->height);
     if (!l->count) {
-        put(&t, "Not measured: the device runs the plain per-pixel kernels.\n");
-        return t.failed ? (free(t.data), NULL) : t.data;
+        hfr_text_put(&t, "Not measured: the device runs the plain per-pixel kernels.\n");
+        return hfr_text_take(&t);
     }
-    put(&t, "The device reports float vector width %u native, %u preferred: renders use %d lanes. "
+    hfr_text_put(&t, "The device reports float vector width %u native, %u preferred: renders use %d lanes. "
             "Utilisation = useful / issued lane-iterations of the march loops (a counting build); "
             "march ms = medians of the uncounted builds, their frames alternating; ratios = "
             "medians of the runs' ratios (below 1: the first is faster).\n\n",
         l->float_width_native, l->float_width_preferred, l->device_lanes);
-    put(&t, "| scene | technique | utilisation 16 lanes, none → refill | utilisation 8 lanes, none → refill "
+    hfr_text_put(&t, "| scene | technique | utilisation 16 lanes, none → refill | utilisation 8 lanes, none → refill "
             "| march ms 16, none / refill | march ms 8, none / refill | 8 / 16 lanes (no refill) "
             "| refill / none (16) | refill / none (8) | hits identical |\n");
-    put(&t, "|---|---|---|---|---:|---:|---:|---:|---:|---|\n");
+    hfr_text_put(&t, "|---|---|---|---|---:|---:|---:|---:|---:|---|\n");
     for (int i = 0; i < l->count; i++)
         case_row(&t, &l->cases[i]);
-    put(&t, "\n");
-    if (t.failed) {
-        free(t.data);
-        return NULL;
-    }
-    return t.data;
+    hfr_text_put(&t, "\n");
+    return hfr_text_take(&t);
 }

@@ -5,64 +5,29 @@
 #include <string.h>
 
 #include "bench/bench_baselines_report.h"
+#include "base/text_buffer.h"
 #include "bench/bench_report.h"
 
-typedef struct Text {
-    char *data;
-    size_t len, cap;
-    int failed;
-} Text;
-
-static void put(Text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
-static void put(Text *t, const char *fmt, ...)
-{
-    if (t->failed)
-        return;
-    for (;;) {
-        va_list ap;
-        va_start(ap, fmt);
-        int n = vsnprintf(t->data ? t->data + t->len : NULL, t->data ? t->cap - t->len : 0, fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            t->failed = 1;
-            return;
-        }
-        if (t->data && t->len + (size_t)n < t->cap) {
-            t->len += (size_t)n;
-            return;
-        }
-        size_t cap = (t->cap ? 2 * t->cap : 8192) + (size_t)n;
-        char *grown = realloc(t->data, cap);
-        if (!grown) {
-            t->failed = 1;
-            return;
-        }
-        t->data = grown;
-        t->cap = cap;
-    }
-}
-
 /* A number with 3 significant digits' worth of decimals; "–" for a stage that did not run. */
-static void num(Text *t, double v)
+static void num(HfrText *t, double v)
 {
     if (v == 0.0)
-        put(t, " – |");
+        hfr_text_put(t, " – |");
     else if (v >= 100.0)
-        put(t, " %.0f |", v);
+        hfr_text_put(t, " %.0f |", v);
     else if (v >= 10.0)
-        put(t, " %.1f |", v);
+        hfr_text_put(t, " %.1f |", v);
     else
-        put(t, " %.2f |", v);
+        hfr_text_put(t, " %.2f |", v);
 }
 
 static double rate(double count, double ms) { return ms > 0.0 ? count / (ms / 1e3) : 0.0; }
 
-static void case_row(Text *t, const HfrBenchResult *r)
+static void case_row(HfrText *t, const HfrBenchResult *r)
 {
-    put(t, "| %s |", r->c.label);
+    hfr_text_put(t, "| %s |", r->c.label);
     if (!r->cl.available) {
-        put(t, " %s |%s\n", r->cl.note, " |  |  |  |  |  |  |  |  |  |  |  |  |  |  |  |");
+        hfr_text_put(t, " %s |%s\n", r->cl.note, " |  |  |  |  |  |  |  |  |  |  |  |  |  |  |  |");
         return;
     }
     const HfrBenchSample *s = &r->cl.median;
@@ -79,27 +44,27 @@ static void case_row(Text *t, const HfrBenchResult *r)
      * speed-ups are medians of the runs' ratios, as in results.json */
     if (r->c.native && r->native.available && s->march_ms > 0.0) {
         num(t, hfr_bench_setup_march_ms(&r->native.median));
-        put(t, " %.2fx | %.2fx |\n", hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_setup_march_ms),
+        hfr_text_put(t, " %.2fx | %.2fx |\n", hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_setup_march_ms),
             hfr_bench_run_paired_ratio(&r->native, &r->cl, hfr_bench_wall_ms));
     } else {
-        put(t, " – | – | – |\n");
+        hfr_text_put(t, " – | – | – |\n");
     }
 }
 
-static void cases_table(Text *t, const HfrBenchReport *r)
+static void cases_table(HfrText *t, const HfrBenchReport *r)
 {
-    put(t, "## Cases (median of %d runs after 1 warm-up, a step sweep's cases %d; times in ms)\n\n",
+    hfr_text_put(t, "## Cases (median of %d runs after 1 warm-up, a step sweep's cases %d; times in ms)\n\n",
         r->plan->runs, hfr_bench_cases_step_sweep_runs(r->plan));
-    put(t, "| case | ray set-up | march | shade | tessellate | raster | resolve | kernels | build "
+    hfr_text_put(t, "| case | ray set-up | march | shade | tessellate | raster | resolve | kernels | build "
            "| host | wall | Mpix/s | Mfetch/s | Mtri/s | device MB | native set-up + march | speed-up set-up + march "
            "| speed-up frame |\n");
-    put(t, "|---|");
+    hfr_text_put(t, "|---|");
     for (int i = 0; i < 17; i++)
-        put(t, "---:|");
-    put(t, "\n");
+        hfr_text_put(t, "---:|");
+    hfr_text_put(t, "\n");
     for (int i = 0; i < r->count; i++)
         case_row(t, &r->results[i]);
-    put(t, "\nSpeed-up = native C time / OpenCL time (above 1: OpenCL is faster); set-up + march compares "
+    hfr_text_put(t, "\nSpeed-up = native C time / OpenCL time (above 1: OpenCL is faster); set-up + march compares "
            "the primary + march kernels with the native primary + march loops (a CPU device's "
            "packet march computes the base frames itself: its ray set-up is 0), frame the whole "
            "frames. Mpix/s over the kernel "
@@ -107,49 +72,49 @@ static void cases_table(Text *t, const HfrBenchReport *r)
            "(tessellate + raster + resolve).\n\n");
 }
 
-static void scaling_table(Text *t, const HfrBenchReport *r)
+static void scaling_table(HfrText *t, const HfrBenchReport *r)
 {
-    put(t, "## Scaling (least squares over each case's mean over its runs; linear when R² >= %.2f)\n\n",
+    hfr_text_put(t, "## Scaling (least squares over each case's mean over its runs; linear when R² >= %.2f)\n\n",
         HFR_BENCH_LINEAR_R2);
-    put(t, "| series | points | slope | intercept ms | R² | verdict |\n|---|---:|---:|---:|---:|---|\n");
+    hfr_text_put(t, "| series | points | slope | intercept ms | R² | verdict |\n|---|---:|---:|---:|---:|---|\n");
     for (int i = 0; i < r->series_count; i++) {
         const HfrBenchSeries *s = &r->series[i];
         if (!s->fitted) {
-            put(t, "| %s | %d | – | – | – | not available (needs 2 points) |\n", s->name, s->n);
+            hfr_text_put(t, "| %s | %d | – | – | – | not available (needs 2 points) |\n", s->name, s->n);
             continue;
         }
-        put(t, "| %s | %d | %.4g ms/%s | %.3g | %.4f | %s |\n", s->name, s->n, s->fit.slope,
+        hfr_text_put(t, "| %s | %d | %.4g ms/%s | %.3g | %.4f | %s |\n", s->name, s->n, s->fit.slope,
             s->x_name, s->fit.intercept, s->fit.r2, s->fit.linear ? "linear" : "NOT linear");
     }
-    put(t, "\n");
+    hfr_text_put(t, "\n");
 }
 
-static void targets_table(Text *t, const HfrBenchReport *r)
+static void targets_table(HfrText *t, const HfrBenchReport *r)
 {
-    put(t, "## Targets\n\n| target | goal | measured | result | note |\n|---|---|---:|---|---|\n");
+    hfr_text_put(t, "## Targets\n\n| target | goal | measured | result | note |\n|---|---|---:|---|---|\n");
     for (int i = 0; i < r->target_count; i++) {
         const HfrBenchTarget *g = &r->targets[i];
         if (!g->available) {
-            put(t, "| %s | %s | – | not measured | %s |\n", g->name, g->goal, g->note);
+            hfr_text_put(t, "| %s | %s | – | not measured | %s |\n", g->name, g->goal, g->note);
             continue;
         }
-        put(t, "| %s | %s | %.3g%s%s | %s | %s |\n", g->name, g->goal, g->value,
+        hfr_text_put(t, "| %s | %s | %.3g%s%s | %s | %s |\n", g->name, g->goal, g->value,
             g->unit[0] == 'x' ? "" : " ", g->unit, g->pass ? "PASS" : "MISS", g->note);
     }
-    put(t, "\n");
+    hfr_text_put(t, "\n");
 }
 
-static void process_section(Text *t, const HfrBenchReport *r)
+static void process_section(HfrText *t, const HfrBenchReport *r)
 {
     const HfrBenchProcess *p = &r->process;
-    put(t, "## Whole process\n\n");
-    put(t, "- `hfr render` of the scene");
+    hfr_text_put(t, "## Whole process\n\n");
+    hfr_text_put(t, "- `hfr render` of the scene");
     if (p->render_width)
-        put(t, " at %dx%d", p->render_width, p->render_height);
-    put(t, ", median of %d runs after a warm-up: %.3f s (", p->render_runs, p->render_median_s);
+        hfr_text_put(t, " at %dx%d", p->render_width, p->render_height);
+    hfr_text_put(t, ", median of %d runs after a warm-up: %.3f s (", p->render_runs, p->render_median_s);
     for (int i = 0; i < p->render_runs; i++)
-        put(t, "%s%.3f", i ? ", " : "", p->render_wall_s[i]);
-    put(t, ")\n- peak anonymous memory of `hfr render` at %dx%d: %.1f MB (RssAnon sampled where "
+        hfr_text_put(t, "%s%.3f", i ? ", " : "", p->render_wall_s[i]);
+    hfr_text_put(t, ")\n- peak anonymous memory of `hfr render` at %dx%d: %.1f MB (RssAnon sampled where "
            "its frame's memory peaks), bound %.1f MB = textures %.1f MB + derived maps %.1f MB + "
            "%dx%d pixels x %zu B (%.1f MB) + %.0f MB; its VmHWM, libraries' pages included, "
            "%.1f MB; wait4's ru_maxrss, which also counts this process's image forked into the "
@@ -160,38 +125,38 @@ static void process_section(Text *t, const HfrBenchReport *r)
         (double)p->peak_width * (double)p->peak_height * (double)p->pixel_bytes / 1e6,
         HFR_BENCH_MEMORY_ALLOWANCE_BYTES / 1e6, (double)p->peak_vmhwm_kb * 1024.0 / 1e6,
         (double)p->peak_wait4_kb * 1024.0 / 1e6);
-    put(t, "- peak host memory of this bench process: %.1f MB\n\n", (double)p->self_peak_kb * 1024.0 / 1e6);
+    hfr_text_put(t, "- peak host memory of this bench process: %.1f MB\n\n", (double)p->self_peak_kb * 1024.0 / 1e6);
 }
 
-static void env_section(Text *t, const HfrBenchReport *r)
+static void env_section(HfrText *t, const HfrBenchReport *r)
 {
     const HfrBenchEnv *e = &r->env;
-    put(t, "## Environment\n\n");
-    put(t, "- date: %s; total bench time %.1f s%s\n", e->date, r->total_seconds,
+    hfr_text_put(t, "## Environment\n\n");
+    hfr_text_put(t, "- date: %s; total bench time %.1f s%s\n", e->date, r->total_seconds,
         r->plan->quick ? " (--quick: tiny sizes, a smoke test, not a measurement)" : "");
-    put(t, "- machine: %s, %d cores (native C: %d OpenMP threads, %d pinned; POCL_AFFINITY=%s); %s\n",
+    hfr_text_put(t, "- machine: %s, %d cores (native C: %d OpenMP threads, %d pinned; POCL_AFFINITY=%s); %s\n",
         e->cpu, e->cores, e->omp_threads, e->omp_pinned, e->pocl_affinity[0] ? e->pocl_affinity : "unset",
         e->os);
-    put(t, "- device: %s (%s, %u compute units), %s, driver %s; platform %s, %s\n", e->device,
+    hfr_text_put(t, "- device: %s (%s, %u compute units), %s, driver %s; platform %s, %s\n", e->device,
         e->device_type, e->compute_units, e->device_version, e->driver, e->platform, e->platform_version);
-    put(t, "- build: %s, %s, flags `%s`; kernels `%s`\n", e->build_type, e->compiler, e->c_flags,
+    hfr_text_put(t, "- build: %s, %s, flags `%s`; kernels `%s`\n", e->build_type, e->compiler, e->c_flags,
         e->kernel_options);
-    put(t, "- commit: %s%s; scene: %s", e->git_commit[0] ? e->git_commit : "unknown",
+    hfr_text_put(t, "- commit: %s%s; scene: %s", e->git_commit[0] ? e->git_commit : "unknown",
         e->git_dirty ? " (with uncommitted changes)" : "", r->scene);
     for (int i = 1; i < r->plan->scene_count; i++) /* the divergence scenes' cases */
-        put(t, "%s%s: %s", i == 1 ? "; per-scene cases on " : ", ", r->plan->scenes[i].name,
+        hfr_text_put(t, "%s%s: %s", i == 1 ? "; per-scene cases on " : ", ", r->plan->scenes[i].name,
             r->scene_files ? r->scene_files[i] : "?");
-    put(t, "\n");
+    hfr_text_put(t, "\n");
 }
 
 char *hfr_bench_report_markdown(const HfrBenchReport *r)
 {
-    Text t = {NULL, 0, 0, 0};
-    put(&t, "# hfr bench%s — %dx%d reference\n\n", r->plan->quick ? " --quick" : "",
+    HfrText t = {NULL, 0, 0, 0};
+    hfr_text_put(&t, "# hfr bench%s — %dx%d reference\n\n", r->plan->quick ? " --quick" : "",
         r->plan->ref_width, r->plan->ref_height);
     cases_table(&t, r);
     char *baselines = hfr_bench_baselines_markdown(r);
-    baselines ? put(&t, "%s", baselines) : (void)(t.failed = 1);
+    baselines ? hfr_text_put(&t, "%s", baselines) : (void)(t.failed = 1);
     free(baselines);
     scaling_table(&t, r);
     targets_table(&t, r);
@@ -199,12 +164,8 @@ char *hfr_bench_report_markdown(const HfrBenchReport *r)
     char *lanes = hfr_bench_lanes_markdown(&r->lanes);
     t.failed |= lanes == NULL;
     if (lanes)
-        put(&t, "%s", lanes);
+        hfr_text_put(&t, "%s", lanes);
     free(lanes);
     env_section(&t, r);
-    if (t.failed) {
-        free(t.data);
-        return NULL;
-    }
-    return t.data;
+    return hfr_text_take(&t);
 }
