@@ -30,6 +30,8 @@ typedef float16 hfr_vf;
 typedef int16 hfr_vi;
 #define hfr_vi_from_f convert_int16
 #define hfr_vf_from_i convert_float16
+#define hfr_vf_as_vi as_int16
+#define hfr_vi_as_vf as_float16
 #define hfr_vload vload16
 #define hfr_vstore vstore16
 #define HFR_SIMD_LANE_IDS ((hfr_vi)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
@@ -42,6 +44,8 @@ typedef float8 hfr_vf;
 typedef int8 hfr_vi;
 #define hfr_vi_from_f convert_int8
 #define hfr_vf_from_i convert_float8
+#define hfr_vf_as_vi as_int8
+#define hfr_vi_as_vf as_float8
 #define hfr_vload vload8
 #define hfr_vstore vstore8
 #define HFR_SIMD_LANE_IDS ((hfr_vi)(0, 1, 2, 3, 4, 5, 6, 7))

@@ -11,6 +11,7 @@
 
 #include "hfr_exact_simd.h"
 #include "hfr_march_simd_ray.h"
+#include "hfr_unit_pow_simd.h"
 #include "shared/hfr_pixel.h"
 
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_vec3(hfr_vf x, hfr_vf y, hfr_vf z)
@@ -209,14 +210,7 @@ HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_blinn_phong(const HfrLightParams *light,
     HfrSimdVec3 half_vec = hfr_simd_normalize(
         hfr_simd_vec3(to_light.x + view.x, to_light.y + view.y, to_light.z + view.z));
     hfr_vf x = hfr_simd_dot3(n, half_vec);
-    /* per lane with the scalar hfr_specular_pow: PoCL's vector exp2/log2 round unlike its
-     * scalar ones (an ulp in ~0.02 % of pixels), and the variants are to stay bit-identical;
-     * the scalar calls cost no measurable shade time at 1080p */
-    float xs[HFR_SIMD_LANES], ps[HFR_SIMD_LANES];
-    hfr_vstore(x, 0, xs);
-    for (int k = 0; k < HFR_SIMD_LANES; k++)
-        ps[k] = hfr_specular_pow(xs[k], mat->shininess);
-    hfr_vf spec = mat->specular * hfr_vload(0, ps);
+    hfr_vf spec = mat->specular * hfr_simd_unit_pow(x, mat->shininess);
     HfrSimdVec3 diffuse = hfr_simd_scale(albedo, n_dot_l);
     HfrSimdVec3 out = hfr_simd_vec3(color.x + radiance.x * diffuse.x, color.y + radiance.y * diffuse.y,
                                     color.z + radiance.z * diffuse.z);

@@ -22,12 +22,12 @@ typedef float4 hfr_float4;
 #define hfr_floor floor
 #define hfr_pow pow
 #define hfr_fabs fabs
-#define hfr_exp2 exp2
-#define hfr_log2 log2
 #define hfr_min fmin
 #define hfr_max fmax
 #define hfr_clamp clamp
 #define hfr_mix mix
+#define hfr_as_int as_int
+#define hfr_as_float as_float
 
 #else
 
@@ -47,14 +47,23 @@ typedef struct hfr_float4 {
 #define hfr_floor floorf
 #define hfr_pow powf
 #define hfr_fabs fabsf
-#define hfr_exp2 exp2f
-#define hfr_log2 log2f
 
 #define hfr_min fminf
 #define hfr_max fmaxf
 HFR_INLINE float hfr_clamp(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
 /* OpenCL's mix(): a + (b - a) * t. */
 HFR_INLINE float hfr_mix(float a, float b, float t) { return a + (b - a) * t; }
+/* OpenCL's as_int / as_float: the same 32 bits read as the other type. */
+HFR_INLINE int32_t hfr_as_int(float x)
+{
+    union { float f; int32_t i; } u = {x};
+    return u.i;
+}
+HFR_INLINE float hfr_as_float(int32_t x)
+{
+    union { int32_t i; float f; } u = {x};
+    return u.f;
+}
 
 #endif
 

@@ -5,6 +5,7 @@
 
 #include "hfr_base_frame.h"
 #include "hfr_sample.h"
+#include "hfr_unit_pow.h"
 #include "hfr_vec.h"
 
 /* Height as a surface elevation in [0, 1]: a depth map stores 1 - elevation. */
@@ -59,15 +60,12 @@ HFR_INLINE hfr_float4 hfr_to_light(const HfrLightParams *light, hfr_float4 p)
     return hfr_scale(light->direction, -1.0f);
 }
 
-/* x^s for the specular lobe, as exp2(s log2 x): pow() handles every special case of its
- * domain (negative x, integer s, overflow) and costs PoCL as much as the rest of the shading
- * (bench/shade_notes.md); here x is a clamped cosine in [0, 1] and s > 0 (scene.c checks), so
- * only x <= 0 needs a guard (log2(0) = -inf would give exp2(-inf) = 0 anyway, but NaN and
- * negative x would not). The relative error vs pow is a few ulp times s log2 x, far inside
- * the colour tolerances; the host build uses the same formula, so host and device agree. */
+/* x^s for the specular lobe: a clamped cosine x in [0, 1] and s > 0 (scene.c checks), written
+ * out in basic arithmetic (hfr_unit_pow.h) so that the host, the plain kernels and the packet
+ * lanes round alike. */
 HFR_INLINE float hfr_specular_pow(float x, float s)
 {
-    return x > 0.0f ? hfr_exp2(s * hfr_log2(x)) : 0.0f;
+    return hfr_unit_pow(x, s);
 }
 
 /* Blinn-Phong: albedo (ambient + V E max(N.L, 0)) + V ks E max(N.H, 0)^shininess, with E the

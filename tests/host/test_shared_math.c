@@ -179,9 +179,41 @@ static void test_primary_host(void)
     CHECK(h.flags == 0u && isinf(h.depth));
 }
 
+/* hfr_unit_pow against double-precision pow over the specular domain: x from the smallest
+ * subnormal to 1, s from 1/64 to 4096. Its error is that of exp2 (a couple of ulp) plus the
+ * error of s log2 x carried into the exponent: |s log2 x| times float's epsilon, so the bound
+ * grows with |log2 result|. Results below 2^-126 are flushed to 0 by design. */
+static void test_unit_pow(void)
+{
+    const float shininess[] = {1.0f / 64, 0.5f, 1.0f, 2.0f, 7.3f, 24.0f, 128.0f, 1000.0f, 4096.0f};
+    double worst = 0.0;
+    for (size_t k = 0; k < sizeof shininess / sizeof shininess[0]; k++) {
+        float s = shininess[k];
+        for (float x = 1e-45f; x <= 1.0f; x = x < 1e-3f ? fmaxf(x * 1.37f, nextafterf(x, 1.0f)) : x + (1.0f - x) * 0.01f + 1e-6f) {
+            double want = pow((double)x, (double)s);
+            float got = hfr_unit_pow(x, s);
+            if (want < 0x1p-126) {
+                CHECK(got == 0.0f || fabs(got - want) <= 0x1p-126);
+                continue;
+            }
+            double rel = fabs(got - want) / want;
+            double bound = (4.0 + 2.0 * fabs(log2(want))) * 0x1p-24;
+            worst = rel / bound > worst ? rel / bound : worst;
+            CHECK(rel <= bound);
+        }
+        CHECK(hfr_unit_pow(1.0f, s) == 1.0f);
+    }
+    printf("unit_pow: worst error %.3f of its bound\n", worst);
+    CHECK(hfr_unit_pow(0.0f, 3.0f) == 0.0f);
+    CHECK(hfr_unit_pow(-0.5f, 3.0f) == 0.0f);
+    CHECK(hfr_unit_pow(0.5f, 1.0f) == 0.5f);
+    CHECK(hfr_unit_pow(0.25f, 0.5f) == 0.5f);
+}
+
 int main(void)
 {
     test_texel_index();
+    test_unit_pow();
     test_bilinear();
     test_elevation();
     test_normal_from_height();
