@@ -13,6 +13,7 @@ add_library(hfr_base STATIC
   base/file_util.c
   base/text_buffer.c
   base/path_print.c
+  base/path_relative.c
   base/checked_file.c
   base/proc_memory.c
   base/host_memory.c
@@ -84,6 +85,7 @@ add_library(hfr_core_base STATIC
   study/compare_metrics.c
   study/compare_results.c
   study/compare_images.c
+  study/compare_image_name.c
   study/compare_lock.c
   study/report_results.c
   study/report_text.c

@@ -20,6 +20,7 @@
 #include "study/compare_plan.h"
 #include "study/compare_results.h"
 #include "base/path_print.h"
+#include "base/path_relative.h"
 #include "base/file_util.h"
 #include "io/image_io.h"
 #include "render/render.h"
@@ -248,10 +249,29 @@ static double technique_ms(const HfrFrame *f)
 /* Every kernel of the frame: what one frame of the technique costs on the device. */
 static double frame_ms(const HfrFrame *f) { return f->primary_ms + f->shade_ms + technique_ms(f); }
 
-static void progress(const Run *run, const char *key, const HfrCompareStats *s, double ms)
+/* The key as a person reads it: its scene and map paths relative to the working folder (the
+ * results keep the paths as given, which is what resuming matches). */
+static void display_key(const char *key, char *out, size_t size)
 {
+    char path[4096], rel[4096];
+    size_t n = 0;
+    for (int field = 0; field < 2 && n < size; field++) {
+        size_t len = strcspn(key, "|");
+        snprintf(path, sizeof path, "%.*s", (int)len, key);
+        hfr_path_relative(path, rel, sizeof rel);
+        n += (size_t)snprintf(out + n, size - n, "%s%s", rel, key[len] ? "|" : "");
+        key += len + (key[len] != '\0');
+    }
+    if (n < size)
+        snprintf(out + n, size - n, "%s", key);
+}
+
+static void progress(const Run *run, const char *raw_key, const HfrCompareStats *s, double ms)
+{
+    static char key[2 * HFR_COMPARE_KEY_MAX + 8192];
     if (run->args->quiet)
         return;
+    display_key(raw_key, key, sizeof key);
     if (!s)
         fprintf(stderr, "compare: [%d/%d] %s: in the results, skipped\n", run->done, run->total, key);
     else

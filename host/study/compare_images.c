@@ -1,37 +1,12 @@
 #define _POSIX_C_SOURCE 200809L /* lstat */
 #include "study/compare_images.h"
 
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "io/image_io.h"
-
-/* FNV-1a, 64 bits, of the whole key: what tells apart keys whose readable parts agree. */
-static unsigned long long fnv1a(const char *s)
-{
-    unsigned long long h = 1469598103934665603ull;
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 1099511628211ull;
-    return h;
-}
-
-void hfr_compare_images_slug(const char *key, char *out, size_t size)
-{
-    /* the readable part maps many keys to one ("m-1.png" and "m_1.png" both read m_1_png),
-     * so the hash always follows; '-' never occurs in the readable part. File names are
-     * limited to 255 bytes: a long key's readable part is cut. */
-    size_t keep = strlen(key) < HFR_COMPARE_SLUG_MAX - 17 ? strlen(key) : HFR_COMPARE_SLUG_MAX - 17;
-    size_t i = 0;
-    for (; i < keep && i + 1 < size; i++)
-        out[i] = isalnum((unsigned char)key[i]) && (unsigned char)key[i] < 128 ? key[i] : '_';
-    if (size)
-        out[i] = '\0';
-    if (i + 1 < size)
-        snprintf(out + i, size - i, "-%016llx", fnv1a(key));
-}
 
 void hfr_compare_images_ramp(float t, float rgb[3])
 {

@@ -14,10 +14,13 @@
 
 #define HFR_COMPARE_SLUG_MAX 200
 
-/* An image name's stem: the config key with every byte but an ASCII letter or digit replaced
- * by '_' (its first HFR_COMPARE_SLUG_MAX - 17 characters when longer), then '-' and 16 hex
- * digits of a 64-bit hash of the whole key, so that keys the readable part maps alike get
- * distinct names, and names stay within the 255-byte limit. hfr report finds images by it. */
+/* An image name's stem, from the config key's fields: the scene file's stem, the map's, the
+ * technique, then refine, "s" steps, tess, "a" angle and the size where the key has them:
+ * "scene-sine-pom-secant1-s8-a30-64x48". Other bytes than ASCII letters, digits and '_' are
+ * '_'. When that text could be another key's too (the scene had a folder or is not *.json, the
+ * map had a folder or an extension, a byte was replaced, the name was cut to
+ * HFR_COMPARE_SLUG_MAX), '-' and 12 hex digits of a 64-bit hash of the whole key follow. hfr
+ * report finds images by it (compare_image_name.c). */
 void hfr_compare_images_slug(const char *key, char *out, size_t size);
 /* The heat map's perceptual ramp (viridis, display-encoded): t in [0, 1], clamped. */
 void hfr_compare_images_ramp(float t, float rgb[3]);

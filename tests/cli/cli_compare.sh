@@ -74,9 +74,11 @@ run "$HFR" compare "$SCENE" "${SMALL[@]}" --techniques steep --steps 8 --maps si
 expect_rc 0
 expect_stderr_empty
 expect_stdout_exactly img/results.csv img/results.jsonl img/images
-# the name: the key's readable part, '-', 16 hex digits of the key's hash (docs/compare.md)
-readable=$(echo "$SCENE|sine|40|steep|8|none||64x48" | sed 's/[^A-Za-z0-9]/_/g')
-names=(img/images/"$readable"-????????????????_render.png)
+# the name: the scene file's stem, the map, technique, refinement, steps, angle and size, then a
+# 12-digit hash, since the scene's folder is dropped (docs/compare.md)
+stem=$(basename "$SCENE" .json)
+readable="$stem-sine-steep-none-s8-a40-64x48"
+names=(img/images/"$readable"-????????????_render.png)
 [ "${#names[@]}" -eq 1 ] && [ -f "${names[0]}" ] || fail "no image named ${readable}-HASH_render.png: $(ls img/images)"
 slug=${names[0]#img/images/}
 slug=${slug%_render.png}
@@ -90,5 +92,15 @@ grep -qF '|sine|40|steep|8|none||64x48,' img/results.csv || fail "sine row missi
 texels=$(oiiotool --info "$SRC/assets/textures/sine_height.png" | sed -n 's/^.*: *\([0-9]*\) x *\([0-9]*\),.*$/\1,\2/p')
 grep -qF ",sine,40,steep,8,none,64,48,$texels," img/results.csv || fail "the row does not carry the map's texels ($texels)"
 expect_no_temps img/images
+
+check "progress lines name the scene relative to the working folder, not by its absolute path"
+mkdir -p rel/scenes
+cp "$SCENE" rel/scenes/s.json
+cp "$(dirname "$SCENE")"/*.png rel/scenes/ 2>/dev/null || true
+run bash -c 'cd rel && exec "$0" compare "$PWD/scenes/s.json" --width 16 --height 12 --techniques pom --steps 4 --angles 30 -o out' "$HFR"
+expect_rc 0
+expect_stderr_contains "compare: [1/1] scenes/s.json|"
+if grep -qF "$SCRATCH" "$ERR_FILE"; then fail "a progress line holds the absolute path: $(cat "$ERR_FILE")"; fi
+grep -qF "$SCRATCH/rel/scenes/s.json|" rel/out/results.csv || fail "the results lost the scene path as given"
 
 pass

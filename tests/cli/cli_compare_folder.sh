@@ -73,7 +73,7 @@ for map in m-1.png m_1.png; do
     hits=$(for exr in maps/images/*_error.exr; do oiiotool --info -v "$exr" | grep -F "hfr.config" | grep -qF "\"$key\"" && echo "$exr"; done || true)
     [ "$(echo "$hits" | grep -c .)" -eq 1 ] || fail "expected one error.exr holding $key, got: $hits"
 done
-cmp -s maps/images/*m_1_png*-*_render.png 2>/dev/null && fail "the two renders are the same file"
+cmp -s maps/images/*-m_1-*_render.png 2>/dev/null && fail "the two renders are the same file"
 expect_no_file maps/$LOCK
 
 check "a results.jsonl that is a link: refused before anything is cut, the target untouched"

@@ -11,7 +11,7 @@ CMP=(compare "$SCENE" --techniques pom --steps 8,16 --width 96 --height 72 --ima
 
 pages() { echo $(( ($(stat -c %s "$1") + 4095) / 4096 )); }
 # images_of DIR STEPS NAMES...: the paths of one configuration's images in a results folder
-images_of() { local d=$1 s=$2; shift 2; for n in "$@"; do ls "$d"/images/*_pom_"$s"_*_"$n"; done; }
+images_of() { local d=$1 s=$2; shift 2; for n in "$@"; do ls "$d"/images/*-pom-secant1-s"$s"-*_"$n"; done; }
 # same_images A B: both results folders hold the same image files, byte for byte
 same_images()
 {
@@ -113,7 +113,7 @@ run "$HFR" "${CMP[@]}" -o disk/cmp
 expect_rc 3
 expect_one_line_stderr "_error.png: cannot write: No space left on device"
 [ "$(rows disk/cmp)" = "1 1" ] || fail "rows after the failure (csv, jsonl): $(rows disk/cmp)"
-[ "$(ls disk/cmp/images | grep -c _pom_16_)" -eq 2 ] || fail "images of the failed row: $(ls disk/cmp/images)"
+[ "$(ls disk/cmp/images | grep -c -- -pom-secant1-s16-)" -eq 2 ] || fail "images of the failed row: $(ls disk/cmp/images)"
 expect_no_temps disk/cmp
 expect_no_temps disk/cmp/images
 

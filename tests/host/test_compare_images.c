@@ -1,6 +1,8 @@
-/* hfr compare's image names: readable, within the file-name limit, and distinct for distinct
- * config keys, including keys the readable part maps alike (issue 17: maps m-1.png and m_1.png
- * gave the same names, one configuration's images overwriting another's). */
+/* hfr compare's image names: readable (the scene file's stem, the map, technique, refinement,
+ * steps, angle and size), within the file-name limit, and distinct for distinct config keys,
+ * including keys the readable part maps alike (issue 17: maps m-1.png and m_1.png gave the same
+ * names, one configuration's images overwriting another's; issue 19: names were the mangled
+ * absolute scene path). */
 #include <ctype.h>
 #include <stdio.h>
 #include <string.h>
@@ -8,11 +10,11 @@
 #include "study/compare_images.h"
 #include "test_util.h"
 
-/* The name's shape: readable part, '-', 16 lowercase hex digits. */
-static int well_formed(const char *slug)
+/* A name whose readable part may be another key's ends in '-' and 12 lowercase hex digits. */
+static int hashed(const char *slug)
 {
     const char *dash = strrchr(slug, '-');
-    if (!dash || strlen(dash + 1) != 16 || strchr(slug, '-') != dash)
+    if (!dash || strlen(dash + 1) != 12)
         return 0;
     for (const char *p = dash + 1; *p; p++)
         if (!isxdigit((unsigned char)*p) || isupper((unsigned char)*p))
@@ -20,27 +22,51 @@ static int well_formed(const char *slug)
     return 1;
 }
 
-static void test_alike_keys(void)
+static void name(const char *key, char *out) { hfr_compare_images_slug(key, out, 1100); }
+
+static void test_readable(void)
+{
+    char a[1100];
+    name("scene.json|sine|30|pom|8|secant:1||64x48", a);
+    CHECK(strcmp(a, "scene-sine-pom-secant1-s8-a30-64x48") == 0); /* docs/compare.md */
+    name("s_1.json|bricks|7.5|parallax-limited||||320x240", a);
+    CHECK(strcmp(a, "s_1-bricks-parallax-limited-a7p5-320x240") == 0);
+    name("s.json|sine|45|steep|8:32|binary:4||64x48", a);
+    CHECK(strcmp(a, "s-sine-steep-binary4-s8_32-a45-64x48") == 0);
+    name("s.json|sine|45|tessellation|||pixels:0.5|64x48", a);
+    CHECK(strcmp(a, "s-sine-tessellation-pixels0p5-a45-64x48") == 0);
+    name("s.json|sine|45|pom|8|secant:1|64x48", a); /* schema 1: no tess field */
+    CHECK(strcmp(a, "s-sine-pom-secant1-s8-a45-64x48") == 0);
+}
+
+/* Folders, extensions and replaced bytes are dropped from the readable part: a hash follows. */
+static void test_lossy_keys_hashed(void)
 {
     char a[1100], b[1100];
-    hfr_compare_images_slug("s.json|m-1.png|30|steep|8|none||64x48", a, sizeof a);
-    hfr_compare_images_slug("s.json|m_1.png|30|steep|8|none||64x48", b, sizeof b);
-    CHECK(strncmp(a, "s_json_m_1_png_30_steep_8_none__64x48-", 38) == 0);
-    CHECK(strncmp(b, "s_json_m_1_png_30_steep_8_none__64x48-", 38) == 0);
-    CHECK(well_formed(a) && well_formed(b));
+    name("/home/u/scenes/s.json|sine|30|pom|8|secant:1||64x48", a);
+    name("/tmp/other/s.json|sine|30|pom|8|secant:1||64x48", b);
+    CHECK(strncmp(a, "s-sine-pom-secant1-s8-a30-64x48-", 32) == 0 && hashed(a));
+    CHECK(strncmp(b, "s-sine-pom-secant1-s8-a30-64x48-", 32) == 0 && hashed(b));
     CHECK(strcmp(a, b) != 0);
-    hfr_compare_images_slug("s.json|m\xc3\xa9|30|||||64x48", a, sizeof a); /* bytewise */
-    CHECK(strncmp(a, "s_json_m___30_____64x48-", 24) == 0 && well_formed(a));
+    name("s.json|m-1.png|30|steep|8|none||64x48", a);
+    name("s.json|m_1.png|30|steep|8|none||64x48", b);
+    CHECK(strncmp(a, "s-m_1-steep-none-s8-a30-64x48-", 30) == 0 && hashed(a));
+    CHECK(strncmp(b, "s-m_1-steep-none-s8-a30-64x48-", 30) == 0 && hashed(b));
+    CHECK(strcmp(a, b) != 0);
+    name("s.json|m_1|30|steep|8|none||64x48", a); /* lossless: no hash */
+    CHECK(strcmp(a, "s-m_1-steep-none-s8-a30-64x48") == 0);
+    name("s.json|m\xc3\xa9|30|||||64x48", a); /* bytewise */
+    CHECK(strncmp(a, "s-m__--a30-64x48-", 17) == 0 && hashed(a)); /* no technique: lossy */
+    name("not a key", a);
+    CHECK(strlen(a) == 12 && strspn(a, "0123456789abcdef") == 12);
 }
 
 static void test_same_key_same_name(void)
 {
     char a[1100], b[1100];
-    hfr_compare_images_slug("s.json|m-1.png|30|steep|8|none||64x48", a, sizeof a);
-    CHECK(strcmp(a, "s_json_m_1_png_30_steep_8_none__64x48-3652393ce7a18ca0") == 0); /* docs/compare.md */
-    hfr_compare_images_slug("x|y|45|pom|16|secant:1||32x24", a, sizeof a);
-    hfr_compare_images_slug("x|y|45|pom|16|secant:1||32x24", b, sizeof b);
-    CHECK(strcmp(a, b) == 0); /* a resumed run finds (and replaces) its own images */
+    name("x/y.json|y|45|pom|16|secant:1||32x24", a);
+    name("x/y.json|y|45|pom|16|secant:1||32x24", b);
+    CHECK(strcmp(a, b) == 0); /* a resumed run and hfr report find the same images */
 }
 
 /* Long keys with a common prefix: cut to HFR_COMPARE_SLUG_MAX, still distinct. */
@@ -48,18 +74,19 @@ static void test_long_keys(void)
 {
     char key[600], a[1100], b[1100];
     memset(key, 'k', 500);
-    strcpy(key + 500, "|one");
-    hfr_compare_images_slug(key, a, sizeof a);
-    strcpy(key + 500, "|two");
-    hfr_compare_images_slug(key, b, sizeof b);
+    strcpy(key + 500, ".json|m|30|pom|8|secant:1||64x48");
+    name(key, a);
+    key[0] = 'j';
+    name(key, b);
     CHECK(strlen(a) == HFR_COMPARE_SLUG_MAX && strlen(b) == HFR_COMPARE_SLUG_MAX);
     CHECK(strlen(a) + strlen("_render.png") <= 255);
-    CHECK(well_formed(a) && well_formed(b) && strcmp(a, b) != 0);
+    CHECK(hashed(a) && hashed(b) && strcmp(a, b) != 0);
 }
 
 int main(void)
 {
-    test_alike_keys();
+    test_readable();
+    test_lossy_keys_hashed();
     test_same_key_same_name();
     test_long_keys();
     return test_report("test_compare_images");
