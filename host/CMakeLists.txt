@@ -92,6 +92,7 @@ add_library(hfr_core_base STATIC
   study/report_embed.c
   study/report_summary.c
   study/report_html.c
+  study/report_table.c
   bench/bench_cases.c
   bench/bench_run.c
   bench/bench_lanes.c

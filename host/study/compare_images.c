@@ -57,7 +57,7 @@ static HfrStatus write_render(const char *path, const HfrFrame *f, HfrError *err
 }
 
 static HfrStatus write_error_exr(const char *path, const char *key, int w, int h,
-                                 const HfrPixelError *px, HfrError *err)
+                                 const HfrPixelError *px, double p99_uv, HfrError *err)
 {
     size_t n = (size_t)w * (size_t)h;
     float *data = malloc(n * sizeof *data);
@@ -66,9 +66,11 @@ static HfrStatus write_error_exr(const char *path, const char *key, int w, int h
     for (size_t i = 0; i < n; i++)
         data[i] = px[i].uv_texels; /* 0 where not both hit (the kernel's convention) */
     HfrExrChannel ch = {"error.Y", data};
-    HfrExrAttr attrs[2] = {{"hfr.config", HFR_EXR_ATTR_STRING, key, 0.0f},
-                           {"hfr.errorUnits", HFR_EXR_ATTR_STRING, "texels (hit uv)", 0.0f}};
-    hfr_exr_write(path, w, h, &ch, 1, attrs, 2, err);
+    /* the p99 sets the heat map's colour bar (max(1, p99)): hfr report says where it clips */
+    HfrExrAttr attrs[3] = {{"hfr.config", HFR_EXR_ATTR_STRING, key, 0.0f},
+                           {"hfr.errorUnits", HFR_EXR_ATTR_STRING, "texels (hit uv)", 0.0f},
+                           {"hfr.p99Texels", HFR_EXR_ATTR_FLOAT, NULL, (float)p99_uv}};
+    hfr_exr_write(path, w, h, &ch, 1, attrs, 3, err);
     free(data);
     return err->status;
 }
@@ -177,7 +179,7 @@ HfrStatus hfr_compare_images_write(const char *dir, const char *key, const HfrFr
     if (write_render(path, frame, err) != HFR_OK)
         return err->status;
     path_for(dir, key, "error.exr", path, sizeof path);
-    if (write_error_exr(path, key, w, h, px, err) != HFR_OK)
+    if (write_error_exr(path, key, w, h, px, p99_uv, err) != HFR_OK)
         return err->status;
     path_for(dir, key, "error.png", path, sizeof path);
     if (write_error_png(path, w, h, px, p99_uv, err) != HFR_OK)

@@ -31,7 +31,18 @@ void hfr_report_embed_base64(HfrReportText *t, const unsigned char *data, size_t
     hfr_report_text_append_n(t, chunk, used);
 }
 
-HfrStatus hfr_report_embed_png(HfrReportText *t, const char *path, HfrError *err)
+/* The width its IHDR chunk declares (big-endian, right after the signature and the chunk's
+ * length and type); 0 when the file is too short to hold one. */
+static int png_width(const unsigned char *data, size_t size)
+{
+    if (size < 24 || memcmp(data + 12, "IHDR", 4) != 0)
+        return 0;
+    unsigned long w = (unsigned long)data[16] << 24 | (unsigned long)data[17] << 16 |
+                      (unsigned long)data[18] << 8 | data[19];
+    return w < 1000000 ? (int)w : 0;
+}
+
+HfrStatus hfr_report_embed_png(HfrReportText *t, const char *path, int *width, HfrError *err)
 {
     static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     char *data = NULL;
@@ -42,6 +53,7 @@ HfrStatus hfr_report_embed_png(HfrReportText *t, const char *path, HfrError *err
         free(data);
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: not a PNG file", path);
     }
+    *width = png_width((const unsigned char *)data, size);
     hfr_report_text_append(t, "data:image/png;base64,");
     hfr_report_embed_base64(t, (const unsigned char *)data, size);
     free(data);

@@ -10,8 +10,9 @@
 /* Appends the RFC 4648 base64 of data (with padding, no line breaks). */
 void hfr_report_embed_base64(HfrReportText *t, const unsigned char *data, size_t size);
 /* Appends "data:image/png;base64,..." of the file at path; HFR_ERR_IO when unreadable,
- * HFR_ERR_INPUT when it does not start with the PNG signature. */
-HfrStatus hfr_report_embed_png(HfrReportText *t, const char *path, HfrError *err);
+ * HFR_ERR_INPUT when it does not start with the PNG signature. *width: its pixels across (0
+ * when its header is short). */
+HfrStatus hfr_report_embed_png(HfrReportText *t, const char *path, int *width, HfrError *err);
 
 typedef struct HfrReportFiles {
     char **names; /* file names (not paths), sorted bytewise so the page is deterministic */

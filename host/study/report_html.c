@@ -10,9 +10,11 @@
 #include <string.h>
 
 #include "base/file_util.h"
+#include "io/image_io.h"
 #include "study/compare_images.h"
 #include "study/report_embed.h"
 #include "study/report_summary.h"
+#include "study/report_table.h"
 #include "version.h"
 
 #define PATH_SIZE 4096
@@ -23,9 +25,9 @@ static const char *style =
     "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
     "th,td{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left;vertical-align:top}\n"
     "th{background:#f0f0f0}td.n{text-align:right;font-variant-numeric:tabular-nums}\n"
-    "table.results{font-size:0.8em}tr.all td{background:#f7f7ff;font-weight:bold}\n"
+    "tr.all td{background:#f7f7ff;font-weight:bold}\n"
     "figure{display:inline-block;margin:0.5em 1em 0.5em 0;vertical-align:top}\n"
-    "figure img{max-width:100%;border:1px solid #ddd;image-rendering:pixelated}\n"
+    "figure img{max-width:100%;height:auto;border:1px solid #ddd;image-rendering:pixelated}\n"
     "figure.plot img{image-rendering:auto}figcaption{font-size:0.85em;color:#444}\n"
     ".absent{color:#a40}code{background:#f4f4f4;padding:0 0.2em}nav a{margin-right:1em}\n";
 
@@ -238,18 +240,25 @@ static HfrStatus section_summary(HfrReportText *t, const HfrReportResults *r, Hf
 
 /* ---- images ---- */
 
-/* A figure holding the PNG at path; a file that is not a PNG is skipped with a note. */
+/* A figure holding the PNG at path; a file that is not a PNG is skipped with a note.
+ * zoom_to > 0: shown at the whole multiple of its width nearest below zoom_to pixels, pixels
+ * kept square (CSS pixelated): the heat maps are as small as the frames (160 x 120), and the
+ * file is embedded as compare wrote it rather than scaled here, so the page stays small and
+ * holds the exact pixels. */
 static void figure(HfrReportText *t, const char *path, const char *caption, const char *cls,
-                   HfrReportNotes *notes)
+                   int zoom_to, HfrReportNotes *notes)
 {
     HfrReportText img = {0};
     HfrError img_err;
+    int width = 0;
     hfr_error_clear(&img_err);
-    if (hfr_report_embed_png(&img, path, &img_err) != HFR_OK) {
+    if (hfr_report_embed_png(&img, path, &width, &img_err) != HFR_OK) {
         note(notes, "skipped %s", img_err.message);
     } else {
         hfr_report_text_appendf(t, "<figure class=\"%s\"><img alt=\"", cls);
         hfr_report_text_escape(t, caption);
+        if (zoom_to > 0 && width > 0)
+            hfr_report_text_appendf(t, "\" width=\"%d", width * (zoom_to / width > 1 ? (zoom_to + width / 2) / width : 1));
         hfr_report_text_append(t, "\" src=\"");
         hfr_report_text_append_n(t, img.data ? img.data : "", img.len);
         hfr_report_text_append(t, "\"><figcaption>");
@@ -270,7 +279,7 @@ static HfrStatus folder_figures(HfrReportText *t, const char *dir, const char *s
         return err->status;
     for (int i = 0; i < files.count && err->status == HFR_OK; i++)
         if (join(path, dir, sub, files.names[i], err) == HFR_OK)
-            figure(t, path, files.names[i], cls, notes);
+            figure(t, path, files.names[i], cls, 0, notes);
     *count = files.count;
     hfr_report_embed_list_free(&files);
     return err->status;
@@ -307,12 +316,41 @@ static HfrStatus section_grids(HfrReportText *t, const char *dir, HfrReportNotes
     return HFR_OK;
 }
 
-/* One worst case: its numbers and its heat map and render where compare --images wrote them. */
+#define HEAT_WIDTH 640 /* pixels across a worst case's images are zoomed to (nearest) */
+
+/* What the heat map's colour bar shows: its top is max(1, p99 of the error), so values above
+ * it saturate; the p99 is in the EXR beside the PNG (hfr.p99Texels; folders from before issue
+ * 19 lack it), the true max in the row. */
+static void heat_caption(const char *exr_path, const HfrReportRow *row, char *out, size_t size)
+{
+    HfrExrImage exr;
+    HfrError exr_err;
+    const char *p99_text = NULL;
+    char *end = NULL;
+    double p99 = NAN;
+    hfr_error_clear(&exr_err);
+    int have = hfr_file_exists(exr_path) && hfr_exr_read(exr_path, &exr, &exr_err) == HFR_OK;
+    if (have && (p99_text = hfr_exr_attr(&exr, "hfr.p99Texels")) != NULL)
+        p99 = strtod(p99_text, &end);
+    if (have)
+        hfr_exr_free(&exr);
+    if (!isfinite(p99) || !end || *end)
+        snprintf(out, size, "uv error (texels); colour bar clipped at max(1, p99) (p99 not recorded); "
+                            "max = %.3g", row->max_uv);
+    else if (p99 >= 1.0)
+        snprintf(out, size, "uv error (texels); colour bar clipped at p99 = %.3g; max = %.3g", p99, row->max_uv);
+    else
+        snprintf(out, size, "uv error (texels); colour bar clipped at 1 (p99 = %.3g is under it); max = %.3g",
+                 p99, row->max_uv);
+}
+
+/* One worst case: its numbers, and its heat map, layer mask and render where compare --images
+ * wrote them. */
 static HfrStatus worst_case(HfrReportText *t, const char *dir, const HfrReportRow *row,
                             HfrReportNotes *notes, HfrError *err)
 {
-    static const char *const kinds[] = {"error", "render"};
-    char slug[PATH_SIZE / 2], name[PATH_SIZE], path[PATH_SIZE], label[256];
+    static const char *const kinds[] = {"error", "layer", "render"};
+    char slug[PATH_SIZE / 2], name[PATH_SIZE], path[PATH_SIZE], label[256], caption[512];
     int shown = 0;
     hfr_compare_images_slug(row->config, slug, sizeof slug); /* the name compare gave them */
     hfr_report_summary_label(row, label, sizeof label);
@@ -329,14 +367,21 @@ static HfrStatus worst_case(HfrReportText *t, const char *dir, const HfrReportRo
                             row->layer_pct);
     hfr_report_text_escape(t, row->config);
     hfr_report_text_append(t, "</code></p>\n");
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < 3; k++) {
         snprintf(name, sizeof name, "%s_%s.png", slug, kinds[k]);
         if (join(path, dir, "images", name, err) != HFR_OK)
             return err->status;
-        if (hfr_file_exists(path)) {
-            figure(t, path, kinds[k][0] == 'e' ? "uv error (texels)" : "render", "case", notes);
-            shown++;
+        if (!hfr_file_exists(path))
+            continue;
+        if (k == 0) {
+            snprintf(name, sizeof name, "%s_error.exr", slug);
+            if (join(caption, dir, "images", name, err) != HFR_OK)
+                return err->status;
+            heat_caption(caption, row, caption, sizeof caption);
         }
+        figure(t, path, k == 0 ? caption : k == 1 ? "layer errors (white: off by more than 1 texel)" : "render",
+               "case", HEAT_WIDTH, notes);
+        shown++;
     }
     if (!shown)
         hfr_report_text_append(t, "<p class=\"absent\">No images for this configuration (run "
@@ -356,39 +401,14 @@ static HfrStatus section_worst(HfrReportText *t, const char *dir, const HfrRepor
     return err->status;
 }
 
-/* ---- all rows ---- */
-
-static void section_results(HfrReportText *t, const HfrReportResults *r)
-{
-    int skip = hfr_report_results_column(r, "config");
-    hfr_report_text_append(t, "<h2 id=\"results\">All results</h2>\n<p>One row per configuration, "
-                              "as in <code>results.csv</code> (the <code>config</code> key is the "
-                              "scene, map, angle, technique, steps, refine and size together; "
-                              "units in docs/compare.md).</p>\n<table class=\"results\">\n<tr>");
-    for (int c = 0; c < r->column_count; c++)
-        if (c != skip) {
-            hfr_report_text_append(t, "<th>");
-            hfr_report_text_escape(t, r->columns[c]);
-            hfr_report_text_append(t, "</th>");
-        }
-    hfr_report_text_append(t, "</tr>\n");
-    for (int i = 0; i < r->row_count; i++) {
-        hfr_report_text_append(t, "<tr>");
-        for (int c = 0; c < r->column_count; c++)
-            if (c != skip)
-                cell(t, r->rows[i].fields[c]);
-        hfr_report_text_append(t, "</tr>\n");
-    }
-    hfr_report_text_append(t, "</table>\n");
-}
-
 static void page_head(HfrReportText *t, const char *dir, const HfrReportResults *r)
 {
     hfr_report_text_append(t, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                               "<title>hfr accuracy report: ");
     hfr_report_text_escape(t, dir);
-    hfr_report_text_appendf(t, "</title>\n<style>\n%s</style>\n</head>\n<body>\n"
-                               "<h1>hfr accuracy report</h1>\n<p>Results folder <code>", style);
+    hfr_report_text_appendf(t, "</title>\n<style>\n%s%s</style>\n</head>\n<body>\n"
+                               "<h1>hfr accuracy report</h1>\n<p>Results folder <code>", style,
+                            hfr_report_table_style);
     hfr_report_text_escape(t, dir);
     hfr_report_text_appendf(t, "</code>: %d configurations, measured against the exact reference "
                                "(report by hfr %s).</p>\n<nav><a href=\"#configuration\">Configuration</a>"
@@ -406,7 +426,7 @@ HfrStatus hfr_report_html_build(const char *dir, const HfrReportResults *r, HfrR
         section_plots(page, dir, notes, err) != HFR_OK || section_worst(page, dir, r, notes, err) != HFR_OK ||
         section_grids(page, dir, notes, err) != HFR_OK)
         return err->status;
-    section_results(page, r);
+    hfr_report_table_results(page, r);
     hfr_report_text_append(page, "</body>\n</html>\n");
     if (page->failed)
         return hfr_error_set(err, HFR_ERR_INTERNAL, "report: out of host memory");

@@ -35,13 +35,15 @@ check "text from the results is escaped"
 grep -qF 'relief &lt;demo&gt;, &quot;v1&quot;' report.html || fail "the scene name is not escaped"
 if grep -qF 'relief <demo>' report.html; then fail "raw < from the results in the page"; fi
 
-check "every PNG is embedded, byte for byte, and nothing outside the page is referenced"
+check "every PNG is embedded, byte for byte, and nothing outside the page is referenced (one inline script)"
 n=$(grep -o 'data:image/png;base64,' report.html | wc -l)
-[ "$n" -eq 7 ] || fail "expected 7 embedded PNGs (1 plot, 1 grid, 5 heat maps and renders), got $n"
+[ "$n" -eq 8 ] || fail "expected 8 embedded PNGs (1 plot, 1 grid, 6 heat maps, layer masks and renders), got $n"
 for png in "$FIXTURE"/plots/*.png "$FIXTURE"/grids/*.png "$FIXTURE"/images/*.png; do
     embedded "$png" report.html || fail "$png is not embedded"
 done
-if grep -qiE 'https?://|src="[^d]|href="[^#]|<script|<link' report.html; then
+# one inline script (the table's sorting), none loaded from anywhere
+[ "$(grep -c '<script' report.html)" -eq 1 ] && grep -qF '<script>' report.html || fail "expected one inline <script>"
+if grep -qiE 'https?://|src="[^d]|href="[^#]|<script[^>]|<link' report.html; then
     fail "the page references something outside itself: $(grep -oiE 'https?://[^"]*|src="[^d][^"]*|href="[^#][^"]*' report.html | head -3)"
 fi
 grep -qF 'No images for this configuration' report.html || fail "a worst case without images is not said"
@@ -67,7 +69,7 @@ run "$HFR" report noplots -o skipped.html
 expect_rc 0
 expect_stderr_contains "note: skipped noplots/grids/bogus.png: not a PNG file"
 n=$(grep -o 'data:image/png;base64,' skipped.html | wc -l)
-[ "$n" -eq 5 ] || fail "expected the 5 heat maps and renders only, got $n images"
+[ "$n" -eq 6 ] || fail "expected the 6 heat maps, layer masks and renders only, got $n images"
 run "$HFR" report noplots -o quiet.html --quiet
 expect_rc 0
 expect_stderr_empty
@@ -141,4 +143,14 @@ expect_one_line_stderr "-o needs a value"
 run "$HFR" report --help
 expect_rc 0
 grep -qF 'usage: hfr report RESULTS_DIR' "$OUT_FILE" || fail "no usage"
+check "worst cases: heat maps zoomed (nearest) to about 640 px, the colour bar's clip said, layer masks shown"
+# the fixture's images are 4 x 3: a whole multiple, 160 times, keeps their pixels square
+[ "$(grep -o '<figure class="case"><img alt="[^"]*" width="640"' report.html | wc -l)" -eq 6 ] ||
+    fail "expected 6 worst-case images 640 px wide: $(grep -o '<figure class="case"><img alt="[^"]*"[^s]*' report.html)"
+grep -qF 'image-rendering:pixelated' report.html || fail "images are not drawn nearest-neighbour"
+grep -qF 'alt="layer errors (white: off by more than 1 texel)"' report.html || fail "the layer mask is not shown"
+# the fixture has no EXR beside its heat maps, so its p99 is not known; the max is the row's
+grep -qF 'colour bar clipped at max(1, p99) (p99 not recorded); max = 56.2<' report.html ||
+    fail "the heat map's caption does not say where its colour bar clips"
+
 pass

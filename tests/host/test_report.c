@@ -129,7 +129,7 @@ static void test_fixture(const char *data)
         CHECK(r.rows[worst[i - 1]].max_uv >= r.rows[worst[i]].max_uv);
     char slug[512];
     hfr_compare_images_slug(r.rows[worst[0]].config, slug, sizeof slug); /* its images' name */
-    CHECK(strncmp(slug, "relief__demo____v1__bricks_30_parallax___64x48-", 47) == 0 && strlen(slug) == 63);
+    CHECK(strncmp(slug, "relief__demo____v1_-bricks-parallax-a30-64x48-", 46) == 0 && strlen(slug) == 58);
     hfr_report_results_free(&r);
 }
 
@@ -157,15 +157,19 @@ static void test_listing(const char *data)
     HfrError err;
     hfr_error_clear(&err);
     CHECK(hfr_report_embed_list(dir, &files, &err) == HFR_OK);
-    CHECK(files.count == 5);
+    CHECK(files.count == 6);
     for (int i = 1; i < files.count; i++)
         CHECK(strcmp(files.names[i - 1], files.names[i]) < 0);
     hfr_report_embed_list_free(&files);
     CHECK(hfr_report_embed_list("/nonexistent", &files, &err) == HFR_OK && files.count == 0);
     snprintf(dir, sizeof dir, "%s/results/results.csv", data);
     HfrReportText t = {0};
-    CHECK(hfr_report_embed_png(&t, dir, &err) == HFR_ERR_INPUT);
+    int width = -1;
+    CHECK(hfr_report_embed_png(&t, dir, &width, &err) == HFR_ERR_INPUT);
     CHECK_STR_CONTAINS(err.message, "not a PNG file");
+    snprintf(dir, sizeof dir, "%s/results/images/relief__demo____v1_-sine-parallax-a30-64x48-ab17fd533087_error.png", data);
+    hfr_report_text_free(&t);
+    CHECK(hfr_report_embed_png(&t, dir, &width, &err) == HFR_OK && width == 4); /* read from its IHDR */
     hfr_report_text_free(&t);
 }
 
