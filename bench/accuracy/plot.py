@@ -5,9 +5,10 @@ Reads RESULTS_DIR/results.csv (written by `hfr compare`, columns in docs/compare
 PNGs into DIR (default RESULTS_DIR/plots, where `hfr report` embeds them):
 
   rms_vs_fetches.png         RMS uv error vs mean fetches per pixel (log-log), a row of views
-                             per map: pom per secant:N, relief per binary:N, steep as the baseline
+                             per map: one series per technique and refinement (pom secant:1, ...)
   rms_vs_fetches_<map>.png   the same for one map (only when there are several maps)
-  layer_errors_vs_steps.png  % of pixels off by more than a texel vs linear steps, per angle
+  layer_errors_vs_steps.png  % of pixels off by more than a texel vs linear steps, a panel per
+                             view, one series per technique and refinement (steep none, ...)
   error_vs_angle.png         RMS uv error vs view angle for the presets
 
 A plot whose columns or techniques are absent is skipped with a note. Output is deterministic:
@@ -157,7 +158,7 @@ def draw_rms_vs_fetches(ax, rows, title):
     steep = family_curves(rows, "steep")
     for name, pts in sorted(steep.items()):
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "--", marker="x", color="0.25",
-                label="steep (no refinement)")
+                label=series_name("steep", name))
         drawn += 1
     ax.axhline(GOOD_RMS, color="0.6", linewidth=0.8, linestyle=":", label=f"{GOOD_RMS} texel")
     ax.set_xscale("log")
@@ -185,7 +186,9 @@ def rms_vs_fetches_figure(rows, groups, path):
                 ax.set_visible(False)
                 continue
             view = [r for r in rows if r["map"] == m and r["angle"] == angles[j]]
-            drawn += draw_rms_vs_fetches(ax, view, f"map {m}, view {angles[j]:g}\u00b0")
+            names = ", ".join(t for t in ("pom", "relief", "steep") if any(r["technique"] == t for r in view))
+            drawn += draw_rms_vs_fetches(ax, view, f"{names or 'no searches'} by refinement: map {m}, "
+                                                   f"view {angles[j]:g}\u00b0")
     if drawn:
         save(fig, path)
     else:
@@ -206,46 +209,58 @@ def plot_rms_vs_fetches(rows, columns, out):
             rms_vs_fetches_figure(rows, [g], os.path.join(out, f"rms_vs_fetches_{slug(g[0])}.png"))
 
 
-def layer_technique(rows):
-    """steep: its layer errors are the linear search's alone. Else the family with the most rows."""
-    counts = Counter(r["technique"] for r in rows if r["technique"] in ("steep", "pom", "relief"))
-    if counts["steep"]:
-        return "steep"
-    return max(sorted(counts), key=lambda t: counts[t]) if counts else None
+SEARCHES = ("steep", "pom", "relief")
+
+
+def series_name(technique, refine):
+    return f"{technique} {refine or 'none'}"
+
+
+def layer_series(view):
+    """{(technique, refine): {steps: layer %}} of the searching techniques at fixed step counts:
+    one series per refinement, never a minimum over refinements."""
+    series = defaultdict(dict)
+    for r in view:
+        n, v = steps_count(r["steps"]), number(r["layer_error_pct"])
+        if r["technique"] in SEARCHES and n and not math.isnan(v):
+            series[(r["technique"], r["refine"] or "none")][n] = v
+    order = {t: i for i, t in enumerate(SEARCHES)}
+    return sorted(series.items(), key=lambda kv: (order[kv[0][0]], refine_order(kv[0][1])))
 
 
 def plot_layer_errors(rows, columns, out):
     if not {"layer_error_pct", "steps"} <= columns:
         return note("layer_errors_vs_steps: needs layer_error_pct and steps; skipped")
-    technique = layer_technique(rows)
-    if not technique:
+    if not any(r["technique"] in SEARCHES for r in rows):
         return note("layer_errors_vs_steps: no steep, pom or relief rows; skipped")
-    groups = views(rows)
-    fig, axes = plt.subplots(1, len(groups), figsize=(CELL[0] * len(groups), CELL[1]), squeeze=False)
+    groups = [g for g in views(rows) if g[1]]
+    ncols = max(len(angles) for _, angles in groups)
+    fig, axes = plt.subplots(len(groups), ncols, figsize=(CELL[0] * ncols, CELL[1] * len(groups)),
+                             squeeze=False)
     drawn = 0
-    for ax, (m, angles) in zip(axes[0], groups):
-        ticks = set()
-        for angle in angles:
-            pts = defaultdict(list)  # steps -> layer % (pom/relief: over their refine values)
-            for r in rows:
-                n = steps_count(r["steps"])
-                if r["technique"] == technique and r["map"] == m and r["angle"] == angle and n:
-                    if not math.isnan(number(r["layer_error_pct"])):
-                        pts[n].append(number(r["layer_error_pct"]))
-            if pts:
+    for i, (m, angles) in enumerate(groups):
+        for j in range(ncols):
+            ax = axes[i][j]
+            if j >= len(angles):
+                ax.set_visible(False)
+                continue
+            series = layer_series([r for r in rows if r["map"] == m and r["angle"] == angles[j]])
+            ticks = set()
+            for (technique, refine), pts in series:
                 xs = sorted(pts)
                 ticks.update(xs)
-                ax.plot(xs, [min(pts[x]) for x in xs], "-o", label=f"{angle:g}\u00b0")
+                ax.plot(xs, [pts[x] for x in xs], "-o", label=series_name(technique, refine))
                 drawn += 1
-        ax.set_xscale("log", base=2)
-        ax.set_xticks(sorted(ticks), [str(t) for t in sorted(ticks)])
-        ax.xaxis.set_minor_locator(ticker.NullLocator())
-        ax.set_xlabel("linear search steps")
-        ax.set_ylabel("layer errors (% of pixels off by > 1 texel)")
-        ax.set_title(f"{technique}, map {m}", fontsize=10)
-        ax.grid(True, linewidth=0.3)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(title="view angle", fontsize=7)
+            techniques = ", ".join(dict.fromkeys(t for (t, _), _ in series)) or "no searches"
+            ax.set_xscale("log", base=2)
+            ax.set_xticks(sorted(ticks), [str(t) for t in sorted(ticks)])
+            ax.xaxis.set_minor_locator(ticker.NullLocator())
+            ax.set_xlabel("linear search steps")
+            ax.set_ylabel("layer errors (% of pixels off by > 1 texel)")
+            ax.set_title(f"{techniques} by refinement: map {m}, view {angles[j]:g}\u00b0", fontsize=9)
+            ax.grid(True, linewidth=0.3)
+            if series:
+                ax.legend(title="technique refinement", fontsize=7)
     if not drawn:
         plt.close(fig)
         return note("layer_errors_vs_steps: no rows with a fixed step count; skipped")
