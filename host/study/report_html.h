@@ -1,4 +1,4 @@
-/* hfr report: the one self-contained HTML page (inline CSS, images as data: URIs, no scripts,
+/* hfr report: the one self-contained HTML page (inline CSS and one inline script, images as data: URIs,
  * no external references), so that it reads offline from a file:// URL or an attachment. */
 #ifndef HFR_REPORT_HTML_H
 #define HFR_REPORT_HTML_H
