@@ -13,6 +13,7 @@ add_library(hfr_base STATIC
   base/file_util.c
   base/text_buffer.c
   base/path_print.c
+  base/path_relative.c
   base/checked_file.c
   base/proc_memory.c
   base/host_memory.c
@@ -84,12 +85,14 @@ add_library(hfr_core_base STATIC
   study/compare_metrics.c
   study/compare_results.c
   study/compare_images.c
+  study/compare_image_name.c
   study/compare_lock.c
   study/report_results.c
   study/report_text.c
   study/report_embed.c
   study/report_summary.c
   study/report_html.c
+  study/report_table.c
   bench/bench_cases.c
   bench/bench_run.c
   bench/bench_lanes.c
