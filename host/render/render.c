@@ -15,6 +15,7 @@
 #include "cl/kernel_variant.h"
 #include "cl/simd_width.h"
 #include "base/progress.h"
+#include "render/cpu_strips.h"
 #include "render/frame_budget.h"
 #include "render/lane_counts.h"
 #include "render/render_params.h"
@@ -227,23 +228,54 @@ void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_
     extent[1] = (rows + HFR_SIMD_ROWS - 1) / HFR_SIMD_ROWS * HFR_SIMD_ROWS; /* whole blocks */
 }
 
+/* Pixels are the progress's unit: a tile's or a strip's are done once render_tile returns. */
+static HfrStatus render_grid(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                             const size_t tile[2], HfrFrame *frame, HfrProgress *progress,
+                             HfrError *err)
+{
+    size_t w = (size_t)frame->width, h = (size_t)frame->height;
+    double done = 0;
+    for (size_t y = 0; y < h && err->status == HFR_OK; y += tile[1])
+        for (size_t x = 0; x < w && err->status == HFR_OK; x += tile[0]) {
+            size_t origin[2] = {x, y};
+            size_t size[2] = {w - x < tile[0] ? w - x : tile[0], h - y < tile[1] ? h - y : tile[1]};
+            if (render_tile(ctx, d, p, origin, size, frame, err) == HFR_OK)
+                hfr_progress_update(progress, done += (double)size[0] * (double)size[1]);
+        }
+    return err->status;
+}
+
+/* A CPU device's whole-row strips, each sized from the ones before it (cpu_strips.h). */
+static HfrStatus render_strips(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                               int fixed_rows, HfrFrame *frame, HfrProgress *progress, HfrError *err)
+{
+    HfrCpuStrips strips;
+    hfr_cpu_strips_init(&strips, frame->height, HFR_SIMD_ROWS, hfr_cpu_strips_target(), fixed_rows);
+    for (int row = 0; row < frame->height && err->status == HFR_OK;) {
+        int rows = hfr_cpu_strips_rows(&strips, row);
+        size_t origin[2] = {0, (size_t)row}, size[2] = {(size_t)frame->width, (size_t)rows};
+        double t0 = hfr_clock_seconds();
+        if (render_tile(ctx, d, p, origin, size, frame, err) != HFR_OK)
+            break;
+        hfr_cpu_strips_done(&strips, row, rows, hfr_clock_seconds() - t0);
+        row += rows;
+        hfr_progress_update(progress, (double)row * (double)frame->width);
+    }
+    return err->status;
+}
+
 static HfrStatus render_tiles(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
                               const HfrRenderOptions *opt, HfrFrame *frame, HfrError *err)
 {
     size_t tile[2];
     hfr_render_tile_extent(ctx->device.type, frame->width, opt->tile_size, tile);
-    size_t w = (size_t)frame->width, h = (size_t)frame->height;
-    int tiles_x = (int)((w + tile[0] - 1) / tile[0]), tiles_y = (int)((h + tile[1] - 1) / tile[1]);
     HfrProgress progress;
-    hfr_progress_begin(&progress, "render", tiles_x * tiles_y, opt->quiet, opt->force_progress);
-    for (int ty = 0; ty < tiles_y && err->status == HFR_OK; ty++)
-        for (int tx = 0; tx < tiles_x && err->status == HFR_OK; tx++) {
-            size_t origin[2] = {(size_t)tx * tile[0], (size_t)ty * tile[1]};
-            size_t size[2] = {w - origin[0] < tile[0] ? w - origin[0] : tile[0],
-                              h - origin[1] < tile[1] ? h - origin[1] : tile[1]};
-            if (render_tile(ctx, d, p, origin, size, frame, err) == HFR_OK)
-                hfr_progress_update(&progress, ty * tiles_x + tx + 1);
-        }
+    hfr_progress_begin(&progress, "render", "px", (double)frame->width * (double)frame->height,
+                       opt->quiet, opt->force_progress);
+    if (opt->tile_size <= 0 && (ctx->device.type & CL_DEVICE_TYPE_CPU))
+        render_strips(ctx, d, p, (int)tile[1], frame, &progress, err);
+    else
+        render_grid(ctx, d, p, tile, frame, &progress, err);
     hfr_progress_end(&progress);
     return err->status;
 }
