@@ -22,6 +22,11 @@ void hfr_progress_begin(HfrProgress *p, const char *label, const char *unit, dou
     p->start = p->last_line = p->clock();
 }
 
+int hfr_progress_wanted(int quiet, int force)
+{
+    return !quiet && (force || isatty(STDERR_FILENO));
+}
+
 void hfr_progress_time(char *out, size_t size, double seconds)
 {
     long s = seconds > 0 ? (long)(seconds + 0.5) : 0;
@@ -106,6 +111,18 @@ void hfr_progress_update(HfrProgress *p, double done)
     p->last_decile = decile;
     p->last_line = now;
     show(p, elapsed);
+}
+
+void hfr_progress_print(HfrProgress *p, const char *line)
+{
+    int redraw = p->shown && p->tty;
+    if (redraw) /* the bar's line cleared first */
+        fprintf(p->out, "\r%-*s\r", HFR_PROGRESS_WIDTH, "");
+    fprintf(p->out, "%s\n", line);
+    if (redraw)
+        show(p, p->clock() - p->start);
+    else
+        fflush(p->out);
 }
 
 void hfr_progress_end(HfrProgress *p)

@@ -25,8 +25,15 @@ void hfr_progress_begin(HfrProgress *p, const char *label, const char *unit, dou
                         int quiet, int force);
 /* done of total, in the unit: shown if due. */
 void hfr_progress_update(HfrProgress *p, double done);
+/* A line of the command's own (a configuration's result) while the bar runs: on a terminal,
+ * above the bar, which is drawn again under it. */
+void hfr_progress_print(HfrProgress *p, const char *line);
 /* Ends the bar's line on a terminal. */
 void hfr_progress_end(HfrProgress *p);
+
+/* Whether progress shows at all: not --quiet, and stderr a terminal or forced (--progress);
+ * for a command's own lines beside the bar (render's output phase). */
+int hfr_progress_wanted(int quiet, int force);
 
 /* The line for done of total after elapsed seconds: "render [=====     ]  42% 3.5/8.3 Mpx,
  * 0:03 elapsed, ETA 0:05"; bar 0 leaves the bar out ("render: 42% ..."). At most

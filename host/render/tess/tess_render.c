@@ -6,6 +6,7 @@
 
 #include "cl/cl_launch.h"
 #include "base/proc_memory.h"
+#include "base/progress.h"
 #include "render/tess/tess_plan.h"
 #include "render/tess/tess_stages.h"
 #include "shared/hfr_limits.h"
@@ -119,7 +120,8 @@ static void record(const HfrTessPlan *plan, cl_uint covered, HfrFrame *frame)
 }
 
 static HfrStatus run(HfrClContext *ctx, TessDevice *d, const HfrTessPlan *plan, const HfrRenderParams *p,
-                     const HfrFrameBuffers *b, HfrFrame *frame, HfrError *err)
+                     const HfrFrameBuffers *b, const HfrRenderOptions *opt, HfrFrame *frame,
+                     HfrError *err)
 {
     HfrTessStats *s = &frame->tess;
     HfrTessLaunch l[3] = {{ctx->queue, 0, {0, 0}, &s->tessellate_ms},
@@ -127,9 +129,17 @@ static HfrStatus run(HfrClContext *ctx, TessDevice *d, const HfrTessPlan *plan, 
                           {ctx->queue, 0, {0, 0}, &s->resolve_ms}};
     if (hfr_stage_resolve_clear(&l[2], &d->k, &p->camera, b->hits, d->raster.vis, err))
         return err->status;
-    for (int c = 0; c < plan->chunk_count; c++)
-        if (render_chunk(ctx, d, p, b, &plan->chunks[c], l, err))
-            return err->status;
+    /* the chunks' launches wait for their kernels (tess_kernels.c): a chunk done is counted */
+    HfrProgress progress;
+    hfr_progress_begin(&progress, "tessellate", "tri", (double)plan->triangles, opt->quiet,
+                       opt->force_progress);
+    double done = 0;
+    for (int c = 0; c < plan->chunk_count && err->status == HFR_OK; c++)
+        if (render_chunk(ctx, d, p, b, &plan->chunks[c], l, err) == HFR_OK)
+            hfr_progress_update(&progress, done += (double)plan->chunks[c].triangle_count);
+    hfr_progress_end(&progress);
+    if (err->status != HFR_OK)
+        return err->status;
     cl_uint covered = 0;
     if (hfr_stage_resolve_fetches(&l[2], &d->k, ctx->context, &p->camera, d->raster.vis, b->hits,
                                   (double)plan->vertices, &covered, err) == HFR_OK)
@@ -152,7 +162,7 @@ HfrStatus hfr_tess_render_hits(HfrClContext *ctx, const HfrScene *scene, const H
     note_plan(opt, &o, &plan);
     if (hfr_tess_kernels_create(ctx, !opt->no_cache, &d.k, &frame->build_seconds, err) == HFR_OK &&
         allocate(ctx, &plan, p, &d, err) == HFR_OK)
-        run(ctx, &d, &plan, p, b, frame, err);
+        run(ctx, &d, &plan, p, b, opt, frame, err);
     hfr_proc_memory_sample_anon(); /* the micro-geometry and raster buffers beside the frame's */
     release(&d);
     hfr_tess_plan_free(&plan);
