@@ -66,6 +66,7 @@ add_library(hfr_core_base STATIC
   render/lane_counts.c
   render/render.c
   render/cpu_strips.c
+  render/render_plan.c
   render/render_output.c
   render/stage_primary.c
   render/stage_march.c

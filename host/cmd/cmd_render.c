@@ -11,8 +11,10 @@
 #include "io/image_io.h"
 #include "render/native_render.h"
 #include "base/proc_memory.h"
+#include "base/progress.h"
 #include "render/render.h"
 #include "render/render_output.h"
+#include "render/render_plan.h"
 #include "render/texture_cache.h"
 #include "scene/scene.h"
 #include "scene/scene_warnings.h"
@@ -65,13 +67,27 @@ static void print_note(void *user, int warning, const char *line)
 
 static void print_warning(void *user, const char *line) { print_note(user, 1, line); }
 
-static void print_verbose(const HfrScene *s, const HfrClDevice *device, const HfrFrame *f)
+/* --verbose, before the work: the device, the scene and technique, and the plan (render_plan.h).
+ * The plan's estimate fails only where the render itself will, with its own line: left out. */
+static void print_plan(const HfrScene *s, const HfrClDevice *device, int native,
+                       const HfrRenderOptions *opt)
 {
     fprintf(stderr, "device: %s (%s, driver %s)\n", device->name, device->platform_name,
             device->driver_version);
     char technique[512];
     hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
     fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
+    static HfrError e; /* large: off the stack */
+    hfr_error_clear(&e);
+    char plan[512];
+    if (hfr_render_plan_describe(s, native ? NULL : device, opt, plan, sizeof plan, &e) == HFR_OK)
+        fprintf(stderr, "%s\n", plan);
+    fflush(stderr);
+}
+
+/* --verbose, after the frame: what it took. */
+static void print_verbose(const HfrScene *s, const HfrFrame *f)
+{
     fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
             f->build_from_cache ? "from cache" : "compiled");
     for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
@@ -206,10 +222,20 @@ static void name_final_file(HfrError *err, const char *tmp, const char *final_pa
     snprintf(at, sizeof err->message - (size_t)(at - err->message), "%s%s", final_path, rest);
 }
 
+/* The output phase, after the bar's 100 %: writing a 4K EXR takes seconds. */
+static void writing(int announce, const char *path, const char *what)
+{
+    if (!announce)
+        return;
+    fprintf(stderr, "render: writing %s (%s)\n", path, what);
+    fflush(stderr);
+}
+
 /* The EXR first (it needs the hit buffer), then the hit buffer goes and the PNG is written from
  * the colour alone. */
-static HfrStatus write_outputs(const char *png, const char *exr, int bits, HfrFrame *frame,
-                               const HfrScene *scene, const HfrOutputMeta *meta, HfrError *err)
+static HfrStatus write_outputs(const char *png, const char *exr, int bits, int announce,
+                               HfrFrame *frame, const HfrScene *scene, const HfrOutputMeta *meta,
+                               HfrError *err)
 {
     char png_tmp[4096] = "", exr_tmp[4096] = "";
     int tracked = 0;
@@ -218,11 +244,13 @@ static HfrStatus write_outputs(const char *png, const char *exr, int bits, HfrFr
         return err->status;
     if (exr && hfr_file_temp_name(exr, exr_tmp, sizeof exr_tmp, err) == HFR_OK) {
         hfr_file_track_temp(exr_tmp), tracked++;
+        writing(announce, exr, "the EXR, every AOV");
         hfr_render_output_exr(exr_tmp, frame, scene, meta, err);
     }
     hfr_render_frame_drop_hits(frame);
     if (png && err->status == HFR_OK && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
         hfr_file_track_temp(png_tmp), tracked++;
+        writing(announce, png, "the image");
         hfr_render_output_image(png_tmp, frame, bits ? bits : 8, err);
     }
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
@@ -279,16 +307,22 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
                             .tile_size = args.tile, .note = print_note, .note_user = &level};
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
+        if (args.verbose)
+            print_plan(&scene, &ctx.device, 1, &opt);
         hfr_native_render_frame(&scene, &opt, &frame, err);
     } else if (hfr_cl_runtime_open(args.device, &ctx, err) == HFR_OK) {
+        if (args.verbose)
+            print_plan(&scene, &ctx.device, 0, &opt);
         hfr_render_frame(&ctx, &scene, &opt, &frame, err);
         hfr_texture_cache_forget(&ctx); /* one frame: no later one to keep them for */
     }
     if (err->status == HFR_OK) {
         if (args.verbose)
-            print_verbose(&scene, &ctx.device, &frame);
+            print_verbose(&scene, &frame);
         HfrOutputMeta meta = {command_line, &ctx.device};
-        write_outputs(png, exr, args.bits, &frame, &scene, &meta, err);
+        /* announced where the progress is shown: a terminal, or --progress */
+        write_outputs(png, exr, args.bits, hfr_progress_wanted(args.quiet, args.progress), &frame,
+                      &scene, &meta, err);
         hfr_render_frame_free(&frame);
     }
     hfr_cl_runtime_close(&ctx);
