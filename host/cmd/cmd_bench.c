@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "base/progress.h"
 #include "bench/bench_baselines.h"
 #include "bench/bench_report.h"
 #include "base/clock.h"
@@ -112,16 +113,19 @@ static HfrStatus load_case_scene(const BenchArgs *a, const HfrBenchCase *c, HfrS
     return hfr_scene_load(a->scene_paths[c->scene], sets, n, scene, err);
 }
 
-static void print_case(const BenchArgs *a, const HfrBenchResult *r)
+/* The case's line, above the bar. */
+static void print_case(const BenchArgs *a, HfrProgress *bar, const HfrBenchResult *r)
 {
     if (a->quiet)
         return;
+    char line[512];
     if (!r->cl.available)
-        fprintf(stderr, "bench: %-44s %s\n", r->c.label, r->cl.note);
+        snprintf(line, sizeof line, "bench: %-44s %s", r->c.label, r->cl.note);
     else
-        fprintf(stderr, "bench: %-44s wall %8.1f ms, kernels %8.1f ms%s%s%s\n", r->c.label,
-                r->cl.median.wall_ms, r->cl.median.kernels_ms, r->c.native ? ", + native" : "",
-                r->peer.available ? ", + " : "", r->peer.available ? r->peer_case.label : "");
+        snprintf(line, sizeof line, "bench: %-44s wall %8.1f ms, kernels %8.1f ms%s%s%s", r->c.label,
+                 r->cl.median.wall_ms, r->cl.median.kernels_ms, r->c.native ? ", + native" : "",
+                 r->peer.available ? ", + " : "", r->peer.available ? r->peer_case.label : "");
+    hfr_progress_print(bar, line);
 }
 
 /* The cases index[0..n) measured together in rotation (one case, or a group: HfrBenchCase.group). */
@@ -159,18 +163,16 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
         hfr_bench_run_rotation(ctx, jobs, n, runs, err);
     for (int k = 0; k < opened; k++)
         hfr_bench_baselines_end(&baselines[k]);
-    if (err->status != HFR_OK)
-        return err->status;
-    for (int k = 0; k < n; k++)
-        print_case(a, &results[index[k]]);
-    return HFR_OK;
+    return err->status;
 }
 
 /* Every case once, a group's cases together where its first case comes in the plan. */
 static HfrStatus run_plan(HfrClContext *ctx, const BenchArgs *a, const HfrBenchPlan *plan,
                           HfrBenchResult *results, HfrError *err)
 {
-    int done[HFR_BENCH_MAX_CASES] = {0};
+    int done[HFR_BENCH_MAX_CASES] = {0}, measured = 0;
+    HfrProgress bar;
+    hfr_progress_begin(&bar, "bench", "cases", plan->count, a->quiet, 0);
     for (int i = 0; i < plan->count && err->status == HFR_OK; i++) {
         if (done[i])
             continue;
@@ -178,8 +180,13 @@ static HfrStatus run_plan(HfrClContext *ctx, const BenchArgs *a, const HfrBenchP
         for (int k = i; k < plan->count && n < HFR_BENCH_MAX_GROUP; k++)
             if (k == i || (plan->cases[i].group && plan->cases[k].group == plan->cases[i].group))
                 index[n++] = k, done[k] = 1;
-        run_cases(ctx, a, plan, index, n, results, err);
+        if (run_cases(ctx, a, plan, index, n, results, err) != HFR_OK)
+            break;
+        for (int k = 0; k < n; k++)
+            print_case(a, &bar, &results[index[k]]);
+        hfr_progress_update(&bar, measured += n);
     }
+    hfr_progress_end(&bar);
     return err->status;
 }
 

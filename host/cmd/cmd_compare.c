@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/progress.h"
 #include "cl/cl_build.h"
 #include "cl/cl_runtime.h"
 #include "cmd/commands.h"
@@ -54,6 +55,8 @@ typedef struct Run {
     HfrCompareLock lock; /* held from before the results are read until the run ends */
     char images_dir[4200];
     int total, done; /* configurations in the sweep, and passed so far */
+    HfrProgress bar;  /* in the configurations to measure: the ones resumed take no time */
+    int measured;
 } Run;
 
 /* ---- overrides ---------------------------------------------------------------------------- */
@@ -248,15 +251,22 @@ static double technique_ms(const HfrFrame *f)
 /* Every kernel of the frame: what one frame of the technique costs on the device. */
 static double frame_ms(const HfrFrame *f) { return f->primary_ms + f->shade_ms + technique_ms(f); }
 
-static void progress(const Run *run, const char *key, const HfrCompareStats *s, double ms)
+/* A configuration's line, above the bar; a measured one moves the bar. */
+static void progress(Run *run, const char *key, const HfrCompareStats *s, double ms)
 {
     if (run->args->quiet)
         return;
+    char line[2 * HFR_COMPARE_KEY_MAX];
     if (!s)
-        fprintf(stderr, "compare: [%d/%d] %s: in the results, skipped\n", run->done, run->total, key);
+        snprintf(line, sizeof line, "compare: [%d/%d] %s: in the results, skipped", run->done,
+                 run->total, key);
     else
-        fprintf(stderr, "compare: [%d/%d] %s: rms %.4g texels, layers %.3g %%, silhouette %.3g %%, %.3f ms\n",
-                run->done, run->total, key, s->rms_uv, s->layer_pct, s->silhouette_pct, ms);
+        snprintf(line, sizeof line, "compare: [%d/%d] %s: rms %.4g texels, layers %.3g %%, "
+                 "silhouette %.3g %%, %.3f ms", run->done, run->total, key, s->rms_uv,
+                 s->layer_pct, s->silhouette_pct, ms);
+    hfr_progress_print(&run->bar, line);
+    if (s)
+        hfr_progress_update(&run->bar, ++run->measured);
 }
 
 static HfrStatus measure(Run *run, const Source *src, const HfrFrame *ref, const HfrFrame *test,
@@ -390,9 +400,17 @@ static HfrStatus run_all(Run *run, HfrError *err)
     const HfrCompareArgs *a = run->args;
     int angles = a->angle_count ? a->angle_count : 1;
     run->total = run->source_count * angles * run->config_count;
+    int to_measure = 0;
+    for (int s = 0; s < run->source_count; s++)
+        for (int i = 0; i < angles; i++) {
+            HfrCompareView v = view_of(run, &run->sources[s], a->angle_count ? a->angles[i] : 0.0);
+            to_measure += pending(run, &v);
+        }
+    hfr_progress_begin(&run->bar, "compare", "configurations", to_measure, a->quiet, a->progress);
     for (int s = 0; s < run->source_count && err->status == HFR_OK; s++)
         for (int i = 0; i < angles && err->status == HFR_OK; i++)
             run_view(run, &run->sources[s], a->angle_count ? a->angles[i] : 0.0, err);
+    hfr_progress_end(&run->bar);
     return err->status;
 }
 

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "base/progress.h"
 #include "cl/cl_build.h"
 #include "cl/cl_runtime.h"
 #include "base/path_print.h"
@@ -25,7 +26,8 @@
 #define DEFAULT_SIZE_OF(x) TEXT(x)
 #define DEFAULT_SIZE DEFAULT_SIZE_OF(HFR_GEN_DEFAULT_SIZE)
 
-enum { OPT_OUTPUT = 1, OPT_SIZE, OPT_SEED, OPT_SET, OPT_DEVICE, OPT_LIST, OPT_VERBOSE, OPT_NO_CACHE };
+enum { OPT_OUTPUT = 1, OPT_SIZE, OPT_SEED, OPT_SET, OPT_DEVICE, OPT_LIST, OPT_VERBOSE, OPT_NO_CACHE,
+       OPT_QUIET, OPT_PROGRESS };
 
 static const HfrCliOption gen_options[] = {
     {"output", 'o', "DIR", "the folder to write into; missing folders are made (required)", NULL,
@@ -38,6 +40,9 @@ static const HfrCliOption gen_options[] = {
     {"list", 0, NULL, "list the patterns, their parameters and defaults", NULL, OPT_LIST},
     {"no-cache", 0, NULL, "neither read nor write the kernel cache", NULL, OPT_NO_CACHE},
     {"verbose", 'v', NULL, "print the device, the build and each pattern's time", NULL, OPT_VERBOSE},
+    {"progress", 0, NULL, "show the progress bar even when stderr is not a terminal", NULL,
+     OPT_PROGRESS},
+    {"quiet", 'q', NULL, "no progress", NULL, OPT_QUIET},
 };
 
 const HfrCliCommand hfr_cli_gen = {
@@ -53,7 +58,7 @@ typedef struct GenArgs {
     int size;
     hfr_uint seed;
     const char *sets[MAX_SETS];
-    int set_count, list, help, verbose, no_cache;
+    int set_count, list, help, verbose, no_cache, quiet, progress;
 } GenArgs;
 
 /* Whole-string integer in [lo, hi]. */
@@ -98,6 +103,8 @@ static HfrStatus gen_option(void *user, int id, const char *v, HfrError *err)
     case OPT_LIST: a->list = 1; break;
     case OPT_VERBOSE: a->verbose = 1; break;
     case OPT_NO_CACHE: a->no_cache = 1; break;
+    case OPT_QUIET: a->quiet = 1; break;
+    case OPT_PROGRESS: a->progress = 1; break;
     default:
         if (a->set_count == MAX_SETS)
             return hfr_error_set(err, HFR_ERR_INPUT, "gen: more than %d --set options", MAX_SETS);
@@ -131,6 +138,9 @@ static HfrStatus gen_one(HfrClContext *ctx, const HfrGenDevice *dev, const HfrGe
         return err->status;
     static char paths[HFR_GEN_OUTPUT_FILES][HFR_GEN_OUTPUT_PATH_MAX];
     int written = 0;
+    if (hfr_progress_wanted(a->quiet, a->progress)) /* the output phase, said */
+        fprintf(stderr, "gen: writing %s/%s_* (%d files)\n", a->out_dir,
+                hfr_gen_patterns_get(p->pattern)->name, HFR_GEN_OUTPUT_FILES);
     hfr_gen_output_write(a->out_dir, hfr_gen_patterns_get(p->pattern)->name, &maps, description,
                          paths, &written, err);
     for (int k = 0; k < written; k++)
@@ -156,8 +166,12 @@ static HfrStatus generate(const GenArgs *a, const HfrGenParams *params, int coun
             fprintf(stderr, "gen: device %s (%s); kernel build %.3f s (%s)\n", ctx.device.name,
                     ctx.device.platform_name, dev.build_seconds,
                     dev.build_from_cache ? "from cache" : "compiled");
+        HfrProgress bar;
+        hfr_progress_begin(&bar, "gen", "patterns", count, a->quiet, a->progress);
         for (int q = 0; q < count && err->status == HFR_OK; q++)
-            gen_one(&ctx, &dev, &params[q], a, err);
+            if (gen_one(&ctx, &dev, &params[q], a, err) == HFR_OK)
+                hfr_progress_update(&bar, q + 1);
+        hfr_progress_end(&bar);
         hfr_gen_device_close(&dev);
     }
     hfr_cl_runtime_close(&ctx);

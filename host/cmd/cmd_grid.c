@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/progress.h"
 #include "cl/cl_runtime.h"
 #include "cmd/cli_args.h"
 #include "cmd/commands.h"
@@ -22,6 +23,8 @@ static const HfrCliOption grid_options[] = {
     {"techniques", 0, "A,B,...", "the cells' techniques, in order",
      "every technique", OPT_TECHNIQUES},
     {"columns", 0, "N", "cells a row, in [1, 16]", "4", OPT_COLUMNS},
+    {"progress", 0, NULL, "show the progress bar even when stderr is not a terminal", NULL,
+     HFR_OPT_PROGRESS},
 };
 
 const HfrCliCommand hfr_cli_grid = {
@@ -172,6 +175,18 @@ static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, Hf
     return hfr_image_draw_text(grid, x0 + size / 2, y0 + size / 3, size, label, white, err);
 }
 
+/* The cells in order, the bar counting images (the cells' own frames are quiet). */
+static HfrStatus render_cells(HfrClContext *ctx, const GridArgs *g, HfrImage *grid, HfrError *err)
+{
+    HfrProgress bar;
+    hfr_progress_begin(&bar, "grid", "images", g->count, g->render.quiet, g->render.progress);
+    for (int i = 0; i < g->count && err->status == HFR_OK; i++)
+        if (render_cell(ctx, g, i, grid, err) == HFR_OK)
+            hfr_progress_update(&bar, i + 1);
+    hfr_progress_end(&bar);
+    return err->status;
+}
+
 HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
 {
     static GridArgs g;
@@ -185,10 +200,11 @@ HfrStatus hfr_cmd_grid(int argc, char **argv, HfrError *err)
         HfrClContext ctx;
         HfrImage grid = {0, 0, 0, NULL};
         if (hfr_cl_runtime_open(g.render.device, &ctx, err) == HFR_OK) {
-            for (int i = 0; i < g.count && err->status == HFR_OK; i++)
-                render_cell(&ctx, &g, i, &grid, err);
+            render_cells(&ctx, &g, &grid, err);
             hfr_cl_runtime_close(&ctx);
         }
+        if (err->status == HFR_OK && hfr_progress_wanted(g.render.quiet, g.render.progress))
+            fprintf(stderr, "grid: writing %s (%dx%d)\n", g.render.png, grid.width, grid.height);
         if (err->status == HFR_OK && hfr_file_make_output_dir(g.render.png, err) == HFR_OK &&
             hfr_image_write_png(g.render.png, &grid, 8, 1, err) == HFR_OK)
             hfr_path_print(stdout, g.render.png);

@@ -243,7 +243,7 @@ static HfrStatus add_set(HfrCompareArgs *a, const char *value, HfrError *err)
 enum {
     OPT_OUTPUT = 1, OPT_TECHNIQUES, OPT_STEPS, OPT_REFINE, OPT_TESS_LEVEL, OPT_TESS_PIXELS,
     OPT_ANGLES, OPT_MAPS, OPT_WIDTH, OPT_HEIGHT, OPT_DEVICE, OPT_SET, OPT_MEMORY_CAP, OPT_IMAGES,
-    OPT_QUIET, OPT_VERBOSE, OPT_NO_CACHE
+    OPT_QUIET, OPT_VERBOSE, OPT_NO_CACHE, OPT_PROGRESS
 };
 
 static const HfrCliOption compare_options[] = {
@@ -270,6 +270,8 @@ static const HfrCliOption compare_options[] = {
     {"no-cache", 0, NULL, "neither read nor write the kernel and derived-map caches", NULL,
      OPT_NO_CACHE},
     {"quiet", 'q', NULL, "no progress", NULL, OPT_QUIET},
+    {"progress", 0, NULL, "show the progress bar even when stderr is not a terminal", NULL,
+     OPT_PROGRESS},
     {"verbose", 'v', NULL, "print the device and the sweep's size", NULL, OPT_VERBOSE},
 };
 
@@ -297,6 +299,8 @@ static HfrStatus flag(HfrCompareArgs *a, int id)
         a->quiet = 1;
     else if (id == OPT_VERBOSE)
         a->verbose = 1;
+    else if (id == OPT_PROGRESS)
+        a->progress = 1;
     else
         a->no_cache = 1;
     return HFR_OK;

@@ -65,7 +65,7 @@ typedef struct HfrCompareArgs {
     int set_count;
     const char *device, *out_dir;
     unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: the default budgets */
-    int images, quiet, verbose, no_cache, help;
+    int images, quiet, verbose, no_cache, help, progress;
 } HfrCompareArgs;
 
 /* The command's option table: its parser and its --help. */
