@@ -93,27 +93,29 @@ run "$HFR" render "$SCENE" "${SMALL[@]}" -o "$SCRATCH/out/s.png"
 expect_rc 0
 expect_stderr_empty
 
-# progress_lines: stderr is only "render: N%" lines, N never decreasing, the last 100%.
+# progress_lines: stderr is "render: N% ..." lines (work, elapsed, ETA: cli_progress.sh), N
+# never decreasing, the last 100%, then the output phase's "render: writing ..." lines.
 progress_lines()
 {
     [ -s "$ERR_FILE" ] || fail "--progress printed nothing on stderr"
-    if grep -vqE '^render: [0-9]+%$' "$ERR_FILE"; then
-        fail "--progress printed a line that is not 'render: N%'"
+    grep -v '^render: writing ' "$ERR_FILE" > "$SCRATCH/bar.txt" || true
+    if grep -vqE '^render: +[0-9]+% .* elapsed, ETA ' "$SCRATCH/bar.txt"; then
+        fail "--progress printed a line that is not 'render: N% ...'"
     fi
-    [ "$(tail -n 1 "$ERR_FILE")" = "render: 100%" ] || fail "--progress did not end in 'render: 100%'"
+    tail -n 1 "$SCRATCH/bar.txt" | grep -qE '^render: 100% ' || fail "--progress did not end in 'render: 100%'"
     local prev=-1 p
-    for p in $(sed 's/^render: \([0-9]*\)%$/\1/' "$ERR_FILE"); do
+    for p in $(sed 's/^render: *\([0-9]*\)%.*$/\1/' "$SCRATCH/bar.txt"); do
         [ "$p" -ge "$prev" ] || fail "--progress went backwards ($prev% then $p%)"
         prev=$p
     done
 }
-check "--progress (stderr not a terminal): 'render: N%' lines ending in 'render: 100%'"
+check "--progress (stderr not a terminal): 'render: N% ...' lines ending in 'render: 100% ...'"
 run "$HFR" render "$SCENE" "${SMALL[@]}" --progress -o "$SCRATCH/out/p.png" --exr "$SCRATCH/out/p.exr"
 expect_rc 0
 expect_stdout_exactly "$SCRATCH/out/p.png" "$SCRATCH/out/p.exr"
 progress_lines
 # A wide, short image in 256-pixel tiles spans three, so there is more than one step (a CPU
-# device's default is one frame-wide strip).
+# device's strips are sized to the frame's pace, cli_progress.sh).
 run "$HFR" render "$SCENE" --width 600 --height 8 --tile 256 --progress -o "$SCRATCH/out/p2.png"
 expect_rc 0
 expect_stdout_exactly "$SCRATCH/out/p2.png"
