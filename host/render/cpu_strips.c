@@ -45,12 +45,17 @@ void hfr_cpu_strips_done(HfrCpuStrips *s, int row, int rows, double seconds)
     s->next = round_down(want < most ? (int)want : (int)most, s->block);
 }
 
-double hfr_cpu_strips_target(void)
+HfrStatus hfr_cpu_strips_target(double *seconds, HfrError *err)
 {
     const char *env = getenv("HFR_CPU_STRIP_SECONDS");
+    *seconds = HFR_CPU_STRIP_SECONDS;
     if (!env || !*env)
-        return HFR_CPU_STRIP_SECONDS;
+        return HFR_OK;
     char *end;
     double v = strtod(env, &end);
-    return *end == '\0' && v >= 0 && v < 1e6 ? v : HFR_CPU_STRIP_SECONDS;
+    if (*end != '\0' || !(v >= 0 && v <= 60))
+        return hfr_error_set(err, HFR_ERR_INPUT, "HFR_CPU_STRIP_SECONDS=%s: expected seconds in "
+                             "[0, 60] (0: fixed strips)", env);
+    *seconds = v;
+    return HFR_OK;
 }

@@ -6,6 +6,8 @@
 #ifndef HFR_CPU_STRIPS_H
 #define HFR_CPU_STRIPS_H
 
+#include "base/error.h"
+
 #define HFR_CPU_STRIP_SECONDS 0.5
 /* the first launch: this fraction of the frame's rows, to learn the frame's pace */
 #define HFR_CPU_STRIP_FIRST_FRACTION 16
@@ -28,7 +30,8 @@ void hfr_cpu_strips_init(HfrCpuStrips *s, int height, int block, double target, 
 int hfr_cpu_strips_rows(const HfrCpuStrips *s, int row);
 /* The launch at row took rows in seconds: sizes the next. */
 void hfr_cpu_strips_done(HfrCpuStrips *s, int row, int rows, double seconds);
-/* $HFR_CPU_STRIP_SECONDS if set (0: fixed strips, for measuring), else HFR_CPU_STRIP_SECONDS. */
-double hfr_cpu_strips_target(void);
+/* $HFR_CPU_STRIP_SECONDS if set (seconds in [0, 60]; 0: the fixed strips, for measuring the
+ * cost), else HFR_CPU_STRIP_SECONDS; another value is one line, exit 2. */
+HfrStatus hfr_cpu_strips_target(double *seconds, HfrError *err);
 
 #endif

@@ -250,7 +250,10 @@ static HfrStatus render_strips(HfrClContext *ctx, FrameDevice *d, const HfrRende
                                int fixed_rows, HfrFrame *frame, HfrProgress *progress, HfrError *err)
 {
     HfrCpuStrips strips;
-    hfr_cpu_strips_init(&strips, frame->height, HFR_SIMD_ROWS, hfr_cpu_strips_target(), fixed_rows);
+    double target;
+    if (hfr_cpu_strips_target(&target, err))
+        return err->status;
+    hfr_cpu_strips_init(&strips, frame->height, HFR_SIMD_ROWS, target, fixed_rows);
     for (int row = 0; row < frame->height && err->status == HFR_OK;) {
         int rows = hfr_cpu_strips_rows(&strips, row);
         size_t origin[2] = {0, (size_t)row}, size[2] = {(size_t)frame->width, (size_t)rows};

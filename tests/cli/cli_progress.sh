@@ -84,4 +84,13 @@ run "$HFR" gen sine --size 32 -o gen2 --progress -q
 expect_rc 0
 expect_stderr_empty
 
+check "HFR_CPU_STRIP_SECONDS out of range: one line naming it, exit 2, nothing written"
+for bad in -1 abc 61; do
+    HFR_CPU_STRIP_SECONDS=$bad run "$HFR" render "$SCENE" --width 64 --height 48 -o bad.png
+    expect_rc 2
+    expect_one_line_stderr "HFR_CPU_STRIP_SECONDS=$bad: expected seconds in [0, 60]"
+    expect_no_file bad.png
+    expect_no_temps .
+done
+
 pass
