@@ -15,7 +15,9 @@
 /* The tiles a frame of the given width is dispatched in, extent = {columns, rows}: tile_size
  * squared when tile_size > 0; on a GPU HFR_RENDER_DEFAULT_TILE squared (short launches); on a
  * CPU device whole-row strips of HFR_RENDER_CPU_STRIP_PIXELS, so that PoCL's threads meet once
- * a frame rather than once per small tile (bench/simd_notes.md, "Launch size"). */
+ * a frame rather than once per small tile (bench/simd_notes.md, "Launch size"). A frame renders
+ * in these fixed strips only with HFR_CPU_STRIP_SECONDS=0: by default its strips are sized by
+ * its pace to ~0.5 s each (cpu_strips.h). */
 void hfr_render_tile_extent(cl_device_type type, int width, int tile_size, size_t extent[2]);
 
 /* The check hfr_render_frame makes first (frame_budget.h, with the device's kernel variant): for
