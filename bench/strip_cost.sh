@@ -2,7 +2,8 @@
 # What sizing a CPU frame's strips to ~0.5 s costs (issue 19 item 4; docs/decisions.md,
 # "Progress"): the same 3840x2160 frames in fixed strips (HFR_CPU_STRIP_SECONDS=0: two
 # launches), strips of 0.5 s (the default) and of 1 ms (4 rows, ~520 launches: the cost of a
-# launch boundary, amplified), alternated rep by rep; then the medians of the frame's wall time
+# launch boundary, amplified), alternated, the order reversed every other rep (the second of
+# two runs back to back was the slower by ~5-10 % here, whichever it was); then the medians of the frame's wall time
 # (hfr render --verbose's "frame" figure: the gaps between launches included) and of the
 # kernels' event times, and each mode against the fixed strips.
 #   bench/strip_cost.sh [REPS]       (HFR=path/to/hfr, default build/release/host/hfr)
@@ -15,7 +16,9 @@ trap 'rm -rf "$out"' EXIT
 for rep in $(seq "$reps"); do
     for case in "default exact" "default pom" "closeup exact"; do
         set -- $case
-        for mode in 0 0.5 0.001; do
+        modes="0 0.5 0.001"
+        [ $((rep % 2)) -eq 0 ] && modes="0.001 0.5 0"
+        for mode in $modes; do
             HFR_CPU_STRIP_SECONDS=$mode "$hfr" render "$root/assets/scenes/$1.json" --technique "$2" \
                 --width 3840 --height 2160 --verbose -o "$out/frame.png" 2>&1 >/dev/null |
                 awk -v c="$1/$2" -v m="$mode" '/^kernels: primary/ {
