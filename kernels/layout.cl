@@ -32,4 +32,6 @@ __kernel void hfr_struct_layout(__global uint *out)
     out[i++] = HFR_OFFSET(HfrBaseFrame, du_dt);
     out[i++] = HFR_OFFSET(HfrBaseFrame, dv_db);
     out[i++] = HFR_OFFSET(HfrBaseFrame, du_db);
+    out[i++] = HFR_OFFSET(HfrCameraParams, origin_x);
+    out[i++] = HFR_OFFSET(HfrCameraParams, frame_width);
 }

@@ -13,19 +13,25 @@
 
 #include "shared/hfr_raster.h"
 
-static void depth_test(__global ulong *vis, int width, int x, int y, float z, uint id)
+/* (x, y) is a frame pixel; the buffer holds the image's window of the frame. */
+static void depth_test(const HfrRasterParams *rp, __global ulong *vis, int x, int y, float z, uint id)
 {
     ulong key = ((ulong)as_uint(z) << 32) | (ulong)id;
-    atom_min(&vis[y * width + x], key);
+    atom_min(&vis[(y - rp->origin_y) * rp->width + (x - rp->origin_x)], key);
 }
 
-static void scan_box(const HfrRasterTri *t, const int box[4], int width, __global ulong *vis)
+static void bounds(const HfrRasterParams *rp, const HfrRasterTri *t, int box[4])
+{
+    hfr_raster_bounds(t, rp->origin_x, rp->origin_y, rp->width, rp->height, box);
+}
+
+static void scan_box(const HfrRasterParams *rp, const HfrRasterTri *t, const int box[4], __global ulong *vis)
 {
     for (int y = box[1]; y <= box[3]; y++)
         for (int x = box[0]; x <= box[2]; x++) {
             float z;
             if (hfr_raster_sample(t, x, y, &z))
-                depth_test(vis, width, x, y, z, t->id);
+                depth_test(rp, vis, x, y, z, t->id);
         }
 }
 
@@ -35,7 +41,7 @@ static void draw(const HfrCameraParams *cam, const HfrRasterParams *rp, const Hf
                  __global ulong *vis, __global HfrRasterTri *queue, volatile __global uint *queued)
 {
     int box[4];
-    hfr_raster_bounds(t, rp->width, rp->height, box);
+    bounds(rp, t, box);
     if (box[0] > box[2] || box[1] > box[3])
         return;
     long pixels = (long)(box[2] - box[0] + 1) * (long)(box[3] - box[1] + 1);
@@ -46,7 +52,7 @@ static void draw(const HfrCameraParams *cam, const HfrRasterParams *rp, const Hf
             return;
         }
     }
-    scan_box(t, box, rp->width, vis);
+    scan_box(rp, t, box, vis);
 }
 
 __kernel void hfr_raster_triangles(HfrCameraParams cam, HfrRasterParams rp, uint triangle_count,
@@ -69,13 +75,13 @@ __kernel void hfr_raster_triangles(HfrCameraParams cam, HfrRasterParams rp, uint
     }
 }
 
-/* Tiles of queued triangle q: its pixel bounding box in tiles. */
+/* Tiles of queued triangle q: its pixel bounding box in the image's tiles. */
 static int tile_range(const HfrRasterParams *rp, const HfrRasterTri *t, int range[4])
 {
     int box[4];
-    hfr_raster_bounds(t, rp->width, rp->height, box);
+    bounds(rp, t, box);
     for (int k = 0; k < 4; k++)
-        range[k] = box[k] / HFR_RASTER_TILE;
+        range[k] = (box[k] - ((k & 1) ? rp->origin_y : rp->origin_x)) / HFR_RASTER_TILE;
     return box[0] <= box[2] && box[1] <= box[3];
 }
 
@@ -112,7 +118,7 @@ __kernel void hfr_raster_bin_fill(HfrRasterParams rp, uint count, __global const
         }
 }
 
-/* One work-item per pixel tests every triangle binned to its tile. */
+/* One work-item per image pixel tests every triangle binned to its tile at its frame pixel. */
 __kernel void hfr_raster_tiles(HfrRasterParams rp, __global const HfrRasterTri *queue,
                                __global const uint *tile_offsets, __global const uint *tile_counts,
                                __global const uint *bins, __global ulong *vis)
@@ -125,7 +131,7 @@ __kernel void hfr_raster_tiles(HfrRasterParams rp, __global const HfrRasterTri *
     for (uint k = 0; k < count; k++) {
         HfrRasterTri t = queue[bins[first + k]];
         float z;
-        if (hfr_raster_sample(&t, x, y, &z))
-            depth_test(vis, rp.width, x, y, z, t.id);
+        if (hfr_raster_sample(&t, x + rp.origin_x, y + rp.origin_y, &z))
+            depth_test(&rp, vis, x + rp.origin_x, y + rp.origin_y, z, t.id);
     }
 }

@@ -19,8 +19,8 @@ static void camera_params(const HfrSceneCamera *c, HfrCameraParams *p)
     p->forward = forward;
     p->right = hfr_scale(right, half_h * aspect);
     p->up = hfr_scale(up, half_h);
-    p->width = c->width;
-    p->height = c->height;
+    p->width = p->frame_width = c->width;
+    p->height = p->frame_height = c->height;
 }
 
 static void surface_params(const HfrSceneSurface *s, HfrSurfaceParams *p)
@@ -117,4 +117,12 @@ void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRe
     p->pyramid = tex->pyramid.params;
     p->background = v3(scene->background);
     p->camera.near_z = raster_near(p);
+}
+
+void hfr_render_params_window(HfrRenderParams *p, int origin_x, int origin_y, int width, int height)
+{
+    p->camera.origin_x = origin_x;
+    p->camera.origin_y = origin_y;
+    p->camera.width = width;
+    p->camera.height = height;
 }

@@ -17,6 +17,10 @@ typedef struct HfrRenderParams {
     hfr_float4 background;
 } HfrRenderParams;
 
+/* The camera spans the scene's whole frame, its image all of it. */
 void hfr_render_params_make(const HfrScene *scene, const HfrTextures *tex, HfrRenderParams *p);
+/* Narrows the camera's image to a window of its frame (--crop): width x height pixels from
+ * frame pixel (origin_x, origin_y). The rays stay the frame's. */
+void hfr_render_params_window(HfrRenderParams *p, int origin_x, int origin_y, int width, int height);
 
 #endif

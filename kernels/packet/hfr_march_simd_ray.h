@@ -27,11 +27,12 @@ HFR_SIMD_INLINE hfr_vf hfr_simd_dot(HfrSimdVec3 a, hfr_float4 b)
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-/* hfr_primary_direction for pixels (x, y) per lane. */
+/* hfr_primary_direction for image pixels (x, y) per lane (offset to the frame's: a block need
+ * not be aligned to the frame). */
 HFR_SIMD_INLINE HfrSimdVec3 hfr_simd_primary_direction(const HfrCameraParams *cam, hfr_vi x, hfr_vi y)
 {
-    hfr_vf sx = 2.0f * (hfr_vf_from_i(x) + 0.5f) / (float)cam->width - 1.0f;
-    hfr_vf sy = 1.0f - 2.0f * (hfr_vf_from_i(y) + 0.5f) / (float)cam->height;
+    hfr_vf sx = 2.0f * (hfr_vf_from_i(x + cam->origin_x) + 0.5f) / (float)cam->frame_width - 1.0f;
+    hfr_vf sy = 1.0f - 2.0f * (hfr_vf_from_i(y + cam->origin_y) + 0.5f) / (float)cam->frame_height;
     HfrSimdVec3 d; /* madd(madd(forward, right, sx), up, sy) */
     d.x = (cam->forward.x + cam->right.x * sx) + cam->up.x * sy;
     d.y = (cam->forward.y + cam->right.y * sx) + cam->up.y * sy;

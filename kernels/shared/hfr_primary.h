@@ -5,12 +5,13 @@
 
 #include "hfr_base_frame.h"
 
-/* Unnormalised direction through the centre of pixel (x, y); its component along
- * forward is 1, so a ray parameter t equals camera-space depth. */
+/* Unnormalised direction through the centre of image pixel (x, y); its component along
+ * forward is 1, so a ray parameter t equals camera-space depth. The pixel is offset to the
+ * frame's in integers, so a cropped image's ray is its full frame's, bit for bit. */
 HFR_INLINE hfr_float4 hfr_primary_direction(const HfrCameraParams *cam, int x, int y)
 {
-    float sx = 2.0f * ((float)x + 0.5f) / (float)cam->width - 1.0f;
-    float sy = 1.0f - 2.0f * ((float)y + 0.5f) / (float)cam->height;
+    float sx = 2.0f * ((float)(x + cam->origin_x) + 0.5f) / (float)cam->frame_width - 1.0f;
+    float sy = 1.0f - 2.0f * ((float)(y + cam->origin_y) + 0.5f) / (float)cam->frame_height;
     return hfr_madd(hfr_madd(cam->forward, cam->right, sx), cam->up, sy);
 }
 

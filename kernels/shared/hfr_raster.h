@@ -128,7 +128,7 @@ HFR_INLINE int hfr_raster_owns(int ax, int ay, int bx, int by)
 HFR_INLINE int hfr_raster_setup(const HfrCameraParams *cam, hfr_float4 c0, hfr_float4 c1,
                                 hfr_float4 c2, hfr_uint id, HfrRasterTri *t)
 {
-    float hw = 0.5f * (float)cam->width, hh = 0.5f * (float)cam->height;
+    float hw = 0.5f * (float)cam->frame_width, hh = 0.5f * (float)cam->frame_height;
     t->x0 = hfr_raster_snap(c0.x / c0.z, hw);
     t->y0 = hfr_raster_snap(-c0.y / c0.z, hh);
     t->x1 = hfr_raster_snap(c1.x / c1.z, hw);
@@ -153,17 +153,19 @@ HFR_INLINE int hfr_raster_setup(const HfrCameraParams *cam, hfr_float4 c0, hfr_f
 
 HFR_INLINE int hfr_raster_floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-/* Pixels whose centres (x + 1/2) the triangle's bounding box may cover, clamped to the frame:
- * box = {x_lo, y_lo, x_hi, y_hi}, empty when x_lo > x_hi or y_lo > y_hi. */
-HFR_INLINE void hfr_raster_bounds(const HfrRasterTri *t, int width, int height, int box[4])
+/* Pixels whose centres (x + 1/2) the triangle's bounding box may cover, clamped to the image:
+ * the window of width x height frame pixels from (x0, y0) (the whole frame unless cropped).
+ * box = {x_lo, y_lo, x_hi, y_hi} in frame pixels, empty when x_lo > x_hi or y_lo > y_hi. */
+HFR_INLINE void hfr_raster_bounds(const HfrRasterTri *t, int x0, int y0, int width, int height,
+                                  int box[4])
 {
     int mid = HFR_RASTER_ONE / 2;
     int minx = hfr_raster_imin(t->x0, hfr_raster_imin(t->x1, t->x2)), maxx = hfr_raster_imax(t->x0, hfr_raster_imax(t->x1, t->x2));
     int miny = hfr_raster_imin(t->y0, hfr_raster_imin(t->y1, t->y2)), maxy = hfr_raster_imax(t->y0, hfr_raster_imax(t->y1, t->y2));
-    box[0] = hfr_raster_imax(0, hfr_raster_floor_div(minx - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
-    box[1] = hfr_raster_imax(0, hfr_raster_floor_div(miny - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
-    box[2] = hfr_raster_imin(width - 1, hfr_raster_floor_div(maxx - mid, HFR_RASTER_ONE));
-    box[3] = hfr_raster_imin(height - 1, hfr_raster_floor_div(maxy - mid, HFR_RASTER_ONE));
+    box[0] = hfr_raster_imax(x0, hfr_raster_floor_div(minx - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
+    box[1] = hfr_raster_imax(y0, hfr_raster_floor_div(miny - mid + HFR_RASTER_ONE - 1, HFR_RASTER_ONE));
+    box[2] = hfr_raster_imin(x0 + width - 1, hfr_raster_floor_div(maxx - mid, HFR_RASTER_ONE));
+    box[3] = hfr_raster_imin(y0 + height - 1, hfr_raster_floor_div(maxy - mid, HFR_RASTER_ONE));
 }
 
 /* Tests the centre of pixel (x, y); on coverage writes the camera depth there, interpolated

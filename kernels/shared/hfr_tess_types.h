@@ -47,11 +47,11 @@ typedef struct HfrRasterTri {
 
 /* Raster set-up of one dispatch. */
 typedef struct HfrRasterParams {
-    hfr_int width, height;       /* the frame's pixels */
-    hfr_int tiles_x, tiles_y;    /* HFR_RASTER_TILE-pixel tiles of the binned path */
+    hfr_int width, height;       /* the image's pixels (the visibility buffer's) */
+    hfr_int tiles_x, tiles_y;    /* HFR_RASTER_TILE-pixel tiles of the image, for the binned path */
     hfr_int small_pixels;        /* bounding boxes up to this many pixels are scanned directly */
     hfr_uint queue_capacity;     /* binned-path entries; beyond them triangles are scanned */
-    hfr_uint pad0, pad1;
+    hfr_int origin_x, origin_y;  /* the image's pixel (0, 0) in the frame (the camera's) */
 } HfrRasterParams;
 
 HFR_STATIC_ASSERT(sizeof(HfrTessPatch) == 64, "HfrTessPatch layout");

@@ -8,17 +8,21 @@
 #include "hfr_compat.h"
 #include "hfr_technique_table.h"
 
-/* Pinhole camera. A pixel (x, y), y down, looks along
- * forward + (2(x+.5)/W - 1) right - (2(y+.5)/H - 1) up, where right and up are
- * pre-scaled by the half-extent of the image plane at distance 1. */
+/* Pinhole camera over a frame of frame_width x frame_height pixels, of which the image (the
+ * buffers: width x height, their row stride) is a window whose pixel (x, y) is the frame's
+ * (origin_x + x, origin_y + y): the whole frame unless `hfr render --crop` cut it. Frame pixel
+ * (X, Y), y down, looks along forward + (2(X+.5)/FW - 1) right - (2(Y+.5)/FH - 1) up, where
+ * right and up are pre-scaled by the half-extent of the image plane at distance 1. */
 typedef struct HfrCameraParams {
     hfr_float4 position;
     hfr_float4 forward; /* unit */
     hfr_float4 right;   /* tan(fov/2) * aspect along the camera's right */
     hfr_float4 up;      /* tan(fov/2) along the camera's up */
-    hfr_int width, height;
+    hfr_int width, height; /* the image's pixels */
     float near_z; /* the rasterizer's near plane (camera depth): a fraction of the scene's extent */
     hfr_int pad0;
+    hfr_int origin_x, origin_y;        /* the image's pixel (0, 0) in the frame */
+    hfr_int frame_width, frame_height; /* the frame the camera model spans */
 } HfrCameraParams;
 
 /* The base quad; (tangent, bitangent, normal) is a right-handed orthonormal frame. Read only by
@@ -111,7 +115,7 @@ typedef struct HfrHit {
     hfr_uint pad0;
 } HfrHit;
 
-HFR_STATIC_ASSERT(sizeof(HfrCameraParams) == 80, "HfrCameraParams layout");
+HFR_STATIC_ASSERT(sizeof(HfrCameraParams) == 96, "HfrCameraParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrSurfaceParams) == 80, "HfrSurfaceParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrMaterialParams) == 96, "HfrMaterialParams layout");
 HFR_STATIC_ASSERT(sizeof(HfrLightParams) == 64, "HfrLightParams layout");

@@ -151,7 +151,7 @@ static void test_primary_host(void)
     cam.forward = hfr_vec3(0, -1, 0);
     cam.right = hfr_vec3(1, 0, 0);
     cam.up = hfr_vec3(0, 0, -1);
-    cam.width = cam.height = 3;
+    cam.width = cam.height = cam.frame_width = cam.frame_height = 3;
     HfrSurfaceParams surf = {0};
     surf.tangent = hfr_vec3(1, 0, 0);
     surf.bitangent = hfr_vec3(0, 0, -1);

@@ -24,7 +24,7 @@ static HfrCameraParams camera(void)
     c.forward.z = 1.0f;
     c.right.x = 1.0f;
     c.up.y = 1.0f;
-    c.width = W, c.height = H;
+    c.width = c.frame_width = W, c.height = c.frame_height = H;
     c.near_z = near_z;
     return c;
 }

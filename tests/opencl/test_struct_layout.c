@@ -23,6 +23,7 @@ int main(void)
         sizeof(HfrHit), offsetof(HfrHit, depth), offsetof(HfrHit, fetches), offsetof(HfrHit, iterations),
         sizeof(HfrBaseFrame), offsetof(HfrBaseFrame, du_dt), offsetof(HfrBaseFrame, dv_db),
         offsetof(HfrBaseFrame, du_db),
+        offsetof(HfrCameraParams, origin_x), offsetof(HfrCameraParams, frame_width),
     };
     enum { N = sizeof expected / sizeof expected[0] };
     const char *files[] = {"layout.cl"};

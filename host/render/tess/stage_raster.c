@@ -124,6 +124,8 @@ HfrStatus hfr_stage_raster_enqueue(const HfrTessLaunch *l, const HfrTessKernels 
                                    cl_mem vertices, cl_mem indices, HfrRasterBuffers *rb, HfrError *err)
 {
     cl_uint queued = 0;
+    rb->params.origin_x = cam->origin_x; /* the buffers hold the camera's image */
+    rb->params.origin_y = cam->origin_y;
     HfrTessArg a[] = {ARG(*cam), ARG(rb->params), ARG(triangle_count), ARG(first_id), ARG(vertices),
                       ARG(indices), ARG(rb->vis), ARG(rb->queue), ARG(rb->queued)};
     if (fill(l->queue, rb->queued, sizeof(cl_uint), err) ||

@@ -20,8 +20,8 @@ static int project(const HfrRenderParams *p, hfr_float4 world, float xy[2])
     hfr_float4 c = hfr_raster_clip_coords(&p->camera, world);
     if (!(c.z > p->camera.near_z))
         return 0;
-    xy[0] = (c.x / c.z + 1.0f) * 0.5f * (float)p->camera.width;
-    xy[1] = (1.0f - c.y / c.z) * 0.5f * (float)p->camera.height;
+    xy[0] = (c.x / c.z + 1.0f) * 0.5f * (float)p->camera.frame_width; /* a crop dices as its frame */
+    xy[1] = (1.0f - c.y / c.z) * 0.5f * (float)p->camera.frame_height;
     return 1;
 }
 
