@@ -63,6 +63,7 @@ add_library(hfr_core_base STATIC
   render/frame_budget.c
   render/texture_cache.c
   render/frame.c
+  render/frame_window.c
   render/lane_counts.c
   render/render.c
   render/render_output.c

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "render/frame_budget.h"
+#include "render/frame_window.h"
 
 #define DEVICE_HELP "cpu, gpu, accelerator, host (the native C renderer), an index or a name"
 
@@ -44,6 +45,8 @@ static const HfrCliOption render_options[] = {
      HFR_OPT_PROGRESS},
     {"verbose", 'v', NULL, "print the device, the plan, kernel times and memory", NULL,
      HFR_OPT_VERBOSE},
+    {"crop", 0, "X0,Y0,X1,Y1", "render only frame pixels [X0, X1) x [Y0, Y1): the EXR keeps the "
+     "frame as its display window, the image is the crop", "the whole frame", HFR_OPT_CROP},
 };
 
 const HfrCliCommand hfr_cli_render = {
@@ -136,6 +139,7 @@ HfrStatus hfr_cli_args_render_option(void *user, int id, const char *v, HfrError
     case HFR_OPT_QUIET: a->quiet = 1; return HFR_OK;
     case HFR_OPT_VERBOSE: a->verbose = 1; return HFR_OK;
     case HFR_OPT_PROGRESS: a->progress = 1; return HFR_OK;
+    case HFR_OPT_CROP: return hfr_frame_window_parse(v, &a->crop, err);
     default: return scene_option(a, id, v, err);
     }
 }

@@ -5,6 +5,7 @@
 
 #include "base/error.h"
 #include "base/cli_options.h"
+#include "render/frame.h"
 #include "scene/scene_override.h"
 
 #define HFR_CLI_SHORTHANDS 8 /* --technique --width --height --steps --refine --tess-* */
@@ -21,6 +22,7 @@ typedef struct HfrRenderArgs {
     int bits; /* --bits: 8 or 16 for -o's PNG or TIFF; 0: not given (8) */
     unsigned long long memory_cap; /* --memory-cap MiB, in bytes; 0: none */
     int tile; /* --tile N: N x N pixel tiles; 0: the device's default (hfr_render_tile_extent) */
+    HfrCrop crop; /* --crop x0,y0,x1,y1: frame pixels, x1 and y1 exclusive; zero: none */
 } HfrRenderArgs;
 
 /* Option ids of the shared scene options and of render's own. */
@@ -29,7 +31,7 @@ enum {
     HFR_OPT_TESS_PIXELS, HFR_OPT_TESS_MEMORY, HFR_OPT_SET, HFR_OPT_DEVICE, HFR_OPT_MEMORY_CAP,
     HFR_OPT_NO_CACHE, HFR_OPT_QUIET,
     HFR_OPT_OUTPUT, HFR_OPT_EXR, HFR_OPT_BITS, HFR_OPT_TECHNIQUE, HFR_OPT_TILE, HFR_OPT_PROGRESS,
-    HFR_OPT_VERBOSE,
+    HFR_OPT_VERBOSE, HFR_OPT_CROP,
     HFR_OPT_RENDER_END /* a command's own ids start here */
 };
 

@@ -12,6 +12,7 @@
 #include "render/native_render.h"
 #include "base/proc_memory.h"
 #include "render/render.h"
+#include "render/frame_window.h"
 #include "render/render_output.h"
 #include "render/texture_cache.h"
 #include "scene/scene.h"
@@ -258,6 +259,8 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
+    if (hfr_frame_window_check(&args.crop, scene.path, scene.camera.width, scene.camera.height, err))
+        return err->status;
     warn_camera_below(&scene, args.quiet);
     NoteLevel level = {args.quiet, args.verbose};
     hfr_scene_override_warnings(&scene, (const char *const *)args.sets, args.set_count,
@@ -276,7 +279,8 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrFrame frame;
     HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                             .force_progress = args.progress, .memory_cap = args.memory_cap,
-                            .tile_size = args.tile, .note = print_note, .note_user = &level};
+                            .tile_size = args.tile, .note = print_note, .note_user = &level,
+                            .crop = args.crop};
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
         hfr_native_render_frame(&scene, &opt, &frame, err);

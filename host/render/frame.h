@@ -9,6 +9,12 @@
 #include "render/derived_maps.h"
 #include "shared/hfr_types.h"
 
+/* A window of the frame (`hfr render --crop`): frame pixels [x0, x1) x [y0, y1) of the scene's
+ * camera.width x camera.height (pbrt's --pixelbounds). x1 == 0: the whole frame. */
+typedef struct HfrCrop {
+    int x0, y0, x1, y1;
+} HfrCrop;
+
 typedef struct HfrRenderOptions {
     int no_cache;  /* 1: build kernels from source, leave the cache alone */
     int quiet;     /* errors only */
@@ -33,6 +39,7 @@ typedef struct HfrRenderOptions {
      * without (0: $HFR_SIMD_REFILL, else without); count_lanes 1: count the march's lanes (0:
      * $HFR_COUNT_LANES, else not) */
     int simd_lanes, simd_refill, count_lanes;
+    HfrCrop crop; /* the pixels to render; zero: all of them */
 } HfrRenderOptions;
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
@@ -45,7 +52,10 @@ typedef struct HfrTessStats {
 } HfrTessStats;
 
 typedef struct HfrFrame {
-    int width, height;
+    int width, height; /* the image's pixels: the arrays' */
+    /* the frame the image is a window of, and the image's pixel (0, 0) in it: the scene's size
+     * and (0, 0) unless cropped (HfrRenderOptions.crop) */
+    int frame_width, frame_height, origin_x, origin_y;
     float *rgba;  /* linear RGBA, 4 floats a pixel, rows top to bottom */
     HfrHit *hits; /* the hit buffer */
     double seconds;      /* wall time from texture load to read-back */

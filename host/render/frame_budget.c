@@ -11,6 +11,7 @@
 
 #include "base/host_memory.h"
 #include "render/derived_maps.h"
+#include "render/frame_window.h"
 #include "shared/hfr_limits.h"
 #include "shared/hfr_technique_table.h"
 #include "shared/hfr_tess_types.h"
@@ -66,9 +67,11 @@ static HfrStatus maps_from_headers(const HfrScene *scene, HfrFrameBudget *b, Hfr
  * on the device also the base frames (per-pixel kernels) and tessellation's visibility buffer
  * and raster queue. */
 static void frame_buffers(const HfrScene *scene, const HfrClDevice *device, int base_frames,
-                          HfrFrameBudget *b)
+                          const HfrCrop *crop, HfrFrameBudget *b)
 {
-    u64 pixels = (u64)scene->camera.width * (u64)scene->camera.height;
+    /* the crop's pixels, where there is one: only those are rendered */
+    hfr_frame_window_size(scene->camera.width, scene->camera.height, crop, &b->width, &b->height);
+    u64 pixels = (u64)b->width * (u64)b->height;
     u64 hits = pixels * sizeof(HfrHit), rgba = pixels * 4u * sizeof(float);
     u64 frames = device && base_frames ? pixels * sizeof(HfrBaseFrame) : 0u;
     u64 vis = 0, queue = 0;
@@ -138,7 +141,7 @@ HfrStatus hfr_frame_budget_estimate(const HfrScene *scene, const HfrClDevice *de
     memset(b, 0, sizeof *b);
     if (maps_from_headers(scene, b, err) != HFR_OK)
         return err->status;
-    frame_buffers(scene, device, base_frames, b);
+    frame_buffers(scene, device, base_frames, &opt->crop, b);
     b->held = opt->held_bytes;
     b->held_what = opt->held_what;
     /* building a derived map: the maps, the map, and its copy for the disk cache's entry */
@@ -153,7 +156,7 @@ HfrStatus hfr_frame_budget_estimate(const HfrScene *scene, const HfrClDevice *de
 
 /* What the message names: the largest of the maps, the frame's buffers and what the command
  * holds, by what each adds to the host's or the device's need. */
-static void culprit(const HfrScene *scene, const HfrFrameBudget *b, int host, char *out,
+static void culprit(const HfrFrameBudget *b, int host, char *out,
                     size_t size, const char **advice)
 {
     u64 best = b->frame_host + b->frame_device;
@@ -167,8 +170,7 @@ static void culprit(const HfrScene *scene, const HfrFrameBudget *b, int host, ch
     if (host && b->held_what && b->held > best)
         which = 3;
     if (which == 3) {
-        snprintf(out, size, "%s and a %dx%d frame", b->held_what, scene->camera.width,
-                 scene->camera.height);
+        snprintf(out, size, "%s and a %dx%d frame", b->held_what, b->width, b->height);
         *advice = "render smaller, or raise --memory-cap";
     } else if (which >= 0) {
         const HfrBudgetMap *m = &b->maps[which];
@@ -177,7 +179,7 @@ static void culprit(const HfrScene *scene, const HfrFrameBudget *b, int host, ch
                  8 * m->info.sample_bytes);
         *advice = "use a smaller texture, or raise --memory-cap";
     } else {
-        snprintf(out, size, "a %dx%d frame", scene->camera.width, scene->camera.height);
+        snprintf(out, size, "a %dx%d frame", b->width, b->height);
         *advice = "render smaller, or raise --memory-cap";
     }
 }
@@ -187,7 +189,7 @@ static HfrStatus over(const HfrScene *scene, const HfrFrameBudget *b, int host, 
 {
     char what[HFR_SCENE_PATH_MAX + 128];
     const char *advice;
-    culprit(scene, b, host, what, sizeof what, &advice);
+    culprit(b, host, what, sizeof what, &advice);
     return hfr_error_set(err, HFR_ERR_INPUT, "%s: %s: the frame needs %.1f MiB of %s memory, "
                          "over %s of %.1f MiB (%s)", scene->path, what, (double)need / MIB,
                          host ? "host" : "device", budget, (double)cap / MIB, advice);
@@ -210,8 +212,7 @@ static HfrStatus check_buffers(const HfrScene *scene, const HfrFrameBudget *b, u
     if (max_alloc && b->largest_frame_buffer > max_alloc)
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: a %dx%d frame needs a %.1f MiB buffer, over the "
                              "device's largest allocation of %.1f MiB (render smaller)", scene->path,
-                             scene->camera.width, scene->camera.height,
-                             (double)b->largest_frame_buffer / MIB, (double)max_alloc / MIB);
+                             b->width, b->height, (double)b->largest_frame_buffer / MIB, (double)max_alloc / MIB);
     return HFR_OK;
 }
 

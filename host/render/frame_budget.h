@@ -25,6 +25,7 @@ typedef struct HfrBudgetMap {
 
 typedef struct HfrFrameBudget {
     HfrBudgetMap maps[3];             /* height, albedo, normal: the order they decode in */
+    int width, height;                /* the image's pixels: the crop's, else the scene's */
     unsigned long long frame_host;    /* the frame's own arrays: hits and colour */
     unsigned long long frame_device;  /* buffers only the device has: base frames, visibility */
     unsigned long long largest_frame_buffer;

@@ -12,6 +12,7 @@
 #include "base/proc_memory.h"
 #include "render/frame_budget.h"
 #include "render/native_isa.h"
+#include "render/frame_window.h"
 #include "render/render_params.h"
 #include "shared/hfr_pixel.h"
 #include "render/textures.h"
@@ -58,12 +59,13 @@ HfrStatus hfr_native_render_frame_isa(const HfrScene *scene, const HfrRenderOpti
     const HfrNativeLoops *loops;
     if (hfr_native_isa_select(isa, &loops, err) != HFR_OK)
         return err->status;
+    if (hfr_frame_window_check(&opt->crop, scene->path, scene->camera.width, scene->camera.height, err))
+        return err->status;
     if (hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
         return hfr_error_set(err, HFR_ERR_INPUT, "%s: technique %s needs an OpenCL device "
                              "(--device host renders the per-pixel techniques only)", scene->path,
                              scene->technique.name);
-    frame->width = scene->camera.width;
-    frame->height = scene->camera.height;
+    hfr_frame_window_set(frame, scene->camera.width, scene->camera.height, &opt->crop);
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
     HfrTextures tex;
     HfrFrameBudget budget;
@@ -87,6 +89,7 @@ HfrStatus hfr_native_render_frame_isa(const HfrScene *scene, const HfrRenderOpti
     }
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
+    hfr_render_params_window(&params, frame->origin_x, frame->origin_y, frame->width, frame->height);
     HfrPixelScene s = pixel_scene(&params);
     frame->texture_bytes = hfr_textures_map_bytes(&tex);
     frame->derived_bytes = hfr_textures_derived_bytes(&tex);

@@ -17,6 +17,7 @@
 #include "base/progress.h"
 #include "render/frame_budget.h"
 #include "render/lane_counts.h"
+#include "render/frame_window.h"
 #include "render/render_params.h"
 #include "shared/hfr_march_simd_lanes.h"
 #include "render/stages.h"
@@ -419,8 +420,9 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
 {
     double start = hfr_clock_seconds();
     memset(frame, 0, sizeof *frame);
-    frame->width = scene->camera.width;
-    frame->height = scene->camera.height;
+    if (hfr_frame_window_check(&opt->crop, scene->path, scene->camera.width, scene->camera.height, err))
+        return err->status;
+    hfr_frame_window_set(frame, scene->camera.width, scene->camera.height, &opt->crop);
     size_t pixels = (size_t)frame->width * (size_t)frame->height;
     HfrTextures tex;
     FrameDevice d;
@@ -452,6 +454,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     frame->derived_bytes = hfr_textures_derived_bytes(&meta);
     HfrRenderParams params;
     hfr_render_params_make(scene, &tex, &params);
+    hfr_render_params_window(&params, frame->origin_x, frame->origin_y, frame->width, frame->height);
     frame->rgba = frame_array(ctx, pixels * 4 * sizeof(float));
     frame->hits = frame_array(ctx, pixels * sizeof(HfrHit));
     if (!frame->rgba || !frame->hits)
