@@ -104,14 +104,31 @@ static HfrStatus check_write_args(const char *path, int width, int height,
     return HFR_OK;
 }
 
+/* The display window is the frame, the data window the image's pixels in it (EXR 2.0, "Data
+ * and display windows"): a crop keeps the frame's coordinates. */
+static HfrStatus set_windows(exr_context_t ctxt, int part, const char *path, int width, int height,
+                             const HfrExrWindow *win, HfrError *err)
+{
+    exr_attr_box2i_t display, data; /* the library's vectors are unions: set by field */
+    display.min.x = 0, display.min.y = 0;
+    display.max.x = win->frame_width - 1, display.max.y = win->frame_height - 1;
+    data.min.x = win->x, data.min.y = win->y;
+    data.max.x = win->x + width - 1, data.max.y = win->y + height - 1;
+    if (check(exr_set_display_window(ctxt, part, &display), path, "setting display window", err) ||
+        check(exr_set_data_window(ctxt, part, &data), path, "setting data window", err))
+        return err->status;
+    return HFR_OK;
+}
+
 static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, int height,
-                               const HfrExrRowSource *src, const HfrExrAttr *attrs,
-                               int attr_count, HfrError *err)
+                               const HfrExrWindow *win, const HfrExrRowSource *src,
+                               const HfrExrAttr *attrs, int attr_count, HfrError *err)
 {
     int part = 0;
     if (check(exr_add_part(ctxt, NULL, EXR_STORAGE_SCANLINE, &part), path, "adding part", err) ||
         check(exr_initialize_required_attr_simple(ctxt, part, width, height, EXR_COMPRESSION_ZIP),
               path, "setting required attributes", err) ||
+        set_windows(ctxt, part, path, width, height, win, err) ||
         check(exr_set_compression(ctxt, part, EXR_COMPRESSION_ZIP), path, "setting compression",
               err))
         return err->status;
@@ -140,6 +157,7 @@ static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, 
 typedef struct ChunkRows {
     const HfrExrRowSource *src;
     int width;
+    int y0; /* the data window's first row: chunks are numbered in the frame's rows */
     float **planes; /* channel_count arrays of lines * width floats, in the source's order */
 } ChunkRows;
 
@@ -171,7 +189,7 @@ static HfrStatus write_chunk(exr_context_t ctxt, const char *path, int y, const 
                          "preparing scanline chunk", err);
     if (st)
         return st;
-    rows->src->fill(rows->src->user, cinfo.start_y, cinfo.height, rows->planes);
+    rows->src->fill(rows->src->user, cinfo.start_y - rows->y0, cinfo.height, rows->planes);
     st = check(exr_encoding_initialize(ctxt, 0, &cinfo, &enc), path, "starting encoder", err);
     if (st)
         goto done;
@@ -208,15 +226,15 @@ static HfrStatus alloc_chunk_rows(const char *path, int width, int lines, ChunkR
 }
 
 static HfrStatus write_pixels(exr_context_t ctxt, const char *path, int width, int height,
-                              const HfrExrRowSource *src, HfrError *err)
+                              const HfrExrWindow *win, const HfrExrRowSource *src, HfrError *err)
 {
     int32_t lines = 0;
     if (check(exr_get_scanlines_per_chunk(ctxt, 0, &lines), path, "querying chunk size", err))
         return err->status;
-    ChunkRows rows = {src, width, NULL};
+    ChunkRows rows = {src, width, win->y, NULL};
     if (alloc_chunk_rows(path, width, lines, &rows, err))
         return err->status;
-    for (int y = 0; y < height; y += lines)
+    for (int y = win->y; y < win->y + height; y += lines)
         if (write_chunk(ctxt, path, y, &rows, err))
             break;
     free(rows.planes[0]);
@@ -241,8 +259,8 @@ static int64_t write_checked(exr_const_context_t ctxt, void *user, const void *b
 /* The header, the pixels, then the chunk offset table (exr_finish): the file is incomplete
  * until finish succeeds. */
 static HfrStatus write_context(HfrCheckedFile *file, const char *path, int width, int height,
-                               const HfrExrRowSource *src, const HfrExrAttr *attrs, int attr_count,
-                               HfrError *err)
+                               const HfrExrWindow *win, const HfrExrRowSource *src,
+                               const HfrExrAttr *attrs, int attr_count, HfrError *err)
 {
     exr_context_initializer_t init = make_initializer();
     init.user_data = file;
@@ -250,8 +268,8 @@ static HfrStatus write_context(HfrCheckedFile *file, const char *path, int width
     exr_context_t ctxt = NULL;
     if (check(exr_start_write(&ctxt, path, EXR_WRITE_FILE_DIRECTLY, &init), path,
               "cannot create file", err) == HFR_OK &&
-        define_header(ctxt, path, width, height, src, attrs, attr_count, err) == HFR_OK &&
-        write_pixels(ctxt, path, width, height, src, err) == HFR_OK) {
+        define_header(ctxt, path, width, height, win, src, attrs, attr_count, err) == HFR_OK &&
+        write_pixels(ctxt, path, width, height, win, src, err) == HFR_OK) {
         HfrStatus st = check(exr_finish(&ctxt), path, "finishing file", err);
         ctxt = NULL;
         return st;
@@ -264,14 +282,33 @@ static HfrStatus write_context(HfrCheckedFile *file, const char *path, int width
 HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
                              const HfrExrAttr *attrs, int attr_count, HfrError *err)
 {
+    HfrExrWindow whole = {width, height, 0, 0};
+    return hfr_exr_write_window(path, width, height, &whole, src, attrs, attr_count, err);
+}
+
+static HfrStatus check_window(const char *path, int width, int height, const HfrExrWindow *w,
+                              HfrError *err)
+{
+    if (w->x < 0 || w->y < 0 || w->x > w->frame_width - width || w->y > w->frame_height - height)
+        return hfr_error_set(err, HFR_ERR_INPUT, "%s: a %dx%d image at (%d, %d) is not within its "
+                             "%dx%d frame", path, width, height, w->x, w->y, w->frame_width,
+                             w->frame_height);
+    return HFR_OK;
+}
+
+HfrStatus hfr_exr_write_window(const char *path, int width, int height, const HfrExrWindow *win,
+                               const HfrExrRowSource *src, const HfrExrAttr *attrs, int attr_count,
+                               HfrError *err)
+{
     char tmp[4096];
     HfrCheckedFile file;
     if (check_write_args(path, width, height, src, attrs, attr_count, err) ||
+        check_window(path, width, height, win, err) ||
         hfr_file_check_writable_dir(path, err) || hfr_file_temp_name(path, tmp, sizeof tmp, err) ||
         hfr_checked_file_open(&file, tmp, path, err))
         return err->status;
     hfr_file_track_temp(tmp);
-    HfrStatus st = write_context(&file, path, width, height, src, attrs, attr_count, err);
+    HfrStatus st = write_context(&file, path, width, height, win, src, attrs, attr_count, err);
     if (st == HFR_OK)
         st = hfr_checked_file_finish(&file, path, err);
     else

@@ -117,6 +117,18 @@ typedef struct HfrExrRowSource {
 HfrStatus hfr_exr_write_rows(const char *path, int width, int height, const HfrExrRowSource *src,
                              const HfrExrAttr *attrs, int attr_count, HfrError *err);
 
+/* Where a width x height image lies in a larger frame (`hfr render --crop`): the EXR's display
+ * window is the frame, (0, 0)-(frame_width - 1, frame_height - 1), its data window the image,
+ * (x, y)-(x + width - 1, y + height - 1). fill's rows stay the image's, from 0.
+ * hfr_exr_write_rows is this with the image as the whole frame. */
+typedef struct HfrExrWindow {
+    int frame_width, frame_height, x, y;
+} HfrExrWindow;
+
+HfrStatus hfr_exr_write_window(const char *path, int width, int height, const HfrExrWindow *win,
+                               const HfrExrRowSource *src, const HfrExrAttr *attrs, int attr_count,
+                               HfrError *err);
+
 /* An EXR read back: channels looked up by name (OpenEXR stores them sorted by name). */
 typedef struct HfrExrImage {
     int width, height;

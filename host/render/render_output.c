@@ -82,5 +82,6 @@ HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const H
     int count = (int)(sizeof attrs / sizeof attrs[0]);
     if (!hfr_technique_has(scene->technique.id, HFR_TRAIT_RASTERIZED))
         count -= 3; /* the tessellation counts come last */
-    return hfr_exr_write_rows(path, frame->width, frame->height, &rows, attrs, count, err);
+    HfrExrWindow window = {frame->frame_width, frame->frame_height, frame->origin_x, frame->origin_y};
+    return hfr_exr_write_window(path, frame->width, frame->height, &window, &rows, attrs, count, err);
 }
