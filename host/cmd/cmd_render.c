@@ -72,7 +72,11 @@ static void print_verbose(const HfrScene *s, const HfrClDevice *device, const Hf
             device->driver_version);
     char technique[512];
     hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
-    fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
+    fprintf(stderr, "scene: %s, %dx%d", s->path, s->camera.width, s->camera.height);
+    if (f->width != f->frame_width || f->height != f->frame_height)
+        fprintf(stderr, ", crop %d,%d,%d,%d (%dx%d)", f->origin_x, f->origin_y, f->origin_x + f->width,
+                f->origin_y + f->height, f->width, f->height);
+    fprintf(stderr, "\n%s\n", technique);
     fprintf(stderr, "kernel build: %.3f s (%s)\n", f->build_seconds,
             f->build_from_cache ? "from cache" : "compiled");
     for (int id = 0; id < HFR_DERIVED_MAP_COUNT; id++) {
