@@ -13,6 +13,7 @@
 #include "base/proc_memory.h"
 #include "base/progress.h"
 #include "render/render.h"
+#include "render/frame_window.h"
 #include "render/render_output.h"
 #include "render/render_plan.h"
 #include "render/texture_cache.h"
@@ -76,7 +77,12 @@ static void print_plan(const HfrScene *s, const HfrClDevice *device, int native,
             device->driver_version);
     char technique[512];
     hfr_scene_describe_technique(&s->technique, technique, sizeof technique);
-    fprintf(stderr, "scene: %s, %dx%d\n%s\n", s->path, s->camera.width, s->camera.height, technique);
+    fprintf(stderr, "scene: %s, %dx%d", s->path, s->camera.width, s->camera.height);
+    const HfrCrop *c = &opt->crop;
+    if (c->x1 > 0)
+        fprintf(stderr, ", crop %d,%d,%d,%d (%dx%d)", c->x0, c->y0, c->x1, c->y1, c->x1 - c->x0,
+                c->y1 - c->y0);
+    fprintf(stderr, "\n%s\n", technique);
     static HfrError e; /* large: off the stack */
     hfr_error_clear(&e);
     char plan[512];
@@ -286,6 +292,8 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     static HfrScene scene; /* large (paths): keep it off the stack */
     if (hfr_scene_load(args.scene, args.sets, args.set_count, &scene, err) != HFR_OK)
         return err->status;
+    if (hfr_frame_window_check(&args.crop, scene.path, scene.camera.width, scene.camera.height, err))
+        return err->status;
     warn_camera_below(&scene, args.quiet);
     NoteLevel level = {args.quiet, args.verbose};
     hfr_scene_override_warnings(&scene, (const char *const *)args.sets, args.set_count,
@@ -304,7 +312,8 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrFrame frame;
     HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                             .force_progress = args.progress, .memory_cap = args.memory_cap,
-                            .tile_size = args.tile, .note = print_note, .note_user = &level};
+                            .tile_size = args.tile, .note = print_note, .note_user = &level,
+                            .crop = args.crop};
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
         if (args.verbose)
