@@ -12,10 +12,12 @@ failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
 # determinism: same arguments, same bytes (every file of every pattern)
-"$HFR" gen all --size 48 --seed 3 -o a >a.out 2>a.err || fail "gen all (a) exited $?"
+"$HFR" gen all --size 48 --seed 3 -q -o a >a.out 2>a.err || fail "gen all (a) exited $?"
 "$HFR" gen all --size 48 --seed 3 -o b/ >b.out 2>b.err || fail "gen all (b) exited $?"
 [ "$(wc -l <a.out)" -eq 40 ] || fail "expected 40 files listed, got $(wc -l <a.out)"
-[ -s a.err ] && fail "stderr not empty without --verbose: $(cat a.err)"
+[ -s a.err ] && fail "stderr not empty with -q: $(cat a.err)"
+# without -q, a run over a second (a loaded machine) may show progress lines, nothing else
+grep -v '%' b.err | grep -q . && fail "stderr holds more than progress: $(cat b.err)"
 grep -qx 'a/bricks_height.png' a.out || fail "stdout does not list a/bricks_height.png"
 grep -qx 'b/flat_normal.png' b.out || fail "stdout does not list b/flat_normal.png (trailing slash)"
 for f in a/*; do
