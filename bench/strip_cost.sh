@@ -22,7 +22,8 @@ for rep in $(seq "$reps"); do
             HFR_CPU_STRIP_SECONDS=$mode "$hfr" render "$root/assets/scenes/$1.json" --technique "$2" \
                 --width 3840 --height 2160 --verbose -o "$out/frame.png" 2>&1 >/dev/null |
                 awk -v c="$1/$2" -v m="$mode" '/^kernels: primary/ {
-                    printf "%s %s %.1f %.3f\n", c, m, $3 + $6 + $9, $(NF - 1) }'
+                    printf "%s %s %.1f %.3f\n", c, m, $3 + $6 + $9, $(NF - 1) }
+                    /^kernels: march \+ shade/ { printf "%s %s %.1f %.3f\n", c, m, $5, $(NF - 1) }'
         done
     done
 done | tee "$out/runs.txt" >&2

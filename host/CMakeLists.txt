@@ -73,6 +73,7 @@ add_library(hfr_core_base STATIC
   render/stage_primary.c
   render/stage_march.c
   render/stage_shade.c
+  render/stage_march_shade.c
   render/native_render.c
   render/native_isa.c
   render/native_loops.c

@@ -15,61 +15,7 @@
  * The hits equal hfr_march's (tests/opencl/test_march_simd.c). Built with
  * -DHFR_PACKET_FALLBACK_ID=<id>, technique id runs through the per-lane fallback instead of its
  * packet code (the test of the fallback). */
-#include "packet/hfr_march_refill.h"
-
-#ifdef HFR_COUNT_LANES
-#define HFR_LANE_COUNT_PARAM , __global uint *lane_counts
-#else
-#define HFR_LANE_COUNT_PARAM
-#endif
-
-/* One block through its technique's path: every id, no default, as hfr_technique_march's; a
- * per-pixel technique without packet code yet gets a case calling packet_fallback. */
-static void march_block(const SimdScene *s, const HfrHeightField *hf, const HFR_GLOBAL float *pyramid,
-                        const HfrPyramidParams *pp, const SimdBlock *b, __global HfrHit *hits,
-                        SimdTally *tally)
-{
-#ifdef HFR_PACKET_FALLBACK_ID
-    if (s->tech->id == HFR_PACKET_FALLBACK_ID) {
-        HfrPixelMaps m = {hf->texels, 0, 0, pyramid};
-        packet_fallback(s, &m, pp, b, hits);
-        return;
-    }
-#endif
-    switch ((HfrTechniqueId)s->tech->id) {
-    case HFR_TECHNIQUE_EXACT:
-        packet_exact(s, hf, pyramid, pp, b, hits, tally);
-        return;
-    case HFR_TECHNIQUE_PARALLAX:
-    case HFR_TECHNIQUE_PARALLAX_LIMITED:
-        packet_parallax(s, hf, b, hits);
-        return;
-    case HFR_TECHNIQUE_STEEP:
-    case HFR_TECHNIQUE_POM:
-    case HFR_TECHNIQUE_RELIEF:
-        packet_search(s, hf, b, hits, tally);
-        return;
-    case HFR_TECHNIQUE_FLAT: /* no relief: the base point is the hit */
-    case HFR_TECHNIQUE_NORMAL:
-        packet_base(s, b, hits);
-        return;
-    case HFR_TECHNIQUE_TESSELLATION: /* rasterized */
-    case HFR_TECHNIQUE_COUNT:
-        break;
-    }
-    packet_store_no_path(b, s->cam->width, hits);
-}
-
-/* Whether the technique's searches run with lane refill (packet_search_queue). */
-static int march_refills(const HfrTechniqueParams *t)
-{
-#ifdef HFR_PACKET_FALLBACK_ID
-    if (t->id == HFR_PACKET_FALLBACK_ID)
-        return 0;
-#endif
-    return HFR_SIMD_REFILL && (t->id == HFR_TECHNIQUE_STEEP || t->id == HFR_TECHNIQUE_POM ||
-                               t->id == HFR_TECHNIQUE_RELIEF);
-}
+#include "packet/hfr_march_item.h"
 
 __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,
                              HfrTechniqueParams tech, HfrPyramidParams pyramid_params,
@@ -85,21 +31,6 @@ __kernel void hfr_march_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMate
     SimdScene s = {&cam, &surf, &mat, &tech};
     HfrHeightField hf = {height_map, mat.height_width, mat.height_height, mat.address, mat.convention};
     SimdTally tally = {0u, 0u, 0u};
-    if (march_refills(&tech)) {
-        packet_search_queue(&s, &hf, &st, hits, &tally);
-    } else {
-        for (int k = 0; k < HFR_SIMD_ITEM_BLOCKS; k++) {
-            SimdBlock b = {st.x0 + k * HFR_SIMD_COLUMNS, st.y0, st.x_end, st.y_end};
-            if (b.x0 < b.x_end)
-                march_block(&s, &hf, pyramid, &pyramid_params, &b, hits, &tally);
-        }
-    }
-#ifdef HFR_COUNT_LANES
-    size_t slot = (get_global_id(1) * get_global_size(0) + get_global_id(0)) % HFR_LANE_COUNT_SLOTS;
-    if (tally.setups) {
-        atomic_add(&lane_counts[3 * slot], tally.issued);
-        atomic_add(&lane_counts[3 * slot + 1], tally.useful);
-        atomic_add(&lane_counts[3 * slot + 2], tally.setups);
-    }
-#endif
+    march_item(&s, &hf, pyramid, &pyramid_params, &st, hits, &tally);
+    march_count_lanes(&tally HFR_LANE_COUNT_ARG);
 }

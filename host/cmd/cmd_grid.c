@@ -157,7 +157,7 @@ static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, Hf
     HfrRenderOptions opt = {.no_cache = g->render.no_cache, .quiet = 1,
                             .memory_cap = g->render.memory_cap,
                             .held_bytes = (unsigned long long)gw * (unsigned long long)gh * 3u * sizeof(float),
-                            .held_what = what};
+                            .held_what = what, .fuse_shading = 1};
     HfrFrame frame;
     if (hfr_render_frame(ctx, &scene, &opt, &frame, err) != HFR_OK)
         return err->status;

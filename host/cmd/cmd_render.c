@@ -101,8 +101,12 @@ static void print_verbose(const HfrScene *s, const HfrFrame *f)
         hfr_derived_report_describe(id, &f->derived[id], s->technique.name, line, sizeof line);
         fprintf(stderr, "%s\n", line);
     }
-    fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
-            f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
+    if (f->march_shade_ms > 0.0) /* the packet kernels' march and shade in one (render_simd.cl) */
+        fprintf(stderr, "kernels: march + shade %.3f ms (one kernel); frame %.3f s\n",
+                f->march_shade_ms, f->seconds);
+    else
+        fprintf(stderr, "kernels: primary %.3f ms, march %.3f ms, shade %.3f ms; frame %.3f s\n",
+                f->primary_ms, f->march_ms, f->shade_ms, f->seconds);
     if (f->simd_lanes) /* the packet kernels' build (cl/simd_width.h) */
         fprintf(stderr, "packets: %d lanes, lane refill %s", f->simd_lanes, f->simd_refill ? "on" : "off");
     if (f->simd_lanes && f->lanes_counted)
@@ -313,7 +317,7 @@ HfrStatus hfr_cmd_render(int argc, char **argv, const char *command_line, HfrErr
     HfrRenderOptions opt = {.no_cache = args.no_cache, .quiet = args.quiet,
                             .force_progress = args.progress, .memory_cap = args.memory_cap,
                             .tile_size = args.tile, .note = print_note, .note_user = &level,
-                            .crop = args.crop};
+                            .crop = args.crop, .fuse_shading = 1};
     if (hfr_native_render_selected(args.device)) {
         hfr_native_render_describe(&ctx.device);
         if (args.verbose)

@@ -40,6 +40,11 @@ typedef struct HfrRenderOptions {
      * $HFR_COUNT_LANES, else not) */
     int simd_lanes, simd_refill, count_lanes;
     HfrCrop crop; /* the pixels to render; zero: all of them */
+    /* 1: on the packet kernels, march and shade each work-item's blocks in one kernel
+     * (render_simd.cl; $HFR_FUSE_SHADING=0|1 overrides): the same pixels, without the shade
+     * kernel's read of the hit buffer, but one time for both stages (HfrFrame.march_shade_ms).
+     * render and grid fuse; compare and bench keep the stages apart to time the technique. */
+    int fuse_shading;
 } HfrRenderOptions;
 
 /* What the tessellation technique made (docs/tessellation.md); zero for the other techniques. */
@@ -64,6 +69,8 @@ typedef struct HfrFrame {
     int textures_kept; /* the textures were the context's, kept from an earlier frame */
     int base_frames;   /* the frame held a buffer of base frames (the per-pixel kernels read one) */
     double primary_ms, march_ms, shade_ms; /* summed kernel times from profiling events */
+    double march_shade_ms; /* the fused kernel's (HfrRenderOptions.fuse_shading): march_ms and
+                            * shade_ms then hold only what ran apart (tessellation's shade) */
     unsigned long long device_bytes; /* the frame's device buffers: textures, derived maps, hits, colour */
     unsigned long long texture_bytes, derived_bytes; /* the maps, their derived maps (textures.h) */
     /* the frame's memory as estimated before anything was decoded (frame_budget.h) */

@@ -29,6 +29,7 @@
 typedef struct FrameDevice {
     cl_program program;
     cl_kernel primary, march, shade;
+    cl_kernel march_shade; /* the packet march and shade in one kernel (fuse_shading); or NULL */
     int simd; /* the packet kernels: the base frames are fused into them, no primary pass */
     int count_lanes; /* the packet march counts its lanes into buffers.lane_counts */
     HfrFrameBuffers buffers;
@@ -102,20 +103,39 @@ static HfrStatus frame_buffers(cl_context context, size_t pixels, int base_frame
     return HFR_OK;
 }
 
+/* Whether the frame marches and shades in one kernel: asked for (or $HFR_FUSE_SHADING=1), on
+ * the packet kernels, for a per-pixel technique (tessellation's hits come from the rasterizer). */
+static HfrStatus wants_fused(const HfrRenderOptions *opt, int simd, int technique_id, int *fused,
+                             HfrError *err)
+{
+    const char *env = getenv("HFR_FUSE_SHADING");
+    int on = opt->fuse_shading;
+    if (env && *env) {
+        if (strcmp(env, "0") != 0 && strcmp(env, "1") != 0)
+            return hfr_error_set(err, HFR_ERR_INPUT, "HFR_FUSE_SHADING=%s: expected 0 or 1", env);
+        on = env[0] == '1';
+    }
+    *fused = on && simd && !hfr_technique_has(technique_id, HFR_TRAIT_RASTERIZED);
+    return HFR_OK;
+}
+
 /* The program and its kernels. They need no texture, so a frame builds them first (when the
  * textures were decoded by a separate process, the build hid behind its start; in process,
  * neither order waits for the other: docs/decisions.md). */
-static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, FrameDevice *d,
-                              HfrFrame *frame, HfrError *err)
+static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, int technique_id,
+                              FrameDevice *d, HfrFrame *frame, HfrError *err)
 {
     /* Only the device's variant of the march and shade kernels (kernel_variant.h): the program's
      * size is what a warm build costs (PoCL parses all of its bitcode from the cache). */
     HfrKernelVariant variant;
     if (hfr_kernel_variant_choose(ctx->device.type, &variant, err))
         return err->status;
-    int simd = d->simd = variant == HFR_KERNEL_VARIANT_SIMD;
+    int simd = d->simd = variant == HFR_KERNEL_VARIANT_SIMD, fused;
+    if (wants_fused(opt, simd, technique_id, &fused, err))
+        return err->status;
+    /* the fused kernel in the program only where it runs: a warm build parses all of it */
     const char *files[] = {"primary.cl", simd ? "march_simd.cl" : "march.cl",
-                           simd ? "shade_simd.cl" : "shade.cl"};
+                           simd ? "shade_simd.cl" : "shade.cl", "render_simd.cl"};
     char options[128] = "";
     if (simd) { /* the packets sized to the device; the options are in the cache key */
         HfrSimdBuild sb = {opt->simd_lanes, opt->simd_refill == 1 ? 1 : opt->simd_refill == 2 ? 0 : -1,
@@ -129,14 +149,15 @@ static HfrStatus device_build(HfrClContext *ctx, const HfrRenderOptions *opt, Fr
         frame->lanes_counted = d->count_lanes = sb.count;
     }
     HfrBuildInfo info;
-    if (hfr_cl_build_program(ctx, files, 3, simd ? options : NULL, !opt->no_cache, &d->program,
-                             &info, err))
+    if (hfr_cl_build_program(ctx, files, fused ? 4 : 3, simd ? options : NULL, !opt->no_cache,
+                             &d->program, &info, err))
         return err->status;
     frame->build_seconds = info.seconds;
     frame->build_from_cache = info.from_cache;
     if (hfr_cl_build_kernel(d->program, "hfr_primary", &d->primary, err) ||
         hfr_kernel_variant_create(d->program, variant, "hfr_march", &d->march, err) ||
-        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err))
+        hfr_kernel_variant_create(d->program, variant, "hfr_shade", &d->shade, err) ||
+        (fused && hfr_cl_build_kernel(d->program, "hfr_render_simd", &d->march_shade, err)))
         return err->status;
     return HFR_OK;
 }
@@ -164,6 +185,8 @@ static void device_release(FrameDevice *d)
             clReleaseMemObject(*mems[i]);
     if (d->shade)
         clReleaseKernel(d->shade);
+    if (d->march_shade)
+        clReleaseKernel(d->march_shade);
     if (d->march)
         clReleaseKernel(d->march);
     if (d->primary)
@@ -191,6 +214,26 @@ static int is_tessellation(const HfrRenderParams *p)
     return hfr_technique_has(p->technique.id, HFR_TRAIT_RASTERIZED);
 }
 
+
+/* The packet march and shade of one tile in one kernel, waited for. */
+static HfrStatus render_tile_fused(HfrClContext *ctx, FrameDevice *d, const HfrRenderParams *p,
+                                   const size_t origin[2], const size_t size[2], HfrFrame *frame,
+                                   HfrError *err)
+{
+    cl_event ev = NULL;
+    if (hfr_stage_march_shade_enqueue(ctx->queue, d->march_shade, p, &d->buffers, origin, size,
+                                      &ev, err) == HFR_OK) {
+        cl_int rc = clFinish(ctx->queue);
+        if (rc != CL_SUCCESS)
+            hfr_cl_errors_fail(err, "clFinish(render tile)", rc);
+    }
+    if (ev) {
+        frame->march_shade_ms += hfr_cl_launch_event_ms(ev);
+        clReleaseEvent(ev);
+    }
+    return err->status;
+}
+
 /* Runs the stages on one tile and waits, so progress reflects finished work: the base frames
  * (the packet kernels compute them themselves), the technique's hits (tessellation has filled
  * the whole hit buffer already) and the shading. */
@@ -198,6 +241,8 @@ static HfrStatus render_tile(HfrClContext *ctx, FrameDevice *d, const HfrRenderP
                              const size_t origin[2], const size_t size[2], HfrFrame *frame,
                              HfrError *err)
 {
+    if (d->march_shade && !is_tessellation(p))
+        return render_tile_fused(ctx, d, p, origin, size, frame, err);
     cl_event ev[3] = {NULL, NULL, NULL};
     if ((d->simd ||
          hfr_stage_primary_enqueue(ctx->queue, d->primary, p, &d->buffers, origin, size, &ev[0], err) == HFR_OK) &&
@@ -468,7 +513,7 @@ HfrStatus hfr_render_frame(HfrClContext *ctx, const HfrScene *scene, const HfrRe
     if (check_budget(ctx, scene, &frame_opt, frame, err) != HFR_OK)
         return err->status;
     opt = &frame_opt;
-    if (device_build(ctx, opt, &d, frame, err) != HFR_OK) {
+    if (device_build(ctx, opt, scene->technique.id, &d, frame, err) != HFR_OK) {
         device_release(&d);
         return err->status;
     }

@@ -35,5 +35,11 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const HfrRenderParams *p, const HfrFrameBuffers *b,
                                   const size_t origin[2], const size_t size[2], cl_event *event,
                                   HfrError *err);
+/* The packet kernels' march and shade in one kernel (render_simd.cl): the same hits and colours
+ * as the two launches, without the shade kernel's read of the hit buffer. */
+HfrStatus hfr_stage_march_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
+                                        const HfrRenderParams *p, const HfrFrameBuffers *b,
+                                        const size_t origin[2], const size_t size[2],
+                                        cl_event *event, HfrError *err);
 
 #endif

@@ -9,13 +9,25 @@
 #include "packet/hfr_march_simd_ray.h"
 #include "shared/hfr_pixel.h"
 
+/* A block's hits kept in lanes as packet_store writes them, for render_simd.cl's shading of the
+ * same block: reading them back from the hit buffer right after the stores costs the shade a
+ * gather stalled on each store (gathers take no store forwarding). Lanes without a hit hold
+ * uv and depth 0, as the shade's load gives them. kept 0: the path stored to memory only. */
+typedef struct SimdBlockHits {
+    hfr_vf u, v, depth;
+    hfr_vi hit; /* -1 where the lane's pixel has a hit */
+    int kept;
+} SimdBlockHits;
+
 /* The kernel's parameters by reference: copying them into an HfrPixelScene per work-item
- * costs PoCL a 600-byte copy per packet, a large part of a packet that misses the quad. */
+ * costs PoCL a 600-byte copy per packet, a large part of a packet that misses the quad.
+ * keep: where packet_store also leaves the block's hits (NULL: nowhere). */
 typedef struct SimdScene {
     const HfrCameraParams *cam;
     const HfrSurfaceParams *surf; /* the base frames' producer (fused primary stage) */
     const HfrMaterialParams *mat;
     const HfrTechniqueParams *tech;
+    SimdBlockHits *keep;
 } SimdScene;
 
 /* The packet's rays from its base frames (hfr_simd_primary_frame: lanes past the launch's edge
@@ -57,8 +69,13 @@ static HfrHit simd_miss(void)
 }
 
 /* Writes the miss record to the packet's pixels with no base-quad hit. */
-static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits)
+static void packet_store_misses(const SimdPacket *p, __global HfrHit *hits, SimdBlockHits *keep)
 {
+    if (keep) {
+        keep->u = keep->v = keep->depth = (hfr_vf)0.0f;
+        keep->hit = (hfr_vi)0;
+        keep->kept = 1;
+    }
     int act[HFR_SIMD_LANES];
     hfr_vstore(p->active, 0, act);
     for (int k = 0; k < HFR_SIMD_LANES; k++)
@@ -79,7 +96,7 @@ static int packet_load(const SimdScene *s, const SimdBlock *b, SimdPacket *p, __
     HfrSimdFrame frame = hfr_simd_primary_frame(s->cam, s->surf, dir);
     p->active = frame.hit & inside;
     if (!hfr_simd_any(p->active)) {
-        packet_store_misses(p, hits);
+        packet_store_misses(p, hits, s->keep);
         return 0;
     }
     if (!rays) {
@@ -107,8 +124,16 @@ static void packet_store_no_path(const SimdBlock *b, int width, __global HfrHit 
 
 /* Writes the active lanes' hits as hfr_march would, and the others' misses. */
 static void packet_store(const SimdPacket *p, const HfrSimdHit *h, const HfrSimdSearch *search,
-                         __global HfrHit *hits)
+                         __global HfrHit *hits, SimdBlockHits *keep)
 {
+    if (keep) {
+        hfr_vi hit = h->hit & p->active;
+        keep->u = select((hfr_vf)0.0f, h->u, hit);
+        keep->v = select((hfr_vf)0.0f, h->v, hit);
+        keep->depth = select((hfr_vf)0.0f, h->depth, hit);
+        keep->hit = hit;
+        keep->kept = 1;
+    }
     float u[HFR_SIMD_LANES], v[HFR_SIMD_LANES], height[HFR_SIMD_LANES], depth[HFR_SIMD_LANES];
     int fetches[HFR_SIMD_LANES], steps[HFR_SIMD_LANES], hit[HFR_SIMD_LANES], act[HFR_SIMD_LANES];
     hfr_vstore(h->u, 0, u);
@@ -140,7 +165,7 @@ static void packet_search(const SimdScene *s, const HfrHeightField *hf, const Si
     HfrSimdSearch search = hfr_simd_linear(hf, &p.rays.r, n, p.active);
     hfr_vf d = hfr_simd_refine(hf, &p.rays.r, &search, t->refine_kind, t->refine_steps, p.active);
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d, s->mat, t);
-    packet_store(&p, &h, &search, hits);
+    packet_store(&p, &h, &search, hits, s->keep);
     SIMD_TALLY_ADD(tally, search.lanes);
     SIMD_TALLY_SETUP(tally);
 }
@@ -162,7 +187,7 @@ static void packet_exact(const SimdScene *s, const HfrHeightField *hf, const HFR
     HfrSimdSearch counts;
     counts.fetches = e.fetches;
     counts.steps = e.visits; /* hfr_technique_exact: visits count as steps */
-    packet_store(&p, &h, &counts, hits);
+    packet_store(&p, &h, &counts, hits, s->keep);
 }
 
 /* parallax, parallax-limited (hfr_march_parallax_offset per lane): one fetch at the reference
@@ -184,7 +209,7 @@ static void packet_parallax(const SimdScene *s, const HfrHeightField *hf, const 
     HfrSimdHit h = hfr_simd_technique_hit(&p.rays, d_ref + (depth - d_ref) * k, s->mat, t);
     HfrSimdSearch counts; /* one fetch, one step (packet_store writes only the active lanes) */
     counts.fetches = counts.steps = (hfr_vi)1;
-    packet_store(&p, &h, &counts, hits);
+    packet_store(&p, &h, &counts, hits, s->keep);
 }
 
 /* flat, normal: the base points themselves (hfr_primary_hit per lane). */
@@ -201,7 +226,7 @@ static void packet_base(const SimdScene *s, const SimdBlock *b, __global HfrHit 
     h.hit = p.active; /* packet_store writes misses where a lane is not active */
     HfrSimdSearch counts; /* no fetch, no step */
     counts.fetches = counts.steps = (hfr_vi)0;
-    packet_store(&p, &h, &counts, hits);
+    packet_store(&p, &h, &counts, hits, s->keep);
 }
 
 

@@ -93,3 +93,9 @@ endforeach()
 hfr_add_oclgrind_test(oclgrind_packet_relief_refill --packet -- render ${_og_scene} --technique relief)
 set_tests_properties(oclgrind_packet_relief_refill PROPERTIES
   ENVIRONMENT "HFR_SIMD_REFILL=1;HFR_COUNT_LANES=1")
+# render fuses the packet march and shade into one kernel (render_simd.cl), so the packet tests
+# above run that one; these run the two kernels apart (what compare and bench time).
+foreach(t pom exact)
+  hfr_add_oclgrind_test(oclgrind_packet_${t}_unfused --packet -- render ${_og_scene} --technique ${t})
+  set_tests_properties(oclgrind_packet_${t}_unfused PROPERTIES ENVIRONMENT "HFR_FUSE_SHADING=0")
+endforeach()

@@ -3,6 +3,8 @@
  * with the median and least of each stage's kernel time. Unlike `hfr render --verbose`, whose
  * one frame pays PoCL's compilation at the first enqueue of each kernel, every frame after the
  * warm-up here times the kernels alone (bench/shade_notes.md, "Shading a third of the march").
+ * Each frame is rendered twice, the stages apart and then fused in one kernel (render_simd.cl);
+ * "fused-march" is what shading adds to the march when fused.
  * usage: shade_stage_bench SCENE REPS [key.path=value]...   (HFR_DEVICE chooses the device) */
 #define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
@@ -42,23 +44,29 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s\n", err.message);
         return 1;
     }
-    double march[MAX_REPS], shade[MAX_REPS], primary[MAX_REPS];
-    for (int i = -1; i < reps; i++) {
-        HfrRenderOptions opt = {.quiet = 1};
-        HfrFrame f;
-        hfr_cl_build_forget(&ctx);
-        hfr_texture_cache_forget(&ctx);
-        if (hfr_render_frame(&ctx, &scene, &opt, &f, &err) != HFR_OK) {
-            fprintf(stderr, "%s\n", err.message);
-            return 1;
+    /* each rep: the frame with the stages apart, then fused (render_simd.cl), back to back */
+    double march[MAX_REPS], shade[MAX_REPS], primary[MAX_REPS], fused[MAX_REPS], cost[MAX_REPS];
+    for (int i = -1; i < reps; i++)
+        for (int fuse = 0; fuse < 2; fuse++) {
+            HfrRenderOptions opt = {.quiet = 1, .fuse_shading = fuse};
+            HfrFrame f;
+            hfr_cl_build_forget(&ctx);
+            hfr_texture_cache_forget(&ctx);
+            if (hfr_render_frame(&ctx, &scene, &opt, &f, &err) != HFR_OK) {
+                fprintf(stderr, "%s\n", err.message);
+                return 1;
+            }
+            if (i >= 0 && !fuse)
+                primary[i] = f.primary_ms, march[i] = f.march_ms, shade[i] = f.shade_ms;
+            if (i >= 0 && fuse)
+                fused[i] = f.march_shade_ms, cost[i] = f.march_shade_ms - march[i] - primary[i];
+            hfr_render_frame_free(&f);
         }
-        if (i >= 0)
-            primary[i] = f.primary_ms, march[i] = f.march_ms, shade[i] = f.shade_ms;
-        hfr_render_frame_free(&f);
-    }
     report("primary", primary, reps);
     report("march", march, reps);
     report("shade", shade, reps);
+    report("fused", fused, reps);
+    report("fused-march", cost, reps);
     hfr_cl_runtime_close(&ctx);
     return 0;
 }
