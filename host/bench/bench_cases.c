@@ -115,6 +115,7 @@ static void add_unshadowed_pom(HfrBenchPlan *p, int s)
     HfrBenchCase *c = add(p, "pom", 32, "secant:1", p->ref_width, p->ref_height, HFR_BENCH_SWEEP_SCENES);
     snprintf(c->shadows, sizeof c->shadows, "off");
     snprintf(c->key, sizeof c->key, "pom32-unlit");
+    c->fused = 1;
     snprintf(c->label, sizeof c->label, "pom 32 secant:1 shadows off %dx%d", c->width, c->height);
     c->scene = s;
 }

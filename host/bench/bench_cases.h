@@ -41,6 +41,9 @@ typedef struct HfrBenchCase {
                          * baselines timed beside this case, run for run */
     int group;          /* non-zero: a series of one frame size (a technique's step sweep, the
                          * dicing sweep), whose cases are measured in rotation (bench_run.h) */
+    int fused;          /* also time its frame with march and shade in one kernel, frame for
+                         * frame (the shade target: what shading adds to the march as render
+                         * runs it) */
     int scene;          /* index into HfrBenchPlan.scenes: 0 the reference scene (--scene),
                          * whose cases make the whole sweep; the others, the divergence scenes */
 } HfrBenchCase;

@@ -96,6 +96,10 @@ static cJSON *case_json(const HfrBenchPlan *plan, const HfrBenchResult *r)
     } else {
         cJSON_AddNullToObject(o, "peer");
     }
+    if (r->fused.available) /* the same frames with march and shade in one kernel */
+        cJSON_AddItemToObject(o, "fused", hfr_bench_report_measure_json(&r->fused, c, 1));
+    else
+        cJSON_AddNullToObject(o, "fused");
     cJSON_AddItemToObject(o, "baselines", hfr_bench_baselines_json(r));
     if (!c->native) {
         cJSON_AddNullToObject(o, "native");

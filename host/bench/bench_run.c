@@ -51,10 +51,11 @@ HfrBenchSample hfr_bench_run_sample_of(const HfrFrame *f)
     s.primary_ms = f->primary_ms;
     s.march_ms = f->march_ms;
     s.shade_ms = f->shade_ms;
+    s.march_shade_ms = f->march_shade_ms;
     s.tessellate_ms = f->tess.tessellate_ms;
     s.raster_ms = f->tess.raster_ms;
     s.resolve_ms = f->tess.resolve_ms;
-    s.kernels_ms = s.primary_ms + s.march_ms + s.shade_ms + s.tessellate_ms + s.raster_ms + s.resolve_ms;
+    s.kernels_ms = s.primary_ms + s.march_ms + s.shade_ms + s.march_shade_ms + s.tessellate_ms + s.raster_ms + s.resolve_ms;
     s.build_ms = 1e3 * f->build_seconds;
     s.wall_ms = 1e3 * f->seconds;
     s.host_ms = s.wall_ms - s.kernels_ms - s.build_ms;
@@ -65,7 +66,8 @@ HfrBenchSample hfr_bench_run_sample_of(const HfrFrame *f)
 /* The fields of HfrBenchSample that are summarised (every double in it). */
 static const size_t sample_fields[] = {
     offsetof(HfrBenchSample, primary_ms),    offsetof(HfrBenchSample, march_ms),
-    offsetof(HfrBenchSample, shade_ms),      offsetof(HfrBenchSample, tessellate_ms),
+    offsetof(HfrBenchSample, shade_ms),      offsetof(HfrBenchSample, march_shade_ms),
+    offsetof(HfrBenchSample, tessellate_ms),
     offsetof(HfrBenchSample, raster_ms),     offsetof(HfrBenchSample, resolve_ms),
     offsetof(HfrBenchSample, kernels_ms),    offsetof(HfrBenchSample, build_ms),
     offsetof(HfrBenchSample, host_ms),       offsetof(HfrBenchSample, wall_ms)};
@@ -115,9 +117,10 @@ static int clamp_runs(int runs) { return runs < 1 ? 1 : runs > HFR_BENCH_MAX_RUN
  * forgotten first, so build_ms measures the warm disk cache and every frame's wall time
  * includes loading its textures. */
 static HfrStatus opencl_frame(HfrClContext *ctx, const HfrScene *scene, unsigned long long cap,
-                              HfrFrame *f, HfrError *err)
+                              int fuse, HfrFrame *f, HfrError *err)
 {
-    HfrRenderOptions opt = {.quiet = 1, .memory_cap = cap}; /* the cache on, as users run it */
+    /* the cache on, as users run it; the stages apart unless fuse (to time each) */
+    HfrRenderOptions opt = {.quiet = 1, .memory_cap = cap, .fuse_shading = fuse};
     hfr_cl_build_forget(ctx);
     hfr_texture_cache_forget(ctx);
     return hfr_render_frame(ctx, scene, &opt, f, err);
@@ -139,11 +142,11 @@ static HfrStatus not_available(HfrBenchMeasure *m, const HfrScene *scene, HfrErr
  * build on a cache miss and the driver's compilation at the first enqueue of each kernel and
  * work size). */
 static HfrStatus opencl_sample(HfrClContext *ctx, const HfrScene *scene, unsigned long long cap,
-                               HfrBenchMeasure *m, int i, HfrError *err)
+                               int fuse, HfrBenchMeasure *m, int i, HfrError *err)
 {
     HfrFrame f;
     double start = hfr_clock_seconds();
-    if (opencl_frame(ctx, scene, cap, &f, err) != HFR_OK)
+    if (opencl_frame(ctx, scene, cap, fuse, &f, err) != HFR_OK)
         return err->status;
     if (i >= 0) {
         m->samples[i] = hfr_bench_run_sample_of(&f);
@@ -192,13 +195,14 @@ static void measure_end(HfrBenchMeasure *m)
  * the job unavailable (not_available), any other ends the rotation. */
 static HfrStatus job_sample(HfrClContext *ctx, const HfrBenchJob *j, int i, HfrError *err)
 {
-    if (opencl_sample(ctx, j->scene, j->memory_cap, j->cl, i, err) != HFR_OK) {
+    if (opencl_sample(ctx, j->scene, j->memory_cap, 0, j->cl, i, err) != HFR_OK) {
         j->cl->runs = 0; /* dropped from the rotation */
         return not_available(j->cl, j->scene, err);
     }
     if ((j->native && native_sample(j->scene, j->memory_cap, j->native, i, err) != HFR_OK) ||
         (j->extra && j->extra(ctx, j->extra_state, i, err) != HFR_OK) ||
-        (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->memory_cap, j->peer, i, err) != HFR_OK))
+        (j->fused && opencl_sample(ctx, j->scene, j->memory_cap, 1, j->fused, i, err) != HFR_OK) ||
+        (j->peer_scene && opencl_sample(ctx, j->peer_scene, j->memory_cap, 0, j->peer, i, err) != HFR_OK))
         return err->status;
     return HFR_OK;
 }
@@ -211,6 +215,8 @@ HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int
         if (jobs[k].native)
             measure_begin(jobs[k].native, runs);
         measure_begin(jobs[k].peer, runs); /* left unavailable without a peer scene */
+        if (jobs[k].fused)
+            measure_begin(jobs[k].fused, runs);
     }
     int measured = clamp_runs(runs);
     for (int i = -1; i < measured; i++)
@@ -227,6 +233,8 @@ HfrStatus hfr_bench_run_rotation(HfrClContext *ctx, const HfrBenchJob *jobs, int
             measure_end(jobs[k].native);
         if (jobs[k].peer_scene)
             measure_end(jobs[k].peer);
+        if (jobs[k].fused)
+            measure_end(jobs[k].fused);
     }
     return HFR_OK;
 }

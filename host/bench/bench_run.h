@@ -15,6 +15,7 @@
  * uploads, enqueue and read-back. */
 typedef struct HfrBenchSample {
     double primary_ms, march_ms, shade_ms;
+    double march_shade_ms; /* the fused march and shade kernel (HfrRenderOptions.fuse_shading) */
     double tessellate_ms, raster_ms, resolve_ms;
     double kernels_ms, build_ms, host_ms, wall_ms;
     int build_from_cache;
@@ -58,6 +59,7 @@ typedef struct HfrBenchResult {
     HfrBenchMeasure cl, native; /* native.available = 0 when the case has no native run */
     HfrBenchCase peer_case;     /* c.peer's case, and its OpenCL frames alternating with cl's */
     HfrBenchMeasure peer;       /* (available = 0 when the case has no peer) */
+    HfrBenchMeasure fused;      /* the case's frames fused (c.fused), alternating with cl's */
     HfrBenchMeasure baseline[HFR_BENCH_BASELINES]; /* available = 0 where not run (note: why) */
     HfrBenchBaselineInfo baseline_info;
 } HfrBenchResult;
@@ -72,6 +74,7 @@ typedef struct HfrBenchJob {
      * (bench_baselines.h); NULL: none. */
     HfrStatus (*extra)(HfrClContext *ctx, void *state, int i, HfrError *err);
     void *extra_state;
+    HfrBenchMeasure *fused; /* the same frames with march and shade fused, after each; NULL: none */
 } HfrBenchJob;
 
 /* Measures the jobs in rotation: a warm-up frame of each, then run i of every job before run

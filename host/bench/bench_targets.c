@@ -122,15 +122,20 @@ static void exact_pom_target(const HfrBenchPlan *plan, const HfrBenchResult *res
                  exact->cl.median.kernels_ms, exact->peer.median.kernels_ms);
 }
 
-/* Median over runs of shade / (ray set-up + march) of the same frame: both stages of one frame
- * see the same load. 0 without a run that marched. */
-static double shade_march_ratio(const HfrBenchMeasure *m)
+/* Median over runs of what shading costs / (ray set-up + march) of the same frame. Shading's
+ * cost is what render pays for it: the fused kernel's time less the march's of the frame
+ * timed just before it with the stages apart (fused given), else the shade kernel's. 0
+ * without a run that marched. */
+static double shade_march_ratio(const HfrBenchMeasure *m, const HfrBenchMeasure *fused)
 {
     double ratios[HFR_BENCH_MAX_RUNS];
     int n = 0;
-    for (int i = 0; i < m->runs; i++)
-        if (hfr_bench_setup_march_ms(&m->samples[i]) > 0.0)
-            ratios[n++] = m->samples[i].shade_ms / hfr_bench_setup_march_ms(&m->samples[i]);
+    for (int i = 0; i < m->runs; i++) {
+        double march = hfr_bench_setup_march_ms(&m->samples[i]);
+        double shade = fused ? fused->samples[i].march_shade_ms - march : m->samples[i].shade_ms;
+        if (march > 0.0 && (!fused || i < fused->runs))
+            ratios[n++] = shade / march;
+    }
     return n > 0 ? hfr_bench_run_median(ratios, n) : 0.0;
 }
 
@@ -142,9 +147,15 @@ static void shade_target(const HfrBenchPlan *plan, const HfrBenchResult *results
     scene_name(name, sizeof name, "shade / pom 32+secant ray set-up + march, shadows off", plan, scene);
     target(t, name, HFR_BENCH_SHADE_MARCH_GOAL, 1, "x", "");
     snprintf(t->goal, sizeof t->goal, "<= 1/3");
-    double ratio = pom ? shade_march_ratio(&pom->cl) : 0.0;
+    const HfrBenchMeasure *fused = pom && pom->fused.available ? &pom->fused : NULL;
+    double ratio = pom ? shade_march_ratio(&pom->cl, fused) : 0.0;
     measure(t, ratio > 0.0, ratio, HFR_BENCH_SHADE_MARCH_GOAL, 1);
-    if (ratio > 0.0)
+    if (ratio > 0.0 && fused)
+        snprintf(t->note, sizeof t->note, "median of the runs' (fused march + shade kernel ms - march "
+                 "ms) / march ms, the frames back to back (medians: fused %.1f, march %.1f; the shade "
+                 "kernel apart %.1f ms)", fused->median.march_shade_ms,
+                 hfr_bench_setup_march_ms(&pom->cl.median), pom->cl.median.shade_ms);
+    else if (ratio > 0.0)
         snprintf(t->note, sizeof t->note, "median of the runs' shade kernel ms / primary + march kernels "
                  "ms of the same frame (medians %.1f and %.1f ms)", pom->cl.median.shade_ms,
                  hfr_bench_setup_march_ms(&pom->cl.median));

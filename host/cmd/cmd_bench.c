@@ -148,7 +148,8 @@ static HfrStatus run_cases(HfrClContext *ctx, const BenchArgs *a, const HfrBench
             (peer && load_case_scene(a, peer, &peer_scenes[k], err) != HFR_OK))
             return err->status;
         HfrBenchJob j = {&scenes[k], peer ? &peer_scenes[k] : NULL, &r->cl,
-                         c->native ? &r->native : NULL, &r->peer, a->memory_cap, NULL, NULL};
+                         c->native ? &r->native : NULL, &r->peer, a->memory_cap, NULL, NULL,
+                         c->fused ? &r->fused : NULL};
         jobs[k] = j;
     }
     int runs = hfr_bench_cases_runs(plan, &plan->cases[index[0]]); /* alike in a group */

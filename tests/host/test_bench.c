@@ -387,6 +387,22 @@ static void test_scenes(void)
         }
     CHECK(found == 1);
     CHECK(strstr(t[count - 1].name, "[grazing]") != NULL);
+    /* with the fused frames, (fused - march) / march per run: 1/12, 2/12, 2/10 -> median 2/12
+     * (the shade kernel apart no longer counts) */
+    const double fused_ms[] = {13.0, 14.0, 12.0};
+    for (int i = 0; i < p.count; i++)
+        if (strcmp(p.cases[i].key, "pom32-unlit") == 0 && p.cases[i].scene == 1) {
+            CHECK(p.cases[i].fused == 1);
+            results[i].fused.available = 1;
+            results[i].fused.runs = 3;
+            for (int k = 0; k < 3; k++)
+                results[i].fused.samples[k].march_shade_ms = fused_ms[k];
+        }
+    count = hfr_bench_targets_check(&p, results, p.count, &proc, t);
+    for (int i = 0; i < count; i++)
+        if (strcmp(t[i].name, "shade / pom 32+secant ray set-up + march, shadows off [deep]") == 0)
+            CHECK(t[i].available && t[i].pass && fabs(t[i].value - 2.0 / 12.0) < 1e-12 &&
+                  strstr(t[i].note, "fused") != NULL);
 }
 
 /* The pom target is against the fastest baseline: the least of its paired speed-ups over the
