@@ -120,6 +120,13 @@ static HfrStatus set_windows(exr_context_t ctxt, int part, const char *path, int
     return HFR_OK;
 }
 
+/* zlib's fastest level: the EXR of a 640x480 frame took ~0.2 s of the render's ~0.9 s at the
+ * library's default (level 6 in OpenEXR 3.1); level 1 writes it several times faster for files
+ * ~10 % larger (docs/decisions.md, "Outputs"). Readers do not depend on the level. */
+#ifndef HFR_EXR_ZIP_LEVEL
+#define HFR_EXR_ZIP_LEVEL 1
+#endif
+
 static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, int height,
                                const HfrExrWindow *win, const HfrExrRowSource *src,
                                const HfrExrAttr *attrs, int attr_count, HfrError *err)
@@ -130,7 +137,9 @@ static HfrStatus define_header(exr_context_t ctxt, const char *path, int width, 
               path, "setting required attributes", err) ||
         set_windows(ctxt, part, path, width, height, win, err) ||
         check(exr_set_compression(ctxt, part, EXR_COMPRESSION_ZIP), path, "setting compression",
-              err))
+              err) ||
+        check(exr_set_zip_compression_level(ctxt, part, HFR_EXR_ZIP_LEVEL), path,
+              "setting the zip level", err))
         return err->status;
     /* Added in caller order: the library inserts each into its name-sorted list itself. */
     char what[320];
