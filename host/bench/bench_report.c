@@ -20,6 +20,7 @@ static void add_sample(cJSON *o, const HfrBenchSample *s)
     cJSON_AddNumberToObject(o, "primary_ms", s->primary_ms);
     cJSON_AddNumberToObject(o, "march_ms", s->march_ms);
     cJSON_AddNumberToObject(o, "shade_ms", s->shade_ms);
+    cJSON_AddNumberToObject(o, "march_shade_ms", s->march_shade_ms);
     cJSON_AddNumberToObject(o, "tessellate_ms", s->tessellate_ms);
     cJSON_AddNumberToObject(o, "raster_ms", s->raster_ms);
     cJSON_AddNumberToObject(o, "resolve_ms", s->resolve_ms);
