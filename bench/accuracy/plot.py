@@ -119,9 +119,23 @@ def plain_log_ticks(axis):
     axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False, minor_thresholds=(2, 0.5)))
 
 
+# --legends: each saved plot's panel titles and series on stdout, for tests and scripts.
+LIST_LEGENDS = False
+
+
+def print_legends(fig, path):
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        labels = [t.get_text() for t in legend.get_texts()] if legend else []
+        if ax.get_title() or labels:
+            print(f"legend {os.path.basename(path)}: {ax.get_title()}: {'; '.join(labels)}")
+
+
 def save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=DPI, metadata=METADATA)
+    if LIST_LEGENDS:
+        print_legends(fig, path)
     plt.close(fig)
     print(path)
 
@@ -322,7 +336,11 @@ def main():
     parser = argparse.ArgumentParser(description="Plots of an hfr accuracy study (hfr compare results).")
     parser.add_argument("results_dir", help="the folder hfr compare wrote (holds results.csv)")
     parser.add_argument("--out", help="folder for the PNGs (default RESULTS_DIR/plots)")
+    parser.add_argument("--legends", action="store_true",
+                        help="also print each plot's panel titles and series labels")
     args = parser.parse_args()
+    global LIST_LEGENDS
+    LIST_LEGENDS = args.legends
     out = args.out or os.path.join(args.results_dir, "plots")
     try:
         rows, columns = read_results(os.path.join(args.results_dir, "results.csv"))

@@ -72,4 +72,22 @@ run "$PY" "$PLOT" bad
 expect_rc_nonzero
 expect_one_line_stderr "missing column 'map'"
 expect_no_file bad/plots
+
+check "one series per technique and refinement, titles naming them (issue 19)"
+run "$PY" "$PLOT" "$FIXTURE" --out legends --legends
+expect_rc 0
+# the fixture: steep none, pom secant:1 and secant:2, relief binary:2 and binary:6, on the sine
+# and bricks maps at 30 and 60 degrees: every panel of the step and fetch plots has all five
+for plot in layer_errors_vs_steps rms_vs_fetches; do
+    panels=$(grep -c "^legend $plot.png: " "$OUT_FILE" || true)
+    [ "$panels" -eq 4 ] || fail "$plot: $panels panels, expected one per map and view (4)"
+    grep "^legend $plot.png: " "$OUT_FILE" | while IFS= read -r line; do
+        for series in "steep none" "pom secant:1" "pom secant:2" "relief binary:2" "relief binary:6"; do
+            case "$line" in *": $series;"* | *"; $series;"* | *"; $series") ;;
+                *) fail "$plot: a panel lacks the series '$series': $line" ;; esac
+        done
+        case "$line" in *"pom, relief, steep by refinement"* | *"steep, pom, relief by refinement"*) ;;
+            *) fail "$plot: the title does not name the techniques and refinement: $line" ;; esac
+    done
+done
 pass
