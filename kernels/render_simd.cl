@@ -33,13 +33,8 @@ static void shade_kept_block(const HfrPixelRefs *r, const HfrPixelMaps *m,
         return;
     }
     ShadePacket p;
-    HfrSimdVec3 c = {(hfr_vf)0.0f, (hfr_vf)0.0f, (hfr_vf)0.0f};
-    if (shade_packet_kept(r->cam->width, k, x0, y0, x_end, y_end, &p)) {
-        HfrBaseFrame quad = hfr_primary_quad_frame(surf);
-        HfrSimdFrame f = hfr_simd_frame_splat(&quad);
-        c = shade_packet_colour(r, m, &f, &p);
-    }
-    shade_packet_store(&p, &c, r->background, rgba);
+    int any = shade_packet_kept(r->cam->width, k, x0, y0, x_end, y_end, &p);
+    shade_packet(r, m, surf, &p, any, rgba);
 }
 
 __kernel void hfr_render_simd(HfrCameraParams cam, HfrSurfaceParams surf, HfrMaterialParams mat,

@@ -188,21 +188,30 @@ def draw_rms_vs_fetches(ax, rows, title):
     return drawn
 
 
-def rms_vs_fetches_figure(rows, groups, path):
+def view_grid(groups):
+    """A figure with a panel per (map, view): a row a map, a column a view; the rows' spare
+    panels hidden. Returns the figure and [(ax, map, angle)]."""
     ncols = max(len(angles) for _, angles in groups)
     fig, axes = plt.subplots(len(groups), ncols, figsize=(CELL[0] * ncols, CELL[1] * len(groups)),
                              squeeze=False)
-    drawn = 0
+    panels = []
     for i, (m, angles) in enumerate(groups):
         for j in range(ncols):
-            ax = axes[i][j]
-            if j >= len(angles):
-                ax.set_visible(False)
-                continue
-            view = [r for r in rows if r["map"] == m and r["angle"] == angles[j]]
-            names = ", ".join(t for t in ("pom", "relief", "steep") if any(r["technique"] == t for r in view))
-            drawn += draw_rms_vs_fetches(ax, view, f"{names or 'no searches'} by refinement: map {m}, "
-                                                   f"view {angles[j]:g}\u00b0")
+            if j < len(angles):
+                panels.append((axes[i][j], m, angles[j]))
+            else:
+                axes[i][j].set_visible(False)
+    return fig, panels
+
+
+def rms_vs_fetches_figure(rows, groups, path):
+    fig, panels = view_grid(groups)
+    drawn = 0
+    for ax, m, angle in panels:
+        view = [r for r in rows if r["map"] == m and r["angle"] == angle]
+        names = ", ".join(t for t in ("pom", "relief", "steep") if any(r["technique"] == t for r in view))
+        drawn += draw_rms_vs_fetches(ax, view, f"{names or 'no searches'} by refinement: map {m}, "
+                                               f"view {angle:g}\u00b0")
     if drawn:
         save(fig, path)
     else:
@@ -248,33 +257,26 @@ def plot_layer_errors(rows, columns, out):
     if not any(r["technique"] in SEARCHES for r in rows):
         return note("layer_errors_vs_steps: no steep, pom or relief rows; skipped")
     groups = [g for g in views(rows) if g[1]]
-    ncols = max(len(angles) for _, angles in groups)
-    fig, axes = plt.subplots(len(groups), ncols, figsize=(CELL[0] * ncols, CELL[1] * len(groups)),
-                             squeeze=False)
+    fig, panels = view_grid(groups)
     drawn = 0
-    for i, (m, angles) in enumerate(groups):
-        for j in range(ncols):
-            ax = axes[i][j]
-            if j >= len(angles):
-                ax.set_visible(False)
-                continue
-            series = layer_series([r for r in rows if r["map"] == m and r["angle"] == angles[j]])
-            ticks = set()
-            for (technique, refine), pts in series:
-                xs = sorted(pts)
-                ticks.update(xs)
-                ax.plot(xs, [pts[x] for x in xs], "-o", label=series_name(technique, refine))
-                drawn += 1
-            techniques = ", ".join(dict.fromkeys(t for (t, _), _ in series)) or "no searches"
-            ax.set_xscale("log", base=2)
-            ax.set_xticks(sorted(ticks), [str(t) for t in sorted(ticks)])
-            ax.xaxis.set_minor_locator(ticker.NullLocator())
-            ax.set_xlabel("linear search steps")
-            ax.set_ylabel("layer errors (% of pixels off by > 1 texel)")
-            ax.set_title(f"{techniques} by refinement: map {m}, view {angles[j]:g}\u00b0", fontsize=9)
-            ax.grid(True, linewidth=0.3)
-            if series:
-                ax.legend(title="technique refinement", fontsize=7)
+    for ax, m, angle in panels:
+        series = layer_series([r for r in rows if r["map"] == m and r["angle"] == angle])
+        ticks = set()
+        for (technique, refine), pts in series:
+            xs = sorted(pts)
+            ticks.update(xs)
+            ax.plot(xs, [pts[x] for x in xs], "-o", label=series_name(technique, refine))
+            drawn += 1
+        techniques = ", ".join(dict.fromkeys(t for (t, _), _ in series)) or "no searches"
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(sorted(ticks), [str(t) for t in sorted(ticks)])
+        ax.xaxis.set_minor_locator(ticker.NullLocator())
+        ax.set_xlabel("linear search steps")
+        ax.set_ylabel("layer errors (% of pixels off by > 1 texel)")
+        ax.set_title(f"{techniques} by refinement: map {m}, view {angle:g}\u00b0", fontsize=9)
+        ax.grid(True, linewidth=0.3)
+        if series:
+            ax.legend(title="technique refinement", fontsize=7)
     if not drawn:
         plt.close(fig)
         return note("layer_errors_vs_steps: no rows with a fixed step count; skipped")

@@ -8,20 +8,8 @@ HfrStatus hfr_stage_march_shade_enqueue(cl_command_queue queue, cl_kernel kernel
                                         cl_event *event, HfrError *err)
 {
     const char *name = "hfr_render_simd";
-    cl_uint i = 0;
-    if (hfr_cl_launch_arg(kernel, name, i++, sizeof p->camera, &p->camera, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->surface, &p->surface, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->material, &p->material, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->light, &p->light, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->technique, &p->technique, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->pyramid, &p->pyramid, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof p->background, &p->background, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->hits, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->height, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->albedo, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->normal, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->pyramid, err) ||
-        hfr_cl_launch_arg(kernel, name, i++, sizeof(cl_mem), &b->rgba, err))
+    cl_uint i = 0; /* the packet shade's arguments, then the lane counters after the bounds */
+    if (hfr_stage_shade_args(kernel, name, 1, p, b, &i, err))
         return err->status;
     if (b->lane_counts && /* after the four bounds the launch sets */
         hfr_cl_launch_arg(kernel, name, i + 4, sizeof(cl_mem), &b->lane_counts, err))

@@ -35,6 +35,10 @@ HfrStatus hfr_stage_shade_enqueue(cl_command_queue queue, cl_kernel kernel,
                                   const HfrRenderParams *p, const HfrFrameBuffers *b,
                                   const size_t origin[2], const size_t size[2], cl_event *event,
                                   HfrError *err);
+/* The shade kernels' arguments from the camera to the colour buffer (simd: the packet kernels',
+ * which take the quad; else the base-frame buffer); *count: how many were set. */
+HfrStatus hfr_stage_shade_args(cl_kernel kernel, const char *name, int simd, const HfrRenderParams *p,
+                               const HfrFrameBuffers *b, cl_uint *count, HfrError *err);
 /* The packet kernels' march and shade in one kernel (render_simd.cl): the same hits and colours
  * as the two launches, without the shade kernel's read of the hit buffer. */
 HfrStatus hfr_stage_march_shade_enqueue(cl_command_queue queue, cl_kernel kernel,

@@ -50,16 +50,6 @@ static HfrStatus join(char *out, const char *dir, const char *sub, const char *n
     return HFR_OK;
 }
 
-/* <td>, escaped; numbers right-aligned. */
-static void cell(HfrReportText *t, const char *text)
-{
-    char *end = NULL;
-    if (*text)
-        strtod(text, &end);
-    hfr_report_text_append(t, end && *end == '\0' ? "<td class=\"n\">" : "<td>");
-    hfr_report_text_escape(t, text);
-    hfr_report_text_append(t, "</td>");
-}
 
 static void cell_number(HfrReportText *t, const char *fmt, double v)
 {
@@ -68,7 +58,7 @@ static void cell_number(HfrReportText *t, const char *fmt, double v)
         snprintf(text, sizeof text, fmt, v);
     else
         snprintf(text, sizeof text, "%s", "");
-    cell(t, text);
+    hfr_report_text_cell(t, text);
 }
 
 static void header_cells(HfrReportText *t, const char *const *names, int count)
@@ -163,12 +153,12 @@ static void summary_row(HfrReportText *t, const HfrReportResults *r, const HfrRe
     if (best < 0)
         return; /* this technique was not run for this view */
     hfr_report_text_append(t, view->technique ? "<tr>" : "<tr class=\"all\">");
-    cell(t, view->angle);
-    cell(t, view->technique ? view->technique : "any");
+    hfr_report_text_cell(t, view->angle);
+    hfr_report_text_cell(t, view->technique ? view->technique : "any");
     if (cheap >= 0) {
         const HfrReportRow *c = &r->rows[cheap];
         hfr_report_summary_label(c, label, sizeof label);
-        cell(t, label);
+        hfr_report_text_cell(t, label);
         cell_number(t, "%.1f", c->fetches_mean);
         cell_number(t, "%.3f", c->rms_uv);
         cell_number(t, "%.2f", c->max_uv);
@@ -178,7 +168,7 @@ static void summary_row(HfrReportText *t, const HfrReportResults *r, const HfrRe
     }
     const HfrReportRow *b = &r->rows[best];
     hfr_report_summary_label(b, label, sizeof label);
-    cell(t, label);
+    hfr_report_text_cell(t, label);
     cell_number(t, "%.3f", b->rms_uv);
     cell_number(t, "%.1f", b->fetches_mean);
     hfr_report_text_append(t, "</tr>\n");

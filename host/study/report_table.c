@@ -45,15 +45,6 @@ static const char *const script =
     "filter(box.value);\n"
     "})();\n";
 
-static void cell(HfrReportText *t, const char *text)
-{
-    char *end = NULL;
-    if (*text)
-        strtod(text, &end);
-    hfr_report_text_append(t, end && *end == '\0' ? "<td class=\"n\">" : "<td>");
-    hfr_report_text_escape(t, text);
-    hfr_report_text_append(t, "</td>");
-}
 
 /* A header that may break after each '_' (long column names are what made the table wide). */
 static void header(HfrReportText *t, const char *name)
@@ -89,7 +80,7 @@ void hfr_report_table_results(HfrReportText *t, const HfrReportResults *r)
         hfr_report_text_append(t, "<tr>");
         for (int c = 0; c < r->column_count; c++)
             if (c != skip)
-                cell(t, r->rows[i].fields[c]);
+                hfr_report_text_cell(t, r->rows[i].fields[c]);
         hfr_report_text_append(t, "</tr>\n");
     }
     hfr_report_text_append(t, "</tbody>\n</table></div>\n<script>\n");

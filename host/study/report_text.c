@@ -80,3 +80,13 @@ void hfr_report_text_free(HfrReportText *t)
     free(t->data);
     memset(t, 0, sizeof *t);
 }
+
+void hfr_report_text_cell(HfrReportText *t, const char *text)
+{
+    char *end = NULL;
+    if (*text)
+        strtod(text, &end);
+    hfr_report_text_append(t, end && *end == '\0' ? "<td class=\"n\">" : "<td>");
+    hfr_report_text_escape(t, text);
+    hfr_report_text_append(t, "</td>");
+}

@@ -72,21 +72,30 @@ static void shade_packet_store(const ShadePacket *p, const HfrSimdVec3 *c, float
             rgba[p->index[k]] = hit[k] ? (float4)(r[k], g[k], b[k], 1.0f) : background;
 }
 
+/* The packet's colours into rgba (any: whether a lane has a hit; none: the background only). */
+static void shade_packet(const HfrPixelRefs *s, const HfrPixelMaps *m, const HfrSurfaceParams *surf,
+                         const ShadePacket *p, int any, __global float4 *rgba)
+{
+    HfrSimdVec3 c = {(hfr_vf)0.0f, (hfr_vf)0.0f, (hfr_vf)0.0f};
+    if (any) {
+        /* the quad's frame is the same at every pixel: only its axes are read here */
+        HfrBaseFrame quad = hfr_primary_quad_frame(surf);
+        HfrSimdFrame f = hfr_simd_frame_splat(&quad);
+        c = shade_packet_colour(s, m, &f, p);
+    }
+    shade_packet_store(p, &c, s->background, rgba);
+}
+
 /* The block at (x0, y0) of the launch's pixels [.., x_end) x [.., y_end) shaded from its hits
- * into rgba: the packet shade kernel's work-item, and render_simd.cl's after its march. */
+ * into rgba: the packet shade kernel's work-item, and render_simd.cl's where the march kept no
+ * hits in lanes. */
 static void shade_block(const HfrPixelRefs *s, const HfrPixelMaps *m, const HfrSurfaceParams *surf,
                         __global const HfrHit *hits, int x0, int y0, int x_end, int y_end,
                         __global float4 *rgba)
 {
     ShadePacket p;
-    HfrSimdVec3 c = {(hfr_vf)0.0f, (hfr_vf)0.0f, (hfr_vf)0.0f};
-    if (shade_packet_load(s->cam->width, hits, x0, y0, x_end, y_end, &p)) {
-        /* the quad's frame is the same at every pixel: only its axes are read here */
-        HfrBaseFrame quad = hfr_primary_quad_frame(surf);
-        HfrSimdFrame f = hfr_simd_frame_splat(&quad);
-        c = shade_packet_colour(s, m, &f, &p);
-    }
-    shade_packet_store(&p, &c, s->background, rgba);
+    int any = shade_packet_load(s->cam->width, hits, x0, y0, x_end, y_end, &p);
+    shade_packet(s, m, surf, &p, any, rgba);
 }
 
 #endif
