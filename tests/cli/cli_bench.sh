@@ -218,9 +218,13 @@ for name in names:
     assert len(pom) == len(unlit) == len(exact) == 1, (name, [c["label"] for c in mine])
     assert exact[0]["peer"]["label"] == pom[0]["label"], exact[0]["peer"]
     assert pom[0]["opencl"]["fetches"] > 0, name
-    # the shade target: the median of each run's shade / (set-up + march), recomputed
-    want = statistics.median(s["shade_ms"] / (s["primary_ms"] + s["march_ms"])
-                             for s in unlit[0]["opencl"]["samples"])
+    # the shade target: the median of each run's (fused march + shade - set-up - march) /
+    # (set-up + march), the fused frame after the apart one, recomputed
+    fused = unlit[0]["fused"]
+    assert fused and fused["available"] and fused["runs"] == unlit[0]["opencl"]["runs"], name
+    want = statistics.median((f["march_shade_ms"] - s["primary_ms"] - s["march_ms"]) /
+                             (s["primary_ms"] + s["march_ms"])
+                             for s, f in zip(unlit[0]["opencl"]["samples"], fused["samples"]))
     t = [t for t in d["targets"] if t["name"].startswith("shade / pom 32") and t["name"].endswith(f"[{name}]")]
     assert len(t) == 1 and abs(t[0]["value"] - want) <= 1e-9 * want, (t, want)
     for prefix in ["pom 32+secant: OpenCL speed-up", "exact cost / pom", "exact: OpenCL speed-up over Embree"]:
