@@ -70,6 +70,7 @@ add_library(hfr_core_base STATIC
   render/cpu_strips.c
   render/render_plan.c
   render/render_output.c
+  render/tone_map.c
   render/stage_primary.c
   render/stage_march.c
   render/stage_shade.c

@@ -24,6 +24,10 @@ const HfrCliOption hfr_cli_scene_options[HFR_CLI_SCENE_OPTIONS] = {
      "(technique.tess_pixels)", "the scene's", HFR_OPT_TESS_PIXELS},
     {"tess-memory", 0, "MiB", "tessellation: memory for micro-triangles at once "
      "(technique.tess_memory)", "the scene's", HFR_OPT_TESS_MEMORY},
+    {"exposure", 0, "STOPS", "the preview's (PNG, JPEG, TIFF) colour times 2^STOPS, in [-32, 32] "
+     "(output.exposure); the EXR stays linear", "the scene's", HFR_OPT_EXPOSURE},
+    {"tonemap", 0, "clip|reinhard|aces", "the preview's tone curve after the exposure "
+     "(output.tonemap)", "the scene's", HFR_OPT_TONEMAP},
     {"set", 0, "KEY.PATH=VALUE", "override a scene field, VALUE as JSON (repeatable)", NULL,
      HFR_OPT_SET},
     {"device", 0, "D", DEVICE_HELP, "$HFR_DEVICE, else the first CPU device", HFR_OPT_DEVICE},
@@ -116,6 +120,8 @@ static HfrStatus scene_option(HfrRenderArgs *a, int id, const char *v, HfrError 
     case HFR_OPT_TESS_PIXELS: return add_derived(a, 6, "technique.tess_pixels", v, 0, err);
     case HFR_OPT_TESS_MEMORY: return add_derived(a, 7, "technique.tess_memory", v, 0, err);
     case HFR_OPT_TECHNIQUE: return add_derived(a, 0, "technique.name", v, 1, err);
+    case HFR_OPT_EXPOSURE: return add_derived(a, 8, "output.exposure", v, 0, err);
+    case HFR_OPT_TONEMAP: return add_derived(a, 9, "output.tonemap", v, 1, err);
     default: return add_set(a, v, err); /* HFR_OPT_SET */
     }
 }

@@ -11,6 +11,7 @@
 #include "base/file_util.h"
 #include "io/image_io.h"
 #include "render/render.h"
+#include "render/tone_map.h"
 #include "scene/scene.h"
 
 #define MAX_CELLS 16
@@ -115,13 +116,14 @@ static void cell_label(const HfrSceneTechnique *t, char *out, size_t size)
                  refine[t->refine_kind], t->refine_steps);
 }
 
-static void blit(HfrImage *grid, const HfrFrame *f, int x0, int y0)
+/* The cell's colour goes in as its preview's: through the cell's exposure and tone curve,
+ * row by row, so the grid's writer only encodes it. */
+static void blit(HfrImage *grid, const HfrFrame *f, const HfrSceneOutput *output, int x0, int y0)
 {
+    HfrToneMap tone = hfr_tone_map_of(output);
     for (int y = 0; y < f->height; y++)
-        for (int x = 0; x < f->width; x++)
-            for (int c = 0; c < 3; c++)
-                grid->pixels[3 * ((size_t)(y0 + y) * (size_t)grid->width + (size_t)(x0 + x)) + (size_t)c] =
-                    f->rgba[4 * ((size_t)y * (size_t)f->width + (size_t)x) + (size_t)c];
+        hfr_tone_map_rgb(&tone, f->rgba + 4 * (size_t)y * (size_t)f->width, 4, (size_t)f->width,
+                         grid->pixels + 3 * ((size_t)(y0 + y) * (size_t)grid->width + (size_t)x0));
 }
 
 /* The grid's image: cells of the first cell's size, `columns` a row. */
@@ -166,7 +168,7 @@ static HfrStatus render_cell(HfrClContext *ctx, const GridArgs *g, int index, Hf
         return err->status;
     }
     int x0 = (index % g->columns) * w, y0 = (index / g->columns) * h;
-    blit(grid, &frame, x0, y0);
+    blit(grid, &frame, &scene.output, x0, y0);
     hfr_render_frame_free(&frame);
     const float white[3] = {1.0f, 1.0f, 1.0f};
     int size = h / 14 < 12 ? 12 : h / 14;

@@ -261,7 +261,7 @@ static HfrStatus write_outputs(const char *png, const char *exr, int bits, int a
     if (png && err->status == HFR_OK && hfr_file_temp_name(png, png_tmp, sizeof png_tmp, err) == HFR_OK) {
         hfr_file_track_temp(png_tmp), tracked++;
         writing(announce, png, "the image");
-        hfr_render_output_image(png_tmp, frame, bits ? bits : 8, err);
+        hfr_render_output_image(png_tmp, frame, bits ? bits : 8, &scene->output, err);
     }
     if (err->status == HFR_OK && png && hfr_file_commit(png_tmp, png, err) == HFR_OK)
         png_tmp[0] = '\0';

@@ -6,21 +6,32 @@
 #include <time.h>
 
 #include "io/image_io.h"
+#include "render/tone_map.h"
 #include "base/proc_memory.h"
 #include "version.h"
 
-HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err)
+/* Rows of the preview: the frame's RGB through the exposure and tone curve (the writer then
+ * applies the sRGB transfer and quantises). Misses already carry the background colour: the
+ * preview is opaque. */
+typedef struct PreviewRows {
+    const HfrFrame *frame;
+    HfrToneMap tone;
+} PreviewRows;
+
+static int fill_preview(void *user, int y, int rows, float *dst)
 {
-    /* The RGB of the RGBA frame, read in place. Misses already carry the background colour: the
-     * preview is opaque. */
-    HfrImage rgba = {frame->width, frame->height, 4, frame->rgba};
-    return hfr_image_write_png_channels(path, &rgba, 3, 8, 1, err);
+    const PreviewRows *r = user;
+    size_t w = (size_t)r->frame->width;
+    hfr_tone_map_rgb(&r->tone, r->frame->rgba + 4 * (size_t)y * w, 4, (size_t)rows * w, dst);
+    return 1;
 }
 
-HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits, HfrError *err)
+HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits,
+                                  const HfrSceneOutput *output, HfrError *err)
 {
-    HfrImage rgba = {frame->width, frame->height, 4, frame->rgba};
-    return hfr_image_write_png_channels(path, &rgba, 3, bits, 1, err);
+    PreviewRows rows = {frame, hfr_tone_map_of(output)};
+    return hfr_image_write_png_rows(path, frame->width, frame->height, 3, bits, 1, fill_preview,
+                                    &rows, err);
 }
 
 enum { CH_R, CH_G, CH_B, CH_A, CH_Z, CH_U, CH_V, CH_HEIGHT, CH_FETCHES, CH_ITERATIONS, CH_COUNT };

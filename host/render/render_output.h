@@ -11,9 +11,10 @@ typedef struct HfrOutputMeta {
     const HfrClDevice *device;
 } HfrOutputMeta;
 
-HfrStatus hfr_render_output_png(const char *path, const HfrFrame *frame, HfrError *err);
-/* The same preview in the format path's extension names (.png, .jpg, .tif), 8 or 16 bits. */
-HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits, HfrError *err);
+/* The preview in the format path's extension names (.png, .jpg, .tif), 8 or 16 bits: the
+ * linear colour times 2^output->exposure, through output->tonemap, then sRGB. */
+HfrStatus hfr_render_output_image(const char *path, const HfrFrame *frame, int bits,
+                                  const HfrSceneOutput *output, HfrError *err);
 /* Channels R G B A Z uv.U uv.V height.Y fetches.Y; Z is +inf where the ray misses. */
 HfrStatus hfr_render_output_exr(const char *path, const HfrFrame *frame, const HfrScene *scene,
                                 const HfrOutputMeta *meta, HfrError *err);

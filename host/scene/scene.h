@@ -73,9 +73,14 @@ typedef struct HfrSceneTechnique {
     int tess_memory_mib;        /* tessellation: cap on micro-geometry memory; default 1024 */
 } HfrSceneTechnique;
 
+/* The previews' tone curve (render/tone_map.h); the EXR is never tone mapped. */
+typedef enum HfrToneCurve { HFR_TONEMAP_CLIP = 0, HFR_TONEMAP_REINHARD = 1, HFR_TONEMAP_ACES = 2 } HfrToneCurve;
+
 typedef struct HfrSceneOutput {
     char png[HFR_SCENE_PATH_MAX]; /* resolved path, "" for none */
     char exr[HFR_SCENE_PATH_MAX]; /* resolved path, "" for none */
+    float exposure;               /* previews: linear colour times 2^exposure; default 0 */
+    HfrToneCurve tonemap;         /* previews: "clip" (default), "reinhard" or "aces" */
 } HfrSceneOutput;
 
 typedef struct HfrScene {

@@ -17,6 +17,7 @@ const char *const hfr_scene_technique_names[HFR_TECHNIQUE_COUNT + 1] = {
 #undef TECHNIQUE_NAME
 static const char *const shadow_names[] = {"off", "hard", "soft", NULL};
 static const char *const refine_names[] = {"none", "secant", "binary", NULL};
+static const char *const tonemap_names[] = {"clip", "reinhard", "aces", NULL}; /* HfrToneCurve */
 
 /* Enums are stored through int pointers. */
 _Static_assert(sizeof(HfrAddressMode) == sizeof(int), "enum size");
@@ -24,6 +25,7 @@ _Static_assert(sizeof(HfrHeightConvention) == sizeof(int), "enum size");
 _Static_assert(sizeof(HfrLightType) == sizeof(int), "enum size");
 _Static_assert(sizeof(HfrShadowMode) == sizeof(int), "enum size");
 _Static_assert(sizeof(HfrRefineKind) == sizeof(int), "enum size");
+_Static_assert(sizeof(HfrToneCurve) == sizeof(int), "enum size");
 
 /* Row constructors keep each field on one line of the tables below. */
 /* clang-format off */
@@ -103,6 +105,9 @@ static const HfrSceneField technique_fields[] = {
 static const HfrSceneField output_fields[] = {
     PATH("png", K_OUTPUT_PATH, output.png),
     PATH("exr", K_OUTPUT_PATH, output.exr),
+    /* ±32 stops (a factor of 4e9) is past any use, and keeps 2^stops a normal float */
+    NUM("exposure", output.exposure, R_CLOSED(-32, 32), 0),
+    ENUM("tonemap", output.tonemap, tonemap_names),
     {0},
 };
 
