@@ -318,13 +318,16 @@ static void heat_caption(const char *exr_path, const HfrReportRow *row, char *ou
     const char *p99_text = NULL;
     char *end = NULL;
     double p99 = NAN;
+    int parsed = 0;
     hfr_error_clear(&exr_err);
     int have = hfr_file_exists(exr_path) && hfr_exr_read(exr_path, &exr, &exr_err) == HFR_OK;
-    if (have && (p99_text = hfr_exr_attr(&exr, "hfr.p99Texels")) != NULL)
+    if (have && (p99_text = hfr_exr_attr(&exr, "hfr.p99Texels")) != NULL) {
         p99 = strtod(p99_text, &end);
+        parsed = end != p99_text && *end == '\0'; /* read before the attribute is freed */
+    }
     if (have)
         hfr_exr_free(&exr);
-    if (!isfinite(p99) || !end || *end)
+    if (!isfinite(p99) || !parsed)
         snprintf(out, size, "uv error (texels); colour bar clipped at max(1, p99) (p99 not recorded); "
                             "max = %.3g", row->max_uv);
     else if (p99 >= 1.0)
