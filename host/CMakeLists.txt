@@ -18,7 +18,9 @@ add_library(hfr_base STATIC
   base/proc_memory.c
   base/host_memory.c
   base/cli_options.c
-  io/exr_io.c
+  io/exr_common.c
+  io/exr_write.c
+  io/exr_read.c
   scene/scene.c
   scene/scene_override.c
   scene/scene_checks.c

@@ -1,6 +1,6 @@
 /* Image input and output: textures and PNG previews through OpenImageIO, in process
  * (image_io_oiio.cpp, the only C++ file), multi-channel EXR with AOVs through OpenEXRCore
- * (exr_io.c). */
+ * (exr_write.c, exr_read.c). */
 #ifndef HFR_IMAGE_IO_H
 #define HFR_IMAGE_IO_H
 
